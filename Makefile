@@ -1,0 +1,28 @@
+# The two entry points of the README. Both install missing Debian packages
+# (as root, via apt-get), configure a Release build in build/ and build it.
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+SCENE ?= assets/scenes/sphere-over-ground/scene.json
+OUT   ?= results/sphere-over-ground
+
+.PHONY: deps build run test bench clean
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/apps/plenoscene/plenoscene simulate $(SCENE) -o $(OUT)
+	@echo "Results are in $(OUT)/ (facets.ply, report.json, previews/*.png)"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/apps/bench/bench_direct_sky
+
+clean:
+	rm -rf $(BUILD)

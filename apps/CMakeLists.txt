@@ -1,0 +1,2 @@
+add_subdirectory(plenoscene)
+add_subdirectory(bench)

@@ -1,0 +1,2 @@
+add_executable(bench_direct_sky bench_direct_sky.cpp)
+target_link_libraries(bench_direct_sky PRIVATE plenoscene embree)

@@ -1,0 +1,13 @@
+// The subcommands of the `plenoscene` command; each registers its options on the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace plenoscene::cli {
+
+// Adds `simulate` to the app; the returned function runs it once arguments are parsed.
+std::function<void()> addSimulateCommand(CLI::App& app);
+
+}  // namespace plenoscene::cli

@@ -1,0 +1,56 @@
+// The atmosphere as the irradiance stages see it, sampled on the scene's spectral grid:
+// E0 (W m⁻² nm⁻¹), τd toward the sun, and the downwelling sky radiance Ls
+// (W m⁻² sr⁻¹ nm⁻¹) over world directions.
+#pragma once
+
+#include "core/direction.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+// Sums Σ_k w_k · Ls(ω_k, λ) over sky directions for one facet, then hands the spectrum
+// out. One accumulator per thread; not thread-safe.
+class SkyAccumulator {
+ public:
+  virtual ~SkyAccumulator() = default;
+  // Adds w_k · Ls(ω_k) for the directions k < count that are not occluded.
+  // ω_k: unit world directions from the facet toward the sky element.
+  virtual void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
+                          std::size_t count) = 0;
+  // Writes Σ w·Ls per channel into out[0..channels) and resets for the next facet.
+  virtual void finish(float* out) = 0;
+};
+
+// Shared read-only by every thread.
+class SkyRadiance {
+ public:
+  // The model defines sky radiance for world directions whose z (cosine of the world
+  // zenith angle) exceeds lowestCoveredZ; elsewhere (e.g. below the horizon) there is
+  // no sky, and no visibility ray is needed.
+  explicit SkyRadiance(double lowestCoveredZ) : lowestCoveredZ_(lowestCoveredZ) {}
+  virtual ~SkyRadiance() = default;
+  bool covers(const Vec3d& towardSky_world) const { return towardSky_world.z > lowestCoveredZ_; }
+  virtual std::unique_ptr<SkyAccumulator> makeAccumulator() const = 0;
+  // Radiance toward one direction, per channel; for tests and reports, not hot loops.
+  virtual std::vector<double> radiance(const Vec3d& towardSky_world) const = 0;
+
+ private:
+  double lowestCoveredZ_;
+};
+
+// Shared read-only by every thread.
+class Atmosphere {
+ public:
+  virtual ~Atmosphere() = default;
+  virtual const std::vector<double>& extraterrestrialIrradiance() const = 0;  // E0 per channel
+  // τd per channel for the direct beam from a sun at this zenith angle.
+  virtual std::vector<double> directTransmittance(double sunZenith_rad) const = 0;
+  virtual const SkyRadiance& sky() const = 0;
+  virtual std::string description() const = 0;  // model and source, for reports
+};
+
+}  // namespace plenoscene

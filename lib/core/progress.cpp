@@ -1,0 +1,38 @@
+#include "core/progress.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+namespace plenoscene {
+
+namespace {
+constexpr std::int64_t kQuiet_ns = 2'000'000'000;
+constexpr std::int64_t kInterval_ns = 500'000'000;
+}  // namespace
+
+Progress::Progress(std::string stage, std::uint64_t total, bool enabled)
+    : stage_(std::move(stage)), total_(total), enabled_(enabled), start_(Clock::now()), nextPrint_ns_(kQuiet_ns) {}
+
+Progress::~Progress() {
+  if (printed_) {
+    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    fmt::print(stderr, "\r[{}] 100% ({:.1f} s)   \n", stage_, seconds);
+  }
+}
+
+void Progress::add(std::uint64_t done) {
+  const std::uint64_t now_done = done_ += done;
+  if (!enabled_) return;
+  const std::int64_t elapsed =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start_).count();
+  std::int64_t next = nextPrint_ns_.load();
+  if (elapsed < next || !nextPrint_ns_.compare_exchange_strong(next, elapsed + kInterval_ns)) return;
+  std::lock_guard<std::mutex> lock(printing_);
+  printed_ = true;
+  const double fraction = total_ ? static_cast<double>(now_done) / static_cast<double>(total_) : 1.0;
+  fmt::print(stderr, "\r[{}] {:3.0f}%", stage_, 100 * fraction);
+  std::fflush(stderr);
+}
+
+}  // namespace plenoscene

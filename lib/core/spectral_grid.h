@@ -1,0 +1,35 @@
+// The wavelengths a simulation shades: monochromatic channels or Gaussian bands.
+// Rays never depend on wavelength: visibility is traced once and every channel shaded.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+struct SpectralChannel {
+  double centre_nm = 0;
+  double fwhm_nm = 0;  // 0: monochromatic; otherwise a Gaussian response of this FWHM
+};
+
+class SpectralGrid {
+ public:
+  SpectralGrid() = default;
+  explicit SpectralGrid(std::vector<SpectralChannel> channels);  // throws InputError if invalid
+
+  static SpectralGrid fromList(const std::vector<double>& wavelengths_nm);
+  static SpectralGrid fromRange(double start_nm, double stop_nm, double step_nm);
+
+  std::size_t size() const { return channels_.size(); }
+  const SpectralChannel& operator[](std::size_t i) const { return channels_[i]; }
+  const std::vector<SpectralChannel>& channels() const { return channels_; }
+
+  // A label for outputs: "550nm", or "550.5nm" when the centre is not whole.
+  std::string label(std::size_t i) const;
+
+ private:
+  std::vector<SpectralChannel> channels_;
+};
+
+}  // namespace plenoscene

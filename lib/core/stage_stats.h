@@ -1,0 +1,17 @@
+// What a stage of the pipeline did and cost, for report.json.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace plenoscene {
+
+struct StageStats {
+  std::string name;
+  double seconds = 0;
+  std::uint64_t rays = 0;         // visibility rays traced
+  std::uint64_t raysSkipped = 0;  // rays not traced because their answer was known (see stage)
+  std::string method;             // e.g. "shadow ray per lit facet", "gauss 6 x 30"
+};
+
+}  // namespace plenoscene

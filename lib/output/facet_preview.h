@@ -1,0 +1,46 @@
+// False-colour pictures of a per-facet quantity (the paper's Figs 3–4): an orthographic
+// view of the scene, cast with Embree, coloured with viridis, with a colour bar, the
+// value range and the unit in the picture. PNG through cairo.
+#pragma once
+
+#include "core/spectral_field.h"
+#include "scene/scene.h"
+#include "trace/ray_tracer.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+enum class PreviewView {
+  Top,  // looking straight down, North up
+  Side  // from the South, 30° above the horizon
+};
+
+std::string nameOf(PreviewView view);
+
+// Which facet each pixel sees; computed once per view and shared by every picture.
+struct FacetImage {
+  PreviewView view = PreviewView::Top;
+  int width = 0;
+  int height = 0;
+  std::vector<std::int64_t> facetOfPixel;  // row-major from the top-left; -1: background
+};
+
+FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, PreviewView view, int longSide_px);
+
+struct ColourScale {
+  double lo = 0;
+  double hi = 1;
+};
+
+// The range of `field` over the given channels and valid facets, with lo = 0 when all
+// values are non-negative (irradiance), so that pictures of one component compare.
+ColourScale colourScaleOf(const SpectralField& field, const std::vector<std::size_t>& channels,
+                          const FacetTable& facets);
+
+void writeFacetPreview(const std::string& path, const FacetImage& image, const SpectralField& field,
+                       std::size_t channel, const ColourScale& scale, const std::string& title);
+
+}  // namespace plenoscene

@@ -1,0 +1,47 @@
+#include "scene/obj_loader.h"
+
+#include "core/error.h"
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+
+namespace plenoscene {
+
+TriangleMesh loadObj(const std::string& path, std::uint32_t material) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such OBJ file");
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path, config)) {
+    throw InputError(fmt::format("{}: cannot read OBJ: {}", path, reader.Error()));
+  }
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  TriangleMesh mesh;
+  const std::size_t vertexCount = attrib.vertices.size() / 3;
+  for (std::size_t i = 0; i < vertexCount; ++i) {
+    mesh.vertices.emplace_back(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  }
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto& indices = shape.mesh.indices;
+    for (std::size_t k = 0; k + 2 < indices.size(); k += 3) {
+      std::array<std::uint32_t, 3> triangle{};
+      for (int c = 0; c < 3; ++c) {
+        const int index = indices[k + c].vertex_index;
+        if (index < 0 || static_cast<std::size_t>(index) >= vertexCount) {
+          throw InputError(fmt::format("{}: shape '{}' face {} refers to vertex {} of {}", path, shape.name, k / 3,
+                                       index + 1, vertexCount));
+        }
+        triangle[c] = static_cast<std::uint32_t>(index);
+      }
+      mesh.triangles.push_back(triangle);
+    }
+  }
+  if (mesh.triangles.empty()) throw InputError(path + ": the OBJ file holds no faces");
+  mesh.materialOfTriangle.assign(mesh.triangles.size(), material);
+  return mesh;
+}
+
+}  // namespace plenoscene

@@ -1,0 +1,64 @@
+// Everything a simulation needs, read from a scene file (docs/scene-format.md): facets
+// in the local frame, materials, sun, atmosphere sampled on the spectral grid, settings.
+#pragma once
+
+#include "atmosphere/atmosphere.h"
+#include "core/quadrature.h"
+#include "core/spectral_grid.h"
+#include "scene/facet_table.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+struct Material {
+  std::string name;
+  std::string model;                // "lambertian"
+  std::vector<double> reflectance;  // per channel, in [0, 1]
+};
+
+struct Sun {
+  double zenith_rad = 0;   // world frame; > π/2 is below the horizon
+  double azimuth_rad = 0;  // from East (+x) counter-clockwise toward North (+y)
+  Vec3d towardSun() const;
+};
+
+struct SkySampling {
+  QuadratureRule zenithRule = QuadratureRule::GaussLegendre;
+  int zenithSamples = 6;
+  int azimuthSamples = 30;
+};
+
+struct PreviewSettings {
+  bool enabled = true;
+  int size_px = 640;
+  std::vector<std::size_t> channels;  // indices into the spectral grid
+};
+
+struct Scene {
+  std::string file;  // as given, for messages and reports
+  std::string name;
+  std::string description;
+  SpectralGrid grid;
+  std::vector<Material> materials;
+  Sun sun;
+  std::shared_ptr<const Atmosphere> atmosphere;
+  SkySampling sky;
+  PreviewSettings previews;
+  std::string crs;  // coordinate reference system of world coordinates, if stated
+  LocalMesh mesh;
+  FacetTable facets;
+};
+
+// Throws InputError naming the file and key for anything invalid.
+Scene loadScene(const std::string& path);
+
+// The same from an already parsed document; `file` names it in messages and relative
+// paths (OBJ files) are resolved against `baseDirectory`.
+Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory);
+
+}  // namespace plenoscene

@@ -1,0 +1,283 @@
+// The scene file reader: JSON → Scene. The format is documented in docs/scene-format.md.
+#include "atmosphere/table_atmosphere_reader.h"
+#include "core/error.h"
+#include "core/json_reader.h"
+#include "core/tabulated_spectrum.h"
+#include "core/units.h"
+#include "scene/geo_origin.h"
+#include "scene/obj_loader.h"
+#include "scene/primitives.h"
+#include "scene/scene.h"
+
+#include <Imath/ImathMatrix.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace plenoscene {
+
+Vec3d Sun::towardSun() const { return directionFromAngles(zenith_rad, azimuth_rad); }
+
+namespace {
+
+SpectralGrid readWavelengths(const JsonReader& w) {
+  SpectralGrid grid;
+  int forms = int(w.has("list_nm")) + int(w.has("range_nm")) + int(w.has("bands"));
+  if (forms != 1) {
+    throw InputError(w.where("") + ": give exactly one of \"list_nm\", \"range_nm\", \"bands\"");
+  }
+  if (w.has("list_nm")) {
+    grid = SpectralGrid::fromList(w.numbers("list_nm"));
+  } else if (w.has("range_nm")) {
+    const std::vector<double> r = w.numbers("range_nm", 3);
+    grid = SpectralGrid::fromRange(r[0], r[1], r[2]);
+  } else {
+    std::vector<SpectralChannel> channels;
+    for (const JsonReader& band : w.objects("bands")) {
+      channels.push_back({band.numberInRange("centre_nm", 1, 1e6), band.numberInRange("fwhm_nm", 0, 1e5)});
+      band.finish();
+    }
+    try {
+      grid = SpectralGrid(std::move(channels));
+    } catch (const InputError& e) {
+      throw InputError(w.where("bands") + ": " + e.what());
+    }
+  }
+  w.finish();
+  return grid;
+}
+
+// A spectrum given as a number (constant) or {"wavelengths_nm": [...], "values": [...]}.
+std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
+                                 double lo, double hi) {
+  if (parent.isNumber(key)) {
+    return std::vector<double>(grid.size(), parent.numberInRange(key, lo, hi));
+  }
+  const JsonReader s = parent.object(key);
+  const std::vector<double> wavelengths = s.numbers("wavelengths_nm");
+  const std::vector<double> values = s.nonNegativeNumbers("values", wavelengths.size());
+  for (double v : values) {
+    if (v < lo || v > hi) s.fail("values", fmt::format("numbers in [{}, {}]", lo, hi));
+  }
+  s.finish();
+  return TabulatedSpectrum(parent.where(key), wavelengths, values).sampledOn(grid);
+}
+
+std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& grid) {
+  std::vector<Material> materials;
+  for (const std::string& name : m.keys()) {
+    const JsonReader item = m.object(name);
+    Material material;
+    material.name = name;
+    material.model = item.string("model", "lambertian");
+    if (material.model != "lambertian") item.fail("model", "\"lambertian\"");
+    material.reflectance = readSpectrum(item, "reflectance", grid, 0, 1);
+    item.finish();
+    materials.push_back(std::move(material));
+  }
+  if (materials.empty()) throw InputError(m.where("") + ": define at least one material");
+  m.finish();
+  return materials;
+}
+
+Sun readSun(const JsonReader& s) {
+  Sun sun;
+  sun.zenith_rad = radiansFromDegrees(s.numberInRange("zenith_deg", 0, 180));
+  sun.azimuth_rad = radiansFromDegrees(s.numberInRange("azimuth_deg", -360, 360, 0));
+  s.finish();
+  return sun;
+}
+
+// N samples split as n_θ × n_φ with n_φ ≈ 4 n_θ (the azimuth range is four times the
+// zenith range), n_θ the divisor of N closest to √(N/4).
+SkySampling readSkySampling(const JsonReader& s) {
+  SkySampling sky;
+  sky.zenithRule = quadratureRuleFromName(s.string("rule", "gauss"));
+  if (s.has("samples")) {
+    if (s.has("zenith_samples") || s.has("azimuth_samples")) {
+      throw InputError(s.where("samples") + ": give either samples or zenith_samples and azimuth_samples");
+    }
+    const long n = s.integer("samples", 2, 10'000'000);
+    long best = 1;
+    for (long d = 1; d <= n; ++d) {
+      if (n % d == 0 && std::abs(d - std::sqrt(n / 4.0)) < std::abs(best - std::sqrt(n / 4.0))) best = d;
+    }
+    if (sky.zenithRule == QuadratureRule::Trapezoid && best < 2) best = 2;
+    sky.zenithSamples = static_cast<int>(best);
+    sky.azimuthSamples = static_cast<int>(n / best);
+  } else {
+    sky.zenithSamples = static_cast<int>(s.integer("zenith_samples", 1, 100'000, sky.zenithSamples));
+    sky.azimuthSamples = static_cast<int>(s.integer("azimuth_samples", 1, 100'000, sky.azimuthSamples));
+  }
+  if (sky.zenithRule == QuadratureRule::Trapezoid && sky.zenithSamples < 2) {
+    s.fail("zenith_samples", "at least 2 for the trapezoid rule");
+  }
+  s.finish();
+  return sky;
+}
+
+Imath::M44d placement(const JsonReader& g, const std::string& translationKey) {
+  Imath::M44d m;  // row-vector convention: p' = p · m, applied scale → rotate x, y, z → translate
+  const double scale = g.numberInRange("scale", 1e-12, 1e12, 1.0);
+  m.scale(Imath::V3d(scale));
+  if (g.has("rotate_deg")) {
+    const std::vector<double> r = g.numbers("rotate_deg", 3);
+    for (int axis = 0; axis < 3; ++axis) {
+      Imath::M44d rotation;
+      Imath::V3d angles(0, 0, 0);
+      angles[axis] = radiansFromDegrees(r[axis]);
+      rotation.setEulerAngles(angles);
+      m = m * rotation;
+    }
+  }
+  if (g.has(translationKey)) {
+    const std::vector<double> t = g.numbers(translationKey, 3);
+    Imath::M44d translation;
+    translation.setTranslation(Imath::V3d(t[0], t[1], t[2]));
+    m = m * translation;
+  }
+  return m;
+}
+
+TriangleMesh readGeometryItem(const JsonReader& g, const std::map<std::string, std::uint32_t>& materialIds,
+                              const std::string& baseDirectory) {
+  const std::string type = g.string("type");
+  const std::string materialName = g.string("material");
+  const auto found = materialIds.find(materialName);
+  if (found == materialIds.end()) g.fail("material", "the name of a material defined under /materials");
+  const std::uint32_t material = found->second;
+  TriangleMesh mesh;
+  std::string translationKey = "centre_m";
+  try {
+    if (type == "rectangle") {
+      const std::vector<double> size = g.numbers("size_m", 2);
+      mesh = makeRectangle(size[0], size[1], g.integer("facets", 2, 2'000'000'000), material);
+    } else if (type == "sphere") {
+      mesh = makeUvSphere(g.number("radius_m"), g.integer("triangles", 8, 2'000'000'000), material);
+    } else if (type == "obj") {
+      std::filesystem::path file = g.string("file");
+      if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
+      mesh = loadObj(file.string(), material);
+      translationKey = "translate_m";
+    } else {
+      g.fail("type", "\"rectangle\", \"sphere\" or \"obj\"");
+    }
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.rfind(g.file(), 0) == 0) throw;
+    throw InputError(g.where("type") + " (" + type + "): " + message);
+  }
+  const Imath::M44d m = placement(g, translationKey);
+  for (Vec3d& v : mesh.vertices) v = v * m;
+  g.finish();
+  return mesh;
+}
+
+std::vector<std::size_t> previewChannels(const JsonReader& p, const SpectralGrid& grid) {
+  std::vector<std::size_t> channels;
+  if (p.has("wavelengths_nm")) {
+    for (double w : p.numbers("wavelengths_nm")) {
+      std::size_t nearest = 0;
+      for (std::size_t c = 1; c < grid.size(); ++c) {
+        if (std::abs(grid[c].centre_nm - w) < std::abs(grid[nearest].centre_nm - w)) nearest = c;
+      }
+      if (std::abs(grid[nearest].centre_nm - w) > 1e-6) {
+        p.fail("wavelengths_nm", fmt::format("wavelengths of the scene's grid ({} nm is not one)", w));
+      }
+      channels.push_back(nearest);
+    }
+    return channels;
+  }
+  // Default: every channel of a small grid; for a larger one, those nearest 450, 550, 650 nm.
+  if (grid.size() <= 6) {
+    for (std::size_t c = 0; c < grid.size(); ++c) channels.push_back(c);
+    return channels;
+  }
+  for (double target : {450.0, 550.0, 650.0}) {
+    std::size_t nearest = 0;
+    for (std::size_t c = 1; c < grid.size(); ++c) {
+      if (std::abs(grid[c].centre_nm - target) < std::abs(grid[nearest].centre_nm - target)) nearest = c;
+    }
+    if (channels.empty() || channels.back() != nearest) channels.push_back(nearest);
+  }
+  return channels;
+}
+
+PreviewSettings readPreviews(const JsonReader& root, const SpectralGrid& grid) {
+  PreviewSettings previews;
+  if (!root.has("output")) {
+    previews.channels = previewChannels(JsonReader(nlohmann::json::object(), root.file(), "/output/previews"), grid);
+    return previews;
+  }
+  const JsonReader o = root.object("output");
+  const nlohmann::json empty = nlohmann::json::object();
+  const JsonReader p = o.has("previews") ? o.object("previews") : JsonReader(empty, root.file(), "/output/previews");
+  previews.enabled = p.boolean("enabled", true);
+  previews.size_px = static_cast<int>(p.integer("size_px", 64, 8192, previews.size_px));
+  previews.channels = previewChannels(p, grid);
+  p.finish();
+  o.finish();
+  return previews;
+}
+
+}  // namespace
+
+Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory) {
+  const JsonReader root(document, file);
+  Scene scene;
+  scene.file = file;
+  scene.name = root.string("name", std::filesystem::path(file).parent_path().filename().string());
+  scene.description = root.string("description", "");
+  scene.grid = readWavelengths(root.object("wavelengths"));
+  scene.materials = readMaterials(root.object("materials"), scene.grid);
+  scene.sun = readSun(root.object("sun"));
+
+  const JsonReader atmosphere = root.object("atmosphere");
+  const std::string model = atmosphere.string("model");
+  if (model != "table") atmosphere.fail("model", "\"table\"");
+  auto table = readTableAtmosphere(atmosphere, scene.grid);
+  if (scene.sun.zenith_rad < kPi / 2) table->directTransmittance(scene.sun.zenith_rad);  // range check now
+  scene.atmosphere = std::move(table);
+
+  const nlohmann::json empty = nlohmann::json::object();
+  if (root.has("accuracy")) {
+    const JsonReader accuracy = root.object("accuracy");
+    scene.sky = readSkySampling(accuracy.has("sky") ? accuracy.object("sky")
+                                                    : JsonReader(empty, file, "/accuracy/sky"));
+    accuracy.finish();
+  }
+  scene.previews = readPreviews(root, scene.grid);
+
+  std::map<std::string, std::uint32_t> materialIds;
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    materialIds[scene.materials[i].name] = static_cast<std::uint32_t>(i);
+  }
+  TriangleMesh world;
+  const std::vector<JsonReader> items = root.objects("geometry");
+  if (items.empty()) throw InputError(root.where("geometry") + ": the scene has no geometry");
+  for (const JsonReader& item : items) world.append(readGeometryItem(item, materialIds, baseDirectory));
+
+  Vec3d origin = chooseLocalOrigin(world);
+  if (root.has("georeference")) {
+    const JsonReader geo = root.object("georeference");
+    scene.crs = geo.string("crs", "");
+    if (geo.has("origin_m")) {
+      const std::vector<double> o = geo.numbers("origin_m", 3);
+      origin = Vec3d(o[0], o[1], o[2]);
+    }
+    geo.finish();
+  }
+  scene.mesh = LocalMesh::build(world, origin);
+  scene.facets = FacetTable::build(world, origin);
+  root.finish();
+  return scene;
+}
+
+Scene loadScene(const std::string& path) {
+  const nlohmann::json document = JsonReader::parseFile(path);
+  return sceneFromJson(document, path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace plenoscene

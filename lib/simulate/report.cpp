@@ -1,0 +1,109 @@
+#include "simulate/report.h"
+
+#include "core/units.h"
+
+#include <cairo.h>
+#include <embree3/rtcore_config.h>
+#include <sys/resource.h>
+#include <tbb/info.h>
+#include <tbb/version.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace plenoscene {
+namespace {
+
+nlohmann::json summaryOf(const SpectralField& field, const FacetTable& facets) {
+  nlohmann::json perChannel = nlohmann::json::object();
+  for (std::size_t c = 0; c < field.channels(); ++c) {
+    double lo = INFINITY, hi = -INFINITY, areaWeighted = 0, area = 0;
+    for (std::size_t f = 0; f < field.facetCount; ++f) {
+      if (!facets.valid[f]) continue;
+      const double v = field.at(f, c);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      areaWeighted += v * facets.area_m2[f];
+      area += facets.area_m2[f];
+    }
+    perChannel[field.grid.label(c)] = {{"min", lo}, {"max", hi}, {"area_weighted_mean", area > 0 ? areaWeighted / area : 0}};
+  }
+  return {{"unit", field.unit}, {"channels", perChannel}};
+}
+
+}  // namespace
+
+double peakResidentMemory_MiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralField*>& fields,
+                          const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
+                          double wallSeconds) {
+  nlohmann::json r;
+  r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 1}};
+  r["libraries"] = {{"embree", RTC_VERSION_STRING},
+                    {"tbb", TBB_VERSION_STRING},
+                    {"cairo", cairo_version_string()},
+                    {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                                          std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                                          std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+  nlohmann::json wavelengths = nlohmann::json::array(), fwhm = nlohmann::json::array();
+  for (const SpectralChannel& c : scene.grid.channels()) {
+    wavelengths.push_back(c.centre_nm);
+    fwhm.push_back(c.fwhm_nm);
+  }
+  const Vec3d& o = scene.mesh.origin_m;
+  r["scene"] = {{"file", scene.file},
+                {"name", scene.name},
+                {"description", scene.description},
+                {"frame", "x East, y North, z Up, metres; outputs are relative to origin_m"},
+                {"origin_m", {o.x, o.y, o.z}},
+                {"crs", scene.crs},
+                {"facets", scene.facets.size()},
+                {"degenerate_facets", scene.facets.degenerateCount},
+                {"vertices", scene.mesh.vertices_m.size()},
+                {"materials", scene.materials.size()},
+                {"wavelengths_nm", wavelengths},
+                {"fwhm_nm", fwhm}};
+  r["sun"] = {{"zenith_deg", degreesFromRadians(scene.sun.zenith_rad)},
+              {"azimuth_deg", degreesFromRadians(scene.sun.azimuth_rad)},
+              {"azimuth_convention", "from East (+x), counter-clockwise toward North (+y)"}};
+  r["atmosphere"] = scene.atmosphere->description();
+  r["settings"] = {{"sky", {{"zenith_rule", nameOf(scene.sky.zenithRule)},
+                            {"zenith_samples", scene.sky.zenithSamples},
+                            {"azimuth_rule", "periodic (equally spaced)"},
+                            {"azimuth_samples", scene.sky.azimuthSamples}}}};
+  r["effects"] = {{"E_dir", "formula (2), shadow rays"},
+                  {"E_sky", "formula (5), sky-view rays"},
+                  {"E_bkg", "not simulated by this version (background inter-reflection is a later stage)"}};
+  nlohmann::json stageList = nlohmann::json::array();
+  std::uint64_t rays = 0;
+  double traceSeconds = 0;
+  for (const StageStats& s : stages) {
+    nlohmann::json j = {{"name", s.name}, {"seconds", s.seconds}};
+    if (!s.method.empty()) j["method"] = s.method;
+    if (s.rays || s.raysSkipped) {
+      j["rays"] = s.rays;
+      j["rays_skipped"] = s.raysSkipped;
+      j["rays_per_second"] = s.seconds > 0 ? static_cast<double>(s.rays) / s.seconds : 0.0;
+      rays += s.rays;
+      traceSeconds += s.seconds;
+    }
+    stageList.push_back(j);
+  }
+  r["stages"] = stageList;
+  r["rays"] = {{"total", rays}, {"per_second", traceSeconds > 0 ? static_cast<double>(rays) / traceSeconds : 0.0}};
+  nlohmann::json results = nlohmann::json::object();
+  for (const SpectralField* f : fields) results[f->name] = summaryOf(*f, scene.facets);
+  r["results"] = results;
+  r["outputs"] = outputs;
+  r["wall_seconds"] = wallSeconds;
+  r["threads"] = tbb::info::default_concurrency();
+  r["peak_memory_MiB"] = peakResidentMemory_MiB();
+  return r;
+}
+
+}  // namespace plenoscene

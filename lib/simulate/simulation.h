@@ -1,0 +1,37 @@
+// The `simulate` pipeline: scene file → facets and Embree scene → irradiance per facet
+// (formula 1: E_in = E_dir + E_sky; background comes with the inter-reflection stage)
+// → facets.ply, previews/*.png and report.json in the output folder.
+#pragma once
+
+#include "core/spectral_field.h"
+#include "core/stage_stats.h"
+#include "scene/scene.h"
+#include "trace/ray_tracer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+struct IrradianceResult {
+  SpectralField E_dir;
+  SpectralField E_sky;
+  SpectralField E_in;  // (1), without E_bkg so far
+  std::vector<StageStats> stages;
+};
+
+// Formulas (1), (2) and (5) on every facet; thread-parallel over facets.
+IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress);
+
+struct SimulateOptions {
+  bool showProgress = true;
+  bool writePreviews = true;  // and the scene's own setting must allow them
+};
+
+// Runs the whole command and returns the report it wrote to OUTDIR/report.json.
+nlohmann::json runSimulate(const std::string& scenePath, const std::string& outputDirectory,
+                           const SimulateOptions& options);
+
+}  // namespace plenoscene

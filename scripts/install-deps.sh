@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages plenoscene builds with, if any is missing.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libembree-dev libtbb-dev
+  libopenvdb-dev libboost-iostreams-dev libopenvdb-tools
+  libopenexr-dev libimath-dev
+  catch2 libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libfmt-dev
+  libcairo2-dev libpng-dev fonts-dejavu-core
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "Installing missing Debian packages: ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
