@@ -2,6 +2,7 @@
 // so that shading loops over channels are contiguous. Travels with its grid and unit.
 #pragma once
 
+#include "core/huge_page_allocator.h"
 #include "core/spectral_grid.h"
 
 #include <string>
@@ -14,7 +15,7 @@ struct SpectralField {
   std::string unit;  // e.g. "W m-2 nm-1"
   SpectralGrid grid;
   std::size_t facetCount = 0;
-  std::vector<float> values;
+  std::vector<float, HugePageAllocator<float>> values;
 
   SpectralField() = default;
   SpectralField(std::string name_, std::string unit_, SpectralGrid grid_, std::size_t facets)
