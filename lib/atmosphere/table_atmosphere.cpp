@@ -17,7 +17,7 @@ std::vector<double> TableAtmosphere::directTransmittance(double sunZenith_rad) c
   const auto& z = tau_d_.sunZenith_rad;
   if (z.size() == 1) return tau_d_.perChannel.front();
   if (sunZenith_rad < z.front() - 1e-12 || sunZenith_rad > z.back() + 1e-12) {
-    throw InputError(fmt::format("tau_d is tabulated for sun zenith {}..{} deg, asked for {} deg",
+    throw InputError(fmt::format("tau_d is tabulated for sun zenith {:.6g}..{:.6g} deg, asked for {:.6g} deg",
                                  degreesFromRadians(z.front()), degreesFromRadians(z.back()),
                                  degreesFromRadians(sunZenith_rad)));
   }

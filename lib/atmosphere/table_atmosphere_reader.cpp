@@ -27,7 +27,11 @@ DirectTransmittanceTable readDirectTransmittance(const JsonReader& a, const std:
   DirectTransmittanceTable table;
   if (!a.isObject("tau_d")) {
     table.sunZenith_rad = {0.0};
-    table.perChannel.push_back(sampled(a, "tau_d", wavelengths, a.nonNegativeNumbers("tau_d", wavelengths.size()), grid));
+    const std::vector<double> tau = a.nonNegativeNumbers("tau_d", wavelengths.size());
+    for (double t : tau) {
+      if (t > 1) a.fail("tau_d", "transmittances in [0, 1]");
+    }
+    table.perChannel.push_back(sampled(a, "tau_d", wavelengths, tau, grid));
     return table;
   }
   const JsonReader t = a.object("tau_d");
@@ -71,7 +75,11 @@ std::unique_ptr<SkyRadiance> readSky(const JsonReader& a, const std::vector<doub
     }
   }
   s.finish();
-  return std::make_unique<GriddedSky>(radians(zenith_deg), radians(azimuth_deg), std::move(perNode));
+  try {
+    return std::make_unique<GriddedSky>(radians(zenith_deg), radians(azimuth_deg), std::move(perNode));
+  } catch (const InputError& e) {
+    throw InputError(s.whereSelf() + ": " + e.what());
+  }
 }
 
 }  // namespace

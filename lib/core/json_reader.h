@@ -19,9 +19,14 @@ class JsonReader {
 
   static nlohmann::json parseFile(const std::string& path);  // syntax errors name the line
 
-  bool has(const std::string& key) const { return object_.contains(key); }
+  // Asking for a key makes it a known key of this object, present or not.
+  bool has(const std::string& key) const {
+    read_.insert(key);
+    return object_.contains(key);
+  }
   bool isObject(const std::string& key) const { return has(key) && object_.at(key).is_object(); }
   bool isNumber(const std::string& key) const { return has(key) && object_.at(key).is_number(); }
+  bool isString(const std::string& key) const { return has(key) && object_.at(key).is_string(); }
 
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
@@ -49,6 +54,7 @@ class JsonReader {
   void finish() const;
 
   std::string where(const std::string& key) const { return file_ + ": " + pointer_ + "/" + key; }
+  std::string whereSelf() const { return file_ + ": " + (pointer_.empty() ? "/" : pointer_); }
   const std::string& file() const { return file_; }
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
 

@@ -12,8 +12,9 @@ SkyQuadrature SkyQuadrature::make(const SkySampling& sampling) {
   SkyQuadrature q;
   for (std::size_t i = 0; i < zenith.nodes.size(); ++i) {
     const double theta = zenith.nodes[i];
+    // Trapezoid end points at θ = 0 and π/2 carry no weight (cos θ sin θ = 0): no rays.
+    if (theta < 1e-12 || theta > kPi / 2 - 1e-12) continue;
     const double w_theta = zenith.weights[i] * std::cos(theta) * std::sin(theta);  // (3), (5)
-    if (w_theta <= 0) continue;  // trapezoid end points at θ = 0 and π/2 carry no weight
     for (std::size_t j = 0; j < azimuth.nodes.size(); ++j) {
       q.localDirections.push_back(directionFromAngles(theta, azimuth.nodes[j]));
       q.weights.push_back(w_theta * azimuth.weights[j]);

@@ -5,6 +5,7 @@
 #include "atmosphere/atmosphere.h"
 #include "core/quadrature.h"
 #include "core/spectral_grid.h"
+#include "reflectance/reflectance_model.h"
 #include "scene/facet_table.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -17,8 +18,7 @@ namespace plenoscene {
 
 struct Material {
   std::string name;
-  std::string model;                // "lambertian"
-  std::vector<double> reflectance;  // per channel, in [0, 1]
+  std::shared_ptr<const ReflectanceModel> reflectance;
 };
 
 struct Sun {
@@ -31,6 +31,19 @@ struct SkySampling {
   QuadratureRule zenithRule = QuadratureRule::GaussLegendre;
   int zenithSamples = 6;
   int azimuthSamples = 30;
+};
+
+// Formulas (6)–(12): the background estimator and bounces (accuracy.background).
+struct BackgroundSettings {
+  enum class Estimator { None, Gathering, Exact };
+  Estimator estimator = Estimator::Gathering;
+  int raysPerFacet = 256;        // gathering K
+  double nearFieldRatio = 10;    // exact: contour form factor for r < ratio · √s
+  int bounces = 0;               // 0: auto, until a bounce adds less than `tolerance`
+  int maxBounces = 50;           // auto mode stops here at the latest
+  double tolerance = 1e-3;       // relative to each facet's E_in, largest over facets
+  bool skyViaBackground = true;  // propagate the sky part of (6), not only the sun part
+  std::uint64_t seed = 1;
 };
 
 struct PreviewSettings {
@@ -48,6 +61,7 @@ struct Scene {
   Sun sun;
   std::shared_ptr<const Atmosphere> atmosphere;
   SkySampling sky;
+  BackgroundSettings background;
   PreviewSettings previews;
   std::string crs;  // coordinate reference system of world coordinates, if stated
   LocalMesh mesh;

@@ -4,6 +4,7 @@
 #include "core/json_reader.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
+#include "reflectance/lambertian.h"
 #include "scene/geo_origin.h"
 #include "scene/obj_loader.h"
 #include "scene/primitives.h"
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 namespace plenoscene {
@@ -26,13 +28,22 @@ SpectralGrid readWavelengths(const JsonReader& w) {
   SpectralGrid grid;
   int forms = int(w.has("list_nm")) + int(w.has("range_nm")) + int(w.has("bands"));
   if (forms != 1) {
-    throw InputError(w.where("") + ": give exactly one of \"list_nm\", \"range_nm\", \"bands\"");
+    throw InputError(w.whereSelf() + ": give exactly one of \"list_nm\", \"range_nm\", \"bands\"");
   }
   if (w.has("list_nm")) {
-    grid = SpectralGrid::fromList(w.numbers("list_nm"));
+    const std::vector<double> list = w.numbers("list_nm");
+    try {
+      grid = SpectralGrid::fromList(list);
+    } catch (const InputError& e) {
+      throw InputError(w.where("list_nm") + ": " + e.what());
+    }
   } else if (w.has("range_nm")) {
     const std::vector<double> r = w.numbers("range_nm", 3);
-    grid = SpectralGrid::fromRange(r[0], r[1], r[2]);
+    try {
+      grid = SpectralGrid::fromRange(r[0], r[1], r[2]);
+    } catch (const InputError& e) {
+      throw InputError(w.where("range_nm") + ": " + e.what());
+    }
   } else {
     std::vector<SpectralChannel> channels;
     for (const JsonReader& band : w.objects("bands")) {
@@ -71,13 +82,13 @@ std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& gri
     const JsonReader item = m.object(name);
     Material material;
     material.name = name;
-    material.model = item.string("model", "lambertian");
-    if (material.model != "lambertian") item.fail("model", "\"lambertian\"");
-    material.reflectance = readSpectrum(item, "reflectance", grid, 0, 1);
+    const std::string model = item.string("model", "lambertian");
+    if (model != "lambertian") item.fail("model", "\"lambertian\"");
+    material.reflectance = std::make_shared<Lambertian>(readSpectrum(item, "reflectance", grid, 0, 1));
     item.finish();
     materials.push_back(std::move(material));
   }
-  if (materials.empty()) throw InputError(m.where("") + ": define at least one material");
+  if (materials.empty()) throw InputError(m.whereSelf() + ": define at least one material");
   m.finish();
   return materials;
 }
@@ -94,12 +105,16 @@ Sun readSun(const JsonReader& s) {
 // zenith range), n_θ the divisor of N closest to √(N/4).
 SkySampling readSkySampling(const JsonReader& s) {
   SkySampling sky;
-  sky.zenithRule = quadratureRuleFromName(s.string("rule", "gauss"));
+  try {
+    sky.zenithRule = quadratureRuleFromName(s.string("rule", "gauss"));
+  } catch (const InputError& e) {
+    throw InputError(s.where("rule") + ": " + e.what());
+  }
   if (s.has("samples")) {
     if (s.has("zenith_samples") || s.has("azimuth_samples")) {
       throw InputError(s.where("samples") + ": give either samples or zenith_samples and azimuth_samples");
     }
-    const long n = s.integer("samples", 2, 10'000'000);
+    const long n = s.integer("samples", 2, 1'000'000);
     long best = 1;
     for (long d = 1; d <= n; ++d) {
       if (n % d == 0 && std::abs(d - std::sqrt(n / 4.0)) < std::abs(best - std::sqrt(n / 4.0))) best = d;
@@ -116,6 +131,32 @@ SkySampling readSkySampling(const JsonReader& s) {
   }
   s.finish();
   return sky;
+}
+
+BackgroundSettings readBackgroundSettings(const JsonReader& b) {
+  BackgroundSettings settings;
+  const std::string estimator = b.string("estimator", "gathering");
+  if (estimator == "gathering") {
+    settings.estimator = BackgroundSettings::Estimator::Gathering;
+  } else if (estimator == "exact") {
+    settings.estimator = BackgroundSettings::Estimator::Exact;
+  } else if (estimator == "none") {
+    settings.estimator = BackgroundSettings::Estimator::None;
+  } else {
+    b.fail("estimator", "\"gathering\", \"exact\" or \"none\"");
+  }
+  settings.raysPerFacet = static_cast<int>(b.integer("rays", 1, 1'000'000, settings.raysPerFacet));
+  settings.nearFieldRatio = b.numberInRange("near_field_ratio", 0, 1e6, settings.nearFieldRatio);
+  if (b.has("bounces")) {
+    const bool isAuto = b.isString("bounces") && b.string("bounces") == "auto";
+    settings.bounces = isAuto ? 0 : static_cast<int>(b.integer("bounces", 1, 1000));
+  }
+  settings.maxBounces = static_cast<int>(b.integer("max_bounces", 1, 1000, settings.maxBounces));
+  settings.tolerance = b.numberInRange("tolerance", 1e-12, 1, settings.tolerance);
+  settings.skyViaBackground = b.boolean("sky_via_background", settings.skyViaBackground);
+  settings.seed = static_cast<std::uint64_t>(b.integer("seed", 0, std::numeric_limits<long>::max(), 1));
+  b.finish();
+  return settings;
 }
 
 Imath::M44d placement(const JsonReader& g, const std::string& translationKey) {
@@ -228,7 +269,9 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   const JsonReader root(document, file);
   Scene scene;
   scene.file = file;
-  scene.name = root.string("name", std::filesystem::path(file).parent_path().filename().string());
+  const std::filesystem::path path(file);
+  const std::string stem = path.stem().string();
+  scene.name = root.string("name", stem == "scene" ? path.parent_path().filename().string() : stem);
   scene.description = root.string("description", "");
   scene.grid = readWavelengths(root.object("wavelengths"));
   scene.materials = readMaterials(root.object("materials"), scene.grid);
@@ -238,7 +281,13 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   const std::string model = atmosphere.string("model");
   if (model != "table") atmosphere.fail("model", "\"table\"");
   auto table = readTableAtmosphere(atmosphere, scene.grid);
-  if (scene.sun.zenith_rad < kPi / 2) table->directTransmittance(scene.sun.zenith_rad);  // range check now
+  if (scene.sun.zenith_rad < kPi / 2) {  // check the table's sun-zenith range now
+    try {
+      table->directTransmittance(scene.sun.zenith_rad);
+    } catch (const InputError& e) {
+      throw InputError(atmosphere.where("tau_d") + ": " + e.what() + " (the sun's zenith, /sun/zenith_deg)");
+    }
+  }
   scene.atmosphere = std::move(table);
 
   const nlohmann::json empty = nlohmann::json::object();
@@ -246,6 +295,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
     const JsonReader accuracy = root.object("accuracy");
     scene.sky = readSkySampling(accuracy.has("sky") ? accuracy.object("sky")
                                                     : JsonReader(empty, file, "/accuracy/sky"));
+    if (accuracy.has("background")) scene.background = readBackgroundSettings(accuracy.object("background"));
     accuracy.finish();
   }
   scene.previews = readPreviews(root, scene.grid);

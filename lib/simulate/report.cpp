@@ -33,6 +33,38 @@ nlohmann::json summaryOf(const SpectralField& field, const FacetTable& facets) {
 
 }  // namespace
 
+void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background) {
+  const BackgroundSettings& b = scene.background;
+  if (b.estimator == BackgroundSettings::Estimator::None) {
+    report["effects"]["E_bkg"] = "off (accuracy.background.estimator = none)";
+    return;
+  }
+  const bool exact = b.estimator == BackgroundSettings::Estimator::Exact;
+  report["effects"]["E_bkg"] = exact ? "formulas (6)-(12), exact pair sum" : "formulas (6)-(12), hemisphere gathering";
+  // Share of sun-via-background in E_bkg over the scene, per channel (the paper's Fig. 7).
+  nlohmann::json share = nlohmann::json::object();
+  for (std::size_t c = 0; c < scene.grid.size(); ++c) {
+    double sun = 0, total = 0;
+    for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+      sun += double(background.E_bkg_sun.at(f, c)) * scene.facets.area_m2[f];
+      total += double(background.E_bkg.at(f, c)) * scene.facets.area_m2[f];
+    }
+    share[scene.grid.label(c)] = total > 0 ? sun / total : 0.0;
+  }
+  report["background"] = {{"estimator", exact ? "exact" : "gathering"},
+                          {"rays_per_facet", exact ? 0 : b.raysPerFacet},
+                          {"near_field_ratio", b.nearFieldRatio},
+                          {"bounces_mode", b.bounces > 0 ? "fixed" : "auto"},
+                          {"bounces_done", background.bounces},
+                          {"tolerance", b.tolerance},
+                          {"last_bounce_largest_share", background.lastBounceShare},
+                          {"residual_bound_W_m-2_nm-1", background.residualBound},
+                          {"sky_via_background", b.skyViaBackground},
+                          {"sun_share_of_E_bkg_area_weighted", share},
+                          {"transport_entries", background.matrixEntries},
+                          {"transport_MiB", background.matrixBytes / 1048576.0}};
+}
+
 double peakResidentMemory_MiB() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -76,9 +108,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                             {"zenith_samples", scene.sky.zenithSamples},
                             {"azimuth_rule", "periodic (equally spaced)"},
                             {"azimuth_samples", scene.sky.azimuthSamples}}}};
-  r["effects"] = {{"E_dir", "formula (2), shadow rays"},
-                  {"E_sky", "formula (5), sky-view rays"},
-                  {"E_bkg", "not simulated by this version (background inter-reflection is a later stage)"}};
+  r["effects"] = {{"E_dir", "formula (2), shadow rays"}, {"E_sky", "formula (5), sky-view rays"}};
   nlohmann::json stageList = nlohmann::json::array();
   std::uint64_t rays = 0;
   double traceSeconds = 0;

@@ -4,6 +4,7 @@
 
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
+#include "irradiance/background_irradiance.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,9 @@ namespace plenoscene {
 nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralField*>& fields,
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds);
+
+// The background estimator, bounces and the sun/sky shares of E_bkg.
+void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background);
 
 double peakResidentMemory_MiB();
 

@@ -69,7 +69,9 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
   result.stages.emplace_back();
   result.E_sky = computeSkyIrradiance(scene, tracer, SkyQuadrature::make(scene.sky), result.stages.back(),
                                       showProgress);
-  result.E_in = sumOf("E_in", result.E_dir, result.E_sky);  // (1)
+  result.background = computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky, showProgress);
+  result.stages.insert(result.stages.end(), result.background.stages.begin(), result.background.stages.end());
+  result.E_in = sumOf("E_in", sumOf("E_in", result.E_dir, result.E_sky), result.background.E_bkg);  // (1)
   return result;
 }
 
@@ -93,17 +95,27 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   stages.insert(stages.end(), irradiance.stages.begin(), irradiance.stages.end());
 
   std::filesystem::create_directories(outputDirectory);
-  const std::vector<const SpectralField*> fields{&irradiance.E_dir, &irradiance.E_sky, &irradiance.E_in};
+  const BackgroundResult& bkg = irradiance.background;
+  std::vector<const SpectralField*> fields{&irradiance.E_dir, &irradiance.E_sky};
+  std::vector<const SpectralField*> pictured{&irradiance.E_dir, &irradiance.E_sky};
+  if (scene.background.estimator != BackgroundSettings::Estimator::None) {
+    fields.insert(fields.end(), {&bkg.E_bkg, &bkg.E_bkg_sun, &bkg.E_bkg_sky});
+    pictured.insert(pictured.end(), {&bkg.E_bkg});
+    if (scene.background.estimator == BackgroundSettings::Estimator::Gathering) fields.push_back(&bkg.E_bkg_stderr);
+  }
+  fields.push_back(&irradiance.E_in);
+  pictured.push_back(&irradiance.E_in);
   std::vector<std::string> outputs{"facets.ply"};
   timed("write facets.ply", [&] { writeFacetsPly(outputDirectory + "/facets.ply", scene, fields); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
-      const auto written = writePreviews(scene, *tracer, fields, outputDirectory + "/previews");
+      const auto written = writePreviews(scene, *tracer, pictured, outputDirectory + "/previews");
       outputs.insert(outputs.end(), written.begin(), written.end());
     });
   }
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));
+  addBackgroundToReport(report, scene, bkg);
   writeTextFileAtomically(outputDirectory + "/report.json", report.dump(2) + "\n");
   return report;
 }

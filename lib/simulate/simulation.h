@@ -5,6 +5,7 @@
 
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
+#include "irradiance/background_irradiance.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
@@ -18,11 +19,12 @@ namespace plenoscene {
 struct IrradianceResult {
   SpectralField E_dir;
   SpectralField E_sky;
-  SpectralField E_in;  // (1), without E_bkg so far
+  BackgroundResult background;
+  SpectralField E_in;  // (1) = E_dir + E_sky + E_bkg
   std::vector<StageStats> stages;
 };
 
-// Formulas (1), (2) and (5) on every facet; thread-parallel over facets.
+// Formulas (1)–(12) on every facet; thread-parallel over facets.
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress);
 
 struct SimulateOptions {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,9 @@ void throwOnEmbreeError(RTCDevice device, const char* what) {
 
 // Occlusion of `count` rays in packets of 16 (rtcOccluded16: about twice the rate of
 // single rays for rays that escape, see ../shared/LIBRARIES.md).
-template <class OriginOf, class DirectionOf>
-void traceOcclusion(RTCScene scene, std::size_t count, float tfar, std::uint8_t* occluded, OriginOf originOf,
-                    DirectionOf directionOf) {
+template <class OriginOf, class DirectionOf, class TfarOf>
+void traceOcclusion(RTCScene scene, std::size_t count, std::uint8_t* occluded, OriginOf originOf,
+                    DirectionOf directionOf, TfarOf tfarOf) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay16 packet;
@@ -57,7 +58,7 @@ void traceOcclusion(RTCScene scene, std::size_t count, float tfar, std::uint8_t*
       packet.dir_y[k] = d.y;
       packet.dir_z[k] = d.z;
       packet.tnear[k] = 0.f;
-      packet.tfar[k] = tfar;
+      packet.tfar[k] = tfarOf(i);
       packet.mask[k] = 0xFFFFFFFFu;
       packet.time[k] = 0.f;
       packet.flags[k] = 0;
@@ -112,14 +113,57 @@ RayTracer::~RayTracer() = default;
 
 void RayTracer::occludedFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count, float tfar,
                                   std::uint8_t* occluded) const {
-  traceOcclusion(impl_->scene, count, tfar, occluded, [&](std::size_t) -> const Vec3f& { return origin; },
-                 [&](std::size_t i) -> const Vec3f& { return directions[i]; });
+  traceOcclusion(
+      impl_->scene, count, occluded, [&](std::size_t) -> const Vec3f& { return origin; },
+      [&](std::size_t i) -> const Vec3f& { return directions[i]; }, [&](std::size_t) { return tfar; });
 }
 
 void RayTracer::occluded(const Vec3f* origins, const Vec3f* directions, std::size_t count, float tfar,
                          std::uint8_t* occluded) const {
-  traceOcclusion(impl_->scene, count, tfar, occluded, [&](std::size_t i) -> const Vec3f& { return origins[i]; },
-                 [&](std::size_t i) -> const Vec3f& { return directions[i]; });
+  traceOcclusion(
+      impl_->scene, count, occluded, [&](std::size_t i) -> const Vec3f& { return origins[i]; },
+      [&](std::size_t i) -> const Vec3f& { return directions[i]; }, [&](std::size_t) { return tfar; });
+}
+
+void RayTracer::occluded(const Vec3f* origins, const Vec3f* directions, const float* tfar, std::size_t count,
+                         std::uint8_t* occluded) const {
+  traceOcclusion(
+      impl_->scene, count, occluded, [&](std::size_t i) -> const Vec3f& { return origins[i]; },
+      [&](std::size_t i) -> const Vec3f& { return directions[i]; }, [&](std::size_t i) { return tfar[i]; });
+}
+
+void RayTracer::firstHitsFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count,
+                                   std::int32_t* facet) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit16 packet;
+  int valid[16];
+  for (std::size_t first = 0; first < count; first += 16) {
+    const std::size_t n = std::min<std::size_t>(16, count - first);
+    for (std::size_t k = 0; k < 16; ++k) {
+      valid[k] = k < n ? -1 : 0;
+      const Vec3f& d = directions[first + std::min(k, n - 1)];
+      packet.ray.org_x[k] = origin.x;
+      packet.ray.org_y[k] = origin.y;
+      packet.ray.org_z[k] = origin.z;
+      packet.ray.dir_x[k] = d.x;
+      packet.ray.dir_y[k] = d.y;
+      packet.ray.dir_z[k] = d.z;
+      packet.ray.tnear[k] = 0.f;
+      packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
+      packet.ray.mask[k] = 0xFFFFFFFFu;
+      packet.ray.time[k] = 0.f;
+      packet.ray.flags[k] = 0;
+      packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, impl_->scene, &context, &packet);
+    for (std::size_t k = 0; k < n; ++k) {
+      facet[first + k] = packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
+                             ? -1
+                             : static_cast<std::int32_t>(impl_->facetOfPrimitive[packet.hit.primID[k]]);
+    }
+  }
 }
 
 RayTracer::Hit RayTracer::firstHit(const Vec3f& origin, const Vec3f& direction, float tfar) const {

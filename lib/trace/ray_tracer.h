@@ -28,6 +28,15 @@ class RayTracer {
   void occluded(const Vec3f* origins, const Vec3f* directions, std::size_t count, float tfar,
                 std::uint8_t* occluded) const;
 
+  // The same with a far distance per ray (point-to-point visibility).
+  void occluded(const Vec3f* origins, const Vec3f* directions, const float* tfar, std::size_t count,
+                std::uint8_t* occluded) const;
+
+  // facet[k] = the first facet hit by the ray from `origin` along directions[k], or -1;
+  // rays in packets of 16.
+  void firstHitsFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count,
+                          std::int32_t* facet) const;
+
   struct Hit {
     std::int64_t facet = -1;  // -1: the ray escaped
     float distance_m = 0;

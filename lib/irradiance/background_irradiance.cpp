@@ -1,0 +1,167 @@
+#include "irradiance/background_irradiance.h"
+
+#include "core/local_frame.h"
+#include "irradiance/exact_transport.h"
+#include "irradiance/gathering_transport.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace plenoscene {
+namespace {
+
+Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
+
+TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, StageStats& stats, bool showProgress) {
+  const BackgroundSettings& b = scene.background;
+  if (b.estimator == BackgroundSettings::Estimator::Exact) {
+    return buildExactTransport(scene, tracer, b.nearFieldRatio, stats, showProgress);
+  }
+  return buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress);
+}
+
+double largest(const SpectralField& f, std::size_t channel) {
+  double m = 0;
+  for (std::size_t t = 0; t < f.facetCount; ++t) m = std::max(m, double(f.at(t, channel)));
+  return m;
+}
+
+// Largest share of a bounce in any facet's total irradiance, over facets and channels.
+double largestShare(const SpectralField& bounce, const SpectralField& total) {
+  double share = 0;
+  for (std::size_t i = 0; i < bounce.values.size(); ++i) {
+    if (total.values[i] > 0) share = std::max(share, double(bounce.values[i]) / total.values[i]);
+  }
+  return share;
+}
+
+// What bounces after `latest` can add, if each bounce's largest value shrinks by at
+// least the ratio q observed between `latest` and `previous`: latest·q/(1 − q).
+double residualBound(const SpectralField& latest, const SpectralField& previous) {
+  double bound = 0;
+  for (std::size_t c = 0; c < latest.channels(); ++c) {
+    const double now = largest(latest, c), before = largest(previous, c);
+    if (now <= 0) continue;
+    const double q = before > 0 ? now / before : 1.0;
+    bound = std::max(bound, q < 1 ? now * q / (1 - q) : INFINITY);
+  }
+  return bound;
+}
+
+void addInto(SpectralField& sum, const SpectralField& term) {
+  for (std::size_t i = 0; i < sum.values.size(); ++i) sum.values[i] += term.values[i];
+}
+
+}  // namespace
+
+void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
+                  SpectralField* stderr_out) {
+  const FacetTable& facets = scene.facets;
+  const std::size_t channels = scene.grid.size();
+  const Vec3d towardSun = scene.sun.towardSun();
+  const bool withError = stderr_out && matrix.samplesPerRow > 1;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, matrix.rows(), 64), [&](const auto& range) {
+    std::vector<float> L(channels), sampleSum(channels);
+    std::vector<double> sum(channels), sumOfSquares(channels);
+    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+      for (const BounceTerm& term : terms) std::fill_n(term.E_out->row(t), channels, 0.f);
+      if (withError) std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0), std::fill(sum.begin(), sum.end(), 0.0);
+      const Vec3d target = toDouble(facets.centroid_m[t]);
+      for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
+        const std::uint32_t s = matrix.source[e];
+        const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+        const Vec3d toTarget = frame.localFromWorld((target - toDouble(facets.centroid_m[s])).normalized());  // (8)
+        const ReflectanceModel& model = *scene.materials[facets.material[s]].reflectance;
+        const float w = matrix.weight[e];
+        std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
+        for (const BounceTerm& term : terms) {
+          if (term.fromSun) {
+            model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(towardSun), toTarget, L.data());
+          } else {
+            model.radianceFromDiffuse(term.E_source->row(s), toTarget, L.data());
+          }
+          float* out = term.E_out->row(t);
+          for (std::size_t c = 0; c < channels; ++c) {
+            out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, summed over i
+            sampleSum[c] += L[c];
+          }
+        }
+        if (withError) {
+          for (std::size_t c = 0; c < channels; ++c) {
+            const double x = double(w) * matrix.samplesPerRow * sampleSum[c];  // one sample of the estimator
+            sum[c] += x;
+            sumOfSquares[c] += x * x;
+          }
+        }
+      }
+      if (withError) {
+        const double K = matrix.samplesPerRow;  // rays that missed are samples of value 0
+        float* out = stderr_out->row(t);
+        for (std::size_t c = 0; c < channels; ++c) {
+          const double mean = sum[c] / K;
+          const double variance = std::max(0.0, sumOfSquares[c] / K - mean * mean) * K / (K - 1);
+          out[c] = static_cast<float>(std::sqrt(variance / K));
+        }
+      }
+    }
+  });
+}
+
+BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
+                                             const SpectralField& E_sky, bool showProgress) {
+  const std::size_t n = scene.facets.size();
+  const std::string unit = "W m-2 nm-1";
+  BackgroundResult r;
+  r.E_bkg_sun = SpectralField("E_bkg_sun", unit, scene.grid, n);
+  r.E_bkg_sky = SpectralField("E_bkg_sky", unit, scene.grid, n);
+  r.E_bkg = SpectralField("E_bkg", unit, scene.grid, n);
+  r.E_bkg_stderr = SpectralField("E_bkg_stderr", unit, scene.grid, n);
+  const BackgroundSettings& settings = scene.background;
+  if (settings.estimator == BackgroundSettings::Estimator::None) return r;
+
+  r.stages.emplace_back();
+  const TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress);
+  r.matrixEntries = matrix.entries();
+  r.matrixBytes = matrix.bytes();
+
+  const auto start = std::chrono::steady_clock::now();
+  SpectralField total("E_in", unit, scene.grid, n);  // E_dir + E_sky + bounces so far
+  addInto(total, E_dir);
+  addInto(total, E_sky);
+  SpectralField sun("sun", unit, scene.grid, n), sky("sky", unit, scene.grid, n);
+  SpectralField previousSun = E_dir, previousSky = E_sky;
+  const int limit = settings.bounces > 0 ? settings.bounces : settings.maxBounces;
+  for (int bounce = 1; bounce <= limit; ++bounce) {
+    std::vector<BounceTerm> terms{{&previousSun, bounce == 1, &sun}};
+    if (settings.skyViaBackground) terms.push_back({&previousSky, false, &sky});
+    gatherBounce(scene, matrix, terms, bounce == 1 ? &r.E_bkg_stderr : nullptr);
+    SpectralField added = sun;
+    addInto(added, sky);
+    SpectralField previous = previousSun;
+    addInto(previous, previousSky);
+    addInto(r.E_bkg_sun, sun);
+    addInto(r.E_bkg_sky, sky);
+    addInto(total, added);
+    r.bounces = bounce;
+    r.lastBounceShare = largestShare(added, total);
+    r.residualBound = residualBound(added, previous);
+    if (settings.bounces == 0 && r.lastBounceShare < settings.tolerance) break;
+    std::swap(previousSun, sun);
+    std::swap(previousSky, sky);
+  }
+  r.E_bkg = r.E_bkg_sun;
+  r.E_bkg.name = "E_bkg";
+  addInto(r.E_bkg, r.E_bkg_sky);
+  StageStats bounces;
+  bounces.name = "background bounces";
+  bounces.method = settings.bounces > 0 ? std::to_string(settings.bounces) + " bounce(s)"
+                                        : "auto, tolerance " + std::to_string(settings.tolerance);
+  bounces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.stages.push_back(bounces);
+  return r;
+}
+
+}  // namespace plenoscene

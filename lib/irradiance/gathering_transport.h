@@ -1,0 +1,20 @@
+// Hemisphere gathering: from each target facet, K cosine-weighted directions (a rank-1
+// Fibonacci lattice with a random Cranley–Patterson shift per facet: stratified and
+// unbiased); each ray that reaches the front of a facet brings that facet's radiance
+// toward the target with weight π/K (the estimator of ∫ L cos θ dω for the pdf cos θ/π).
+// O(N·K) rays instead of O(N²) pairs.
+#pragma once
+
+#include "core/stage_stats.h"
+#include "irradiance/transport_matrix.h"
+#include "scene/scene.h"
+#include "trace/ray_tracer.h"
+
+#include <cstdint>
+
+namespace plenoscene {
+
+TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
+                                        std::uint64_t seed, StageStats& stats, bool showProgress);
+
+}  // namespace plenoscene

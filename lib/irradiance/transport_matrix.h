@@ -1,0 +1,27 @@
+// What each target facet receives from the other facets, as a sparse matrix with one row
+// per target: E_t = Σ_e weight_e · L(source_e → t), formulas (8)–(12). Both background
+// estimators build one; every bounce then reuses it without tracing again.
+//   exact pair sum: one entry per mutually visible pair, weight = π·F(dA_t → facet_s);
+//   gathering:      one entry per ray that hits a facet's front, weight = π/K.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+struct TransportMatrix {
+  std::vector<std::uint64_t> rowStart;  // facets + 1 entries
+  std::vector<std::uint32_t> source;
+  std::vector<float> weight;            // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1)
+  int samplesPerRow = 0;                // gathering: K, so that each row's standard error can be estimated; 0: exact
+
+  std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
+  std::size_t entries() const { return source.size(); }
+  std::size_t bytes() const {
+    return rowStart.size() * sizeof(std::uint64_t) + source.size() * (sizeof(std::uint32_t) + sizeof(float));
+  }
+};
+
+}  // namespace plenoscene

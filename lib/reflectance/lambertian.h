@@ -1,0 +1,26 @@
+// A Lambertian reflector: ρ(ω_i, ω_o, λ) = ρ(λ) in every direction, so the radiance it
+// sends toward any direction is ρ·E/π whatever the incident distribution.
+#pragma once
+
+#include "reflectance/reflectance_model.h"
+
+namespace plenoscene {
+
+class Lambertian final : public ReflectanceModel {
+ public:
+  explicit Lambertian(std::vector<double> reflectance);  // per channel, in [0, 1]
+
+  std::string name() const override { return "lambertian"; }
+  std::size_t channels() const override { return reflectance_.size(); }
+  double brf(const Vec3d&, const Vec3d&, std::size_t channel) const override { return reflectance_[channel]; }
+  void radianceFromDirectional(const float* E, const Vec3d&, const Vec3d&, float* L) const override;
+  void radianceFromDiffuse(const float* E, const Vec3d&, float* L) const override;
+
+  const std::vector<double>& reflectance() const { return reflectance_; }
+
+ private:
+  std::vector<double> reflectance_;
+  std::vector<float> reflectanceOverPi_;
+};
+
+}  // namespace plenoscene
