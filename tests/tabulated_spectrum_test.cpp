@@ -53,16 +53,18 @@ TEST_CASE("TabulatedSpectrum interpolates linearly between nodes", "[tabulated_s
 
 TEST_CASE("Band average of a linear spectrum is its value at the band centre", "[tabulated_spectrum]") {
   // Reference: the ±3σ-truncated Gaussian is symmetric about its centre c, so its mean is c
-  // and the average of p + qλ is p + q c, exactly (the table interpolates a line exactly).
+  // and the average of p + qλ is p + q c (the table interpolates a line exactly). The
+  // library integrates each table segment by 8-point Gauss–Legendre, not exactly for a
+  // Gaussian weight; with a segment split off-centre that leaves ~1e-11, so allow 1e-9.
   const TabulatedSpectrum line("line", {300, 1000}, {1.0, 8.0});  // 1 + 0.01 (λ − 300)
   for (const auto& [centre, fwhm] : {std::pair{550.0, 10.0}, std::pair{480.0, 60.0}, std::pair{903.0, 35.0}}) {
     const double average = line.sampledOn(SpectralGrid({{centre, fwhm}}))[0];
     CAPTURE(centre, fwhm);
-    CHECK(average == Approx(1 + 0.01 * (centre - 300)).epsilon(1e-12));
+    CHECK(average == Approx(1 + 0.01 * (centre - 300)).epsilon(1e-9));
   }
   // With interior table nodes the segments are split unevenly; still the same average.
   const TabulatedSpectrum split("split", {300, 512.3, 549, 561.7, 1000}, {1.0, 3.123, 3.49, 3.617, 8.0});
-  CHECK(split.sampledOn(SpectralGrid({{550, 40}}))[0] == Approx(3.5).epsilon(1e-12));
+  CHECK(split.sampledOn(SpectralGrid({{550, 40}}))[0] == Approx(3.5).epsilon(1e-9));
 }
 
 TEST_CASE("Band average of a + b*lambda^2 follows the truncated-Gaussian second moment", "[tabulated_spectrum]") {
@@ -71,7 +73,7 @@ TEST_CASE("Band average of a + b*lambda^2 follows the truncated-Gaussian second 
   // apart and interpolates linearly, which overestimates it by b (λ−λi)(λi+1−λ) ∈ [0, bΔ²/4]:
   // the band average lies in [ref, ref + bΔ²/4].
   const double a = 0.2, b = 1e-6, delta = 0.25;
-  const TabulatedSpectrum quadratic = tabulate(380, 720, delta, [](double x) { return 0.2 + 1e-6 * x * x; });
+  const TabulatedSpectrum quadratic = tabulate(300, 800, delta, [](double x) { return 0.2 + 1e-6 * x * x; });
   for (const auto& [centre, fwhm] : {std::pair{550.0, 40.0}, std::pair{500.0, 100.0}}) {
     const double sigma = sigmaFromFwhm(fwhm);
     const double reference = a + b * (centre * centre + truncatedVariance(sigma, 3));

@@ -5,8 +5,8 @@ namespace plenoscene {
 LocalFrame LocalFrame::fromNormal(const Vec3d& n) {
   LocalFrame f;
   f.normal = n;
-  const Vec3d worldEast(1, 0, 0);
-  const Vec3d projectedEast = worldEast - n * (n ^ worldEast);
+  // x − n(n·x), written as n × (x × n) to avoid the cancellation in 1 − n_x² near ±x.
+  const Vec3d projectedEast(n.y * n.y + n.z * n.z, -n.x * n.y, -n.x * n.z);
   if (projectedEast.length2() > 1e-12) {
     f.east = projectedEast.normalized();
     f.north = n % f.east;

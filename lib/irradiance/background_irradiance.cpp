@@ -1,6 +1,7 @@
 #include "irradiance/background_irradiance.h"
 
 #include "core/local_frame.h"
+#include "core/units.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
 
@@ -38,15 +39,30 @@ double largestShare(const SpectralField& bounce, const SpectralField& total) {
   return share;
 }
 
-// What bounces after `latest` can add, if each bounce's largest value shrinks by at
-// least the ratio q observed between `latest` and `previous`: latest·q/(1 − q).
-double residualBound(const SpectralField& latest, const SpectralField& previous) {
+// Per channel, q = max over targets of Σ_e w_e·a(source_e)/π, a the source's largest
+// albedo: a bounce never exceeds q times the largest value of the bounce before it
+// (E_t = Σ w·L_s and L_s <= a·max E/π), so q bounds the operator's ∞-norm.
+std::vector<double> contractionFactors(const Scene& scene, const TransportMatrix& matrix) {
+  const std::size_t channels = scene.grid.size();
+  std::vector<double> q(channels, 0.0), row(channels);
+  for (std::size_t t = 0; t < matrix.rows(); ++t) {
+    std::fill(row.begin(), row.end(), 0.0);
+    for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
+      const ReflectanceModel& model = *scene.materials[scene.facets.material[matrix.source[e]]].reflectance;
+      for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weight[e] * model.largestAlbedo(c) / kPi;
+    }
+    for (std::size_t c = 0; c < channels; ++c) q[c] = std::max(q[c], row[c]);
+  }
+  return q;
+}
+
+// What all bounces after `latest` can add at most: Σ_k latest·q^k = latest·q/(1 − q).
+double residualBound(const SpectralField& latest, const std::vector<double>& q) {
   double bound = 0;
   for (std::size_t c = 0; c < latest.channels(); ++c) {
-    const double now = largest(latest, c), before = largest(previous, c);
+    const double now = largest(latest, c);
     if (now <= 0) continue;
-    const double q = before > 0 ? now / before : 1.0;
-    bound = std::max(bound, q < 1 ? now * q / (1 - q) : INFINITY);
+    bound = std::max(bound, q[c] < 1 ? now * q[c] / (1 - q[c]) : INFINITY);
   }
   return bound;
 }
@@ -128,6 +144,7 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   r.matrixBytes = matrix.bytes();
 
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<double> q = contractionFactors(scene, matrix);
   SpectralField total("E_in", unit, scene.grid, n);  // E_dir + E_sky + bounces so far
   addInto(total, E_dir);
   addInto(total, E_sky);
@@ -140,14 +157,12 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
     gatherBounce(scene, matrix, terms, bounce == 1 ? &r.E_bkg_stderr : nullptr);
     SpectralField added = sun;
     addInto(added, sky);
-    SpectralField previous = previousSun;
-    addInto(previous, previousSky);
     addInto(r.E_bkg_sun, sun);
     addInto(r.E_bkg_sky, sky);
     addInto(total, added);
     r.bounces = bounce;
     r.lastBounceShare = largestShare(added, total);
-    r.residualBound = residualBound(added, previous);
+    r.residualBound = residualBound(added, q);
     if (settings.bounces == 0 && r.lastBounceShare < settings.tolerance) break;
     std::swap(previousSun, sun);
     std::swap(previousSky, sky);

@@ -20,7 +20,7 @@ struct BackgroundResult {
   SpectralField E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant); zero for exact
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in
-  double residualBound = 0;    // bound on what further bounces would add, W m-2 nm-1
+  double residualBound = 0;    // the most further bounces could add to any facet, W m-2 nm-1
   std::size_t matrixEntries = 0;
   std::size_t matrixBytes = 0;
   std::vector<StageStats> stages;

@@ -21,6 +21,10 @@ class ReflectanceModel {
   // ρ(ω_i, ω_o, λ) for unit directions toward the source and toward the viewer.
   virtual double brf(const Vec3d& toIncident_local, const Vec3d& toOutgoing_local, std::size_t channel) const = 0;
 
+  // The largest directional-hemispherical reflectance over incidence directions: the
+  // most a facet can send back of what it receives (bounds for bounces use it).
+  virtual double largestAlbedo(std::size_t channel) const = 0;
+
   // Radiance toward ω_o (W m⁻² sr⁻¹ nm⁻¹) from irradiance E (W m⁻² nm⁻¹) arriving along
   // one direction ω_i: L = ρ(ω_i, ω_o)/π · E (the first term of formula 13).
   virtual void radianceFromDirectional(const float* E, const Vec3d& toIncident_local, const Vec3d& toOutgoing_local,

@@ -189,26 +189,33 @@ TriangleMesh readGeometryItem(const JsonReader& g, const std::map<std::string, s
   const auto found = materialIds.find(materialName);
   if (found == materialIds.end()) g.fail("material", "the name of a material defined under /materials");
   const std::uint32_t material = found->second;
+  // Errors from the builders name the key that carries the offending value.
+  const auto built = [&](const std::string& key, auto&& build) {
+    try {
+      return build();
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      if (message.rfind(g.file(), 0) == 0) throw;  // already names file and key
+      throw InputError(g.where(key) + ": " + message);
+    }
+  };
   TriangleMesh mesh;
   std::string translationKey = "centre_m";
-  try {
-    if (type == "rectangle") {
-      const std::vector<double> size = g.numbers("size_m", 2);
-      mesh = makeRectangle(size[0], size[1], g.integer("facets", 2, 2'000'000'000), material);
-    } else if (type == "sphere") {
-      mesh = makeUvSphere(g.number("radius_m"), g.integer("triangles", 8, 2'000'000'000), material);
-    } else if (type == "obj") {
-      std::filesystem::path file = g.string("file");
-      if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
-      mesh = loadObj(file.string(), material);
-      translationKey = "translate_m";
-    } else {
-      g.fail("type", "\"rectangle\", \"sphere\" or \"obj\"");
-    }
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    if (message.rfind(g.file(), 0) == 0) throw;
-    throw InputError(g.where("type") + " (" + type + "): " + message);
+  if (type == "rectangle") {
+    const std::vector<double> size = g.numbers("size_m", 2);
+    const long facets = g.integer("facets", 2, 2'000'000'000);
+    mesh = built("facets", [&] { return makeRectangle(size[0], size[1], facets, material); });
+  } else if (type == "sphere") {
+    const double radius = g.number("radius_m");
+    const long triangles = g.integer("triangles", 8, 2'000'000'000);
+    mesh = built("triangles", [&] { return makeUvSphere(radius, triangles, material); });
+  } else if (type == "obj") {
+    std::filesystem::path file = g.string("file");
+    if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
+    mesh = built("file", [&] { return loadObj(file.string(), material); });
+    translationKey = "translate_m";
+  } else {
+    g.fail("type", "\"rectangle\", \"sphere\" or \"obj\"");
   }
   const Imath::M44d m = placement(g, translationKey);
   for (Vec3d& v : mesh.vertices) v = v * m;

@@ -1,0 +1,80 @@
+// The local origin (scene/geo_origin.h): geo-referenced coordinates are recentred in
+// double precision, so a scene far from the world origin simulates like the same scene
+// near it.
+#include "scene/geo_origin.h"
+#include "scene_fixtures.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace plenoscene;
+using namespace plenoscene::test;
+
+namespace {
+
+json sphereOverGround(double dx, double dy, double dz) {
+  json document = baseScene();
+  document["geometry"] =
+      json::array({rectangle(10, 10, 20000, {dx, dy, dz}), sphere(2, 2400, {dx, dy, dz + 12})});
+  return document;
+}
+
+}  // namespace
+
+TEST_CASE("Local origin: world origin for small scenes, rounded bounding-box centre for far ones", "[geo_origin]") {
+  // Reference: the rule in geo_origin.h (10 km threshold; centre rounded to whole metres).
+  TriangleMesh near;
+  near.vertices = {{-5, -5, 0}, {9999, 5, 3}};
+  CHECK(chooseLocalOrigin(near) == Vec3d(0, 0, 0));
+  TriangleMesh far;
+  far.vertices = {{500000.2, 4000000.7, 10.2}, {500100.4, 4000001.9, 11.0}};
+  CHECK(chooseLocalOrigin(far) == Vec3d(500050, 4000001, 11));
+}
+
+TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 4000000, 0) m gives the same fields",
+          "[geo_origin]") {
+  // Reference: translation invariance — E_dir and E_sky depend on relative positions only.
+  // In float, 4 000 000 m would keep only 0.25 m; recentred, every local coordinate is
+  // below 10 m and keeps ~1 µm, so the two runs agree to float rounding (1e-5 allowed).
+  const Scene here = makeScene(sphereOverGround(0, 0, 0));
+  const Scene there = makeScene(sphereOverGround(500000, 4000000, 0));
+  // The bounding box spans z = 0..14 m: its centre, rounded, is the local origin.
+  CHECK(there.mesh.origin_m == Vec3d(500000, 4000000, 7));
+  CHECK(here.mesh.origin_m == Vec3d(0, 0, 0));
+
+  const Irradiance a = computeIrradiance(here), b = computeIrradiance(there);
+  REQUIRE(a.E_dir.facetCount == b.E_dir.facetCount);
+  const auto differs = [](float x, float y) { return std::abs(x - y) > 1e-5 * std::max(std::abs(x), 1e-6f); };
+  std::size_t mismatches = 0, shadowed = 0;
+  for (std::size_t f = 0; f < a.E_dir.facetCount; ++f) {
+    // Same facet, same place: local centroid + origin.
+    const Vec3f& ca = here.facets.centroid_m[f];
+    const Vec3f& cb = there.facets.centroid_m[f];
+    REQUIRE(std::abs(cb.z + 7 - ca.z) < 1e-5);
+    REQUIRE(std::abs(cb.x - ca.x) < 1e-5);
+    for (std::size_t c = 0; c < 2; ++c) {
+      if (differs(a.E_dir.at(f, c), b.E_dir.at(f, c)) || differs(a.E_sky.at(f, c), b.E_sky.at(f, c))) {
+        ++mismatches;
+        UNSCOPED_INFO("facet " << f << " channel " << c << ": E_dir " << a.E_dir.at(f, c) << " vs "
+                               << b.E_dir.at(f, c) << ", E_sky " << a.E_sky.at(f, c) << " vs " << b.E_sky.at(f, c));
+      }
+    }
+    if (f < 20000 && a.E_dir.at(f, 0) == 0) ++shadowed;
+  }
+  CHECK(mismatches == 0);
+  CHECK(shadowed > 2000);  // the comparison covers shadowed facets, not only lit ones
+
+  // The comparison can tell: forcing the local origin to the world origin leaves float
+  // vertices 0.25–0.5 m apart at y = 4 000 000 m, and the fields change on many facets.
+  json unrecentred = sphereOverGround(500000, 4000000, 0);
+  unrecentred["georeference"] = {{"origin_m", {0, 0, 0}}};
+  const Scene coarse = makeScene(unrecentred);
+  const Irradiance c = computeIrradiance(coarse);
+  std::size_t coarseMismatches = 0;
+  for (std::size_t f = 0; f < a.E_dir.facetCount; ++f) {
+    if (differs(a.E_dir.at(f, 0), c.E_dir.at(f, 0)) || differs(a.E_sky.at(f, 0), c.E_sky.at(f, 0))) ++coarseMismatches;
+  }
+  CAPTURE(coarseMismatches);
+  CHECK(coarseMismatches > 100);
+}
