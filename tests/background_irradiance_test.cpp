@@ -98,6 +98,44 @@ TEST_CASE("exact and gathered factors of a sphere seen from below converge to (R
   CHECK(std::abs(F_gathered - F_exact) < 4 * se);
 }
 
+TEST_CASE("both estimators converge to Howell's factor for an element below a rectangle's corner", "[background]") {
+  // Howell B-3 with a = 2, b = 1, c = 1: a tiny target facet at the origin, facing up, below the
+  // corner of a 2 m × 1 m white rectangle at 1 m facing down.
+  const double A = 2.0, B = 1.0;
+  const double reference = (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+                            B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+                           (2 * M_PI);
+  // Near-field ratio 0: the point form everywhere, which converges as the cells shrink (h²);
+  // 10 (the default): the contour form near, the point form far; 1e6: the contour form
+  // everywhere, exact at any mesh size (up to the element's 1 mm offset from the corner).
+  double previousPointError = INFINITY;
+  for (long cells : {8L, 32L, 128L, 512L}) {
+    json s = withMaterials(baseScene());
+    s["geometry"] = {item(rectangle(0.002, 0.002, 2), "grey"),
+                     item(rectangle(2, 1, 2 * cells, {1, 0.5, 1}, {180, 0, 0}), "white")};
+    const Scene scene = makeScene(s);
+    const RayTracer tracer(scene.mesh, scene.facets);
+    const auto factor = [&](double ratio) {
+      return gatherUnitRadiance(scene, buildExactTransport(scene, tracer, ratio, ignored, false), "white").E.at(0, 0) /
+             M_PI;
+    };
+    const double pointError = std::abs(factor(0) - reference) / reference;
+    const double defaultError = std::abs(factor(10) - reference) / reference;
+    const double contourError = std::abs(factor(1e6) - reference) / reference;
+    INFO(cells << " cells: relative errors point " << pointError << ", default " << defaultError << ", contour "
+               << contourError);
+    CHECK(pointError < previousPointError / 3);
+    previousPointError = pointError;
+    CHECK(defaultError < 2e-3);  // ratio 10: the point form from r = 10·√s on costs ~1e-3
+    CHECK(contourError < 2e-4);
+    if (cells == 512) {
+      const Gathered g = gatherUnitRadiance(scene, buildGatheringTransport(scene, tracer, 8192, 5, ignored, false), "white");
+      INFO("gathered F = " << g.E.at(0, 0) / M_PI << " ± " << g.stderr_.at(0, 0) / M_PI);
+      CHECK(std::abs(g.E.at(0, 0) / M_PI - reference) < 4 * g.stderr_.at(0, 0) / M_PI);
+    }
+  }
+}
+
 TEST_CASE("perpendicular unit squares sharing an edge: F = 0.200044, finite at every mesh size", "[background]") {
   // Howell C-14 with H = W = 1 (two perpendicular plates sharing an edge): F = 0.200044.
   const double reference = 0.200044;

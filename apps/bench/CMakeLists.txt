@@ -1,2 +1,5 @@
 add_executable(bench_direct_sky bench_direct_sky.cpp)
 target_link_libraries(bench_direct_sky PRIVATE plenoscene embree)
+
+add_executable(bench_background bench_background.cpp)
+target_link_libraries(bench_background PRIVATE plenoscene)

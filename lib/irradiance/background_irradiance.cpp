@@ -73,33 +73,78 @@ void addInto(SpectralField& sum, const SpectralField& term) {
 
 }  // namespace
 
+namespace {
+
+// Radiance of source s toward target t for one term (formula 6 for bounce 1, the same
+// with the previous bounce's irradiance after), from the source's reflectance model.
+class SourceRadiance {
+ public:
+  SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {
+    bool allIsotropic = true;
+    for (const Material& m : scene.materials) allIsotropic &= m.reflectance->isotropic();
+    if (!allIsotropic) return;
+    // Every source sends the same radiance in every direction: evaluate it once per source.
+    const std::size_t n = scene.facets.size();
+    precomputed_.resize(terms.size());
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+      precomputed_[k] = SpectralField("L", "W m-2 sr-1 nm-1", scene.grid, n);
+      tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
+        if (!scene.facets.valid[s]) return;
+        evaluate(k, s, Vec3d(0, 0, 1), precomputed_[k].row(s));
+      });
+    }
+  }
+
+  // L per channel of term k, source s, toward target t.
+  const float* operator()(std::size_t k, std::uint32_t s, std::size_t t, float* scratch) const {
+    if (!precomputed_.empty()) return precomputed_[k].row(s);
+    const FacetTable& facets = scene_.facets;
+    const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+    const Vec3d toTarget = (toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized();  // (8)
+    evaluate(k, s, frame.localFromWorld(toTarget), scratch);
+    return scratch;
+  }
+
+ private:
+  void evaluate(std::size_t k, std::uint32_t s, const Vec3d& toTarget_local, float* L) const {
+    const FacetTable& facets = scene_.facets;
+    const ReflectanceModel& model = *scene_.materials[facets.material[s]].reflectance;
+    const BounceTerm& term = terms_[k];
+    if (term.fromSun) {
+      const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+      model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()),
+                                    toTarget_local, L);
+    } else {
+      model.radianceFromDiffuse(term.E_source->row(s), toTarget_local, L);
+    }
+  }
+
+  const Scene& scene_;
+  const std::vector<BounceTerm>& terms_;
+  std::vector<SpectralField> precomputed_;
+};
+
+}  // namespace
+
 void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
                   SpectralField* stderr_out) {
-  const FacetTable& facets = scene.facets;
   const std::size_t channels = scene.grid.size();
-  const Vec3d towardSun = scene.sun.towardSun();
   const bool withError = stderr_out && matrix.samplesPerRow > 1;
+  const SourceRadiance radiance(scene, terms);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, matrix.rows(), 64), [&](const auto& range) {
-    std::vector<float> L(channels), sampleSum(channels);
+    std::vector<float> scratch(channels), sampleSum(channels);
     std::vector<double> sum(channels), sumOfSquares(channels);
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
       for (const BounceTerm& term : terms) std::fill_n(term.E_out->row(t), channels, 0.f);
-      if (withError) std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0), std::fill(sum.begin(), sum.end(), 0.0);
-      const Vec3d target = toDouble(facets.centroid_m[t]);
+      std::fill(sum.begin(), sum.end(), 0.0);
+      std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0);
       for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
         const std::uint32_t s = matrix.source[e];
-        const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-        const Vec3d toTarget = frame.localFromWorld((target - toDouble(facets.centroid_m[s])).normalized());  // (8)
-        const ReflectanceModel& model = *scene.materials[facets.material[s]].reflectance;
         const float w = matrix.weight[e];
         std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
-        for (const BounceTerm& term : terms) {
-          if (term.fromSun) {
-            model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(towardSun), toTarget, L.data());
-          } else {
-            model.radianceFromDiffuse(term.E_source->row(s), toTarget, L.data());
-          }
-          float* out = term.E_out->row(t);
+        for (std::size_t k = 0; k < terms.size(); ++k) {
+          const float* L = radiance(k, s, t, scratch.data());
+          float* out = terms[k].E_out->row(t);
           for (std::size_t c = 0; c < channels; ++c) {
             out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, summed over i
             sampleSum[c] += L[c];

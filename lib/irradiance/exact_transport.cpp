@@ -1,6 +1,7 @@
 #include "irradiance/exact_transport.h"
 
 #include "core/error.h"
+#include "core/huge_page_allocator.h"
 #include "core/progress.h"
 #include "irradiance/form_factor.h"
 #include "core/units.h"
@@ -19,6 +20,34 @@ struct Entry {
   std::uint32_t target;
   std::uint32_t source;
   float weight;
+};
+
+// Entries of one thread in blocks of a million: growing never copies what is stored.
+class EntryBlocks {
+ public:
+  void push(const Entry& e) {
+    if (blocks_.empty() || blocks_.back().size() == kBlock) {
+      blocks_.emplace_back();
+      blocks_.back().reserve(kBlock);
+    }
+    blocks_.back().push_back(e);
+  }
+  template <class Visit>
+  void forEach(Visit visit) const {
+    for (const auto& block : blocks_) {
+      for (const Entry& e : block) visit(e);
+    }
+  }
+  std::size_t size() const {
+    std::size_t n = 0;
+    for (const auto& block : blocks_) n += block.size();
+    return n;
+  }
+  void clear() { blocks_.clear(); }
+
+ private:
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+  std::vector<std::vector<Entry, HugePageAllocator<Entry>>> blocks_;
 };
 
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
@@ -58,12 +87,13 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
   const std::size_t n = facets.size();
   stats.name = "background transport (exact)";
   stats.method = fmt::format("pair sum, one ray per facing pair, contour form factor within {} sqrt(s)", nearFieldRatio);
-  tbb::enumerable_thread_specific<std::vector<Entry>> entries;
+  tbb::enumerable_thread_specific<EntryBlocks> entries;
   tbb::enumerable_thread_specific<std::uint64_t> rays(0), culled(0);
   Progress progress("background pairs", n, showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const auto& range) {
     enableFlushToZeroForThisThread();
-    std::vector<Entry>& out = entries.local();
+    EntryBlocks& out = entries.local();
+    std::uint64_t raysHere = 0, culledHere = 0;
     std::vector<Vec3f> origins, directions;
     std::vector<float> tfar;
     std::vector<std::pair<float, float>> weights;  // (t ← s, s ← t)
@@ -75,7 +105,7 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
       const Vec3f origin = rayOriginAbove(facets, t);
       for (std::size_t s = t + 1; s < n; ++s) {
         if (!facets.valid[s] || !mayExchange(facets, t, s)) {
-          ++culled.local();
+          ++culledHere;
           continue;
         }
         const double toT = transportWeight(scene, t, s, nearFieldRatio);
@@ -91,35 +121,37 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
       }
       occluded.resize(origins.size());
       tracer.occluded(origins.data(), directions.data(), tfar.data(), origins.size(), occluded.data());
-      rays.local() += origins.size();
+      raysHere += origins.size();
       for (std::size_t k = 0; k < partner.size(); ++k) {
         if (occluded[k]) continue;
         const auto target = static_cast<std::uint32_t>(t);
-        if (weights[k].first > 0) out.push_back({target, partner[k], weights[k].first});
-        if (weights[k].second > 0) out.push_back({partner[k], target, weights[k].second});
+        if (weights[k].first > 0) out.push({target, partner[k], weights[k].first});
+        if (weights[k].second > 0) out.push({partner[k], target, weights[k].second});
       }
     }
+    rays.local() += raysHere;
+    culled.local() += culledHere;
     progress.add(range.size());
   });
   // Counting sort of the entries into rows.
   TransportMatrix matrix;
   matrix.rowStart.assign(n + 1, 0);
   std::size_t total = 0;
-  for (const auto& list : entries) {
+  for (const EntryBlocks& list : entries) {
     total += list.size();
-    for (const Entry& e : list) ++matrix.rowStart[e.target + 1];
+    list.forEach([&](const Entry& e) { ++matrix.rowStart[e.target + 1]; });
   }
   for (std::size_t t = 0; t < n; ++t) matrix.rowStart[t + 1] += matrix.rowStart[t];
   matrix.source.resize(total);
   matrix.weight.resize(total);
   std::vector<std::uint64_t> cursor(matrix.rowStart.begin(), matrix.rowStart.end() - 1);
-  for (auto& list : entries) {
-    for (const Entry& e : list) {
+  for (EntryBlocks& list : entries) {
+    list.forEach([&](const Entry& e) {
       const std::uint64_t at = cursor[e.target]++;
       matrix.source[at] = e.source;
       matrix.weight[at] = e.weight;
-    }
-    std::vector<Entry>().swap(list);
+    });
+    list.clear();
   }
   stats.rays = rays.combine(std::plus<>());
   stats.raysSkipped = culled.combine(std::plus<>());

@@ -1,5 +1,6 @@
 #include "irradiance/gathering_transport.h"
 
+#include "core/huge_page_allocator.h"
 #include "core/local_frame.h"
 #include "core/progress.h"
 #include "core/units.h"
@@ -24,16 +25,33 @@ std::uint64_t splitMix64(std::uint64_t x) {
 
 double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
-// Node k of K of the Fibonacci lattice ((k + ½)/K, k/φ mod 1), shifted by (s1, s2) mod 1,
-// mapped to the cosine-weighted hemisphere: r = √u1, φ = 2π·u2 (Malley's method).
-Vec3d cosineWeightedDirection(int k, int K, double s1, double s2) {
-  constexpr double kInverseGoldenRatio = 0.6180339887498949;
-  double u1 = (k + 0.5) / K + s1, u2 = k * kInverseGoldenRatio + s2;
-  u1 -= std::floor(u1);
-  u2 -= std::floor(u2);
-  const double r = std::sqrt(u1), phi = 2 * kPi * u2;
-  return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - u1))};
-}
+// The Fibonacci lattice ((k + ½)/K, k/φ mod 1), shifted per facet by (s1, s2) mod 1 and
+// mapped to the cosine-weighted hemisphere: r = √u1, azimuth 2π·u2 (Malley's method).
+// The shift s2 in u2 is a rotation in azimuth, so the cosine and sine of the unshifted
+// azimuths are computed once and rotated per facet.
+class CosineWeightedLattice {
+ public:
+  explicit CosineWeightedLattice(int K) : K_(K) {
+    constexpr double kInverseGoldenRatio = 0.6180339887498949;
+    for (int k = 0; k < K; ++k) {
+      const double u2 = k * kInverseGoldenRatio - std::floor(k * kInverseGoldenRatio);
+      cos_.push_back(std::cos(2 * kPi * u2));
+      sin_.push_back(std::sin(2 * kPi * u2));
+    }
+  }
+
+  Vec3d direction(int k, double s1, double cosShift, double sinShift) const {
+    double u1 = (k + 0.5) / K_ + s1;
+    u1 -= std::floor(u1);
+    const double r = std::sqrt(u1);
+    const double c = cos_[k] * cosShift - sin_[k] * sinShift, s = sin_[k] * cosShift + cos_[k] * sinShift;
+    return {r * c, r * s, std::sqrt(std::max(0.0, 1 - u1))};
+  }
+
+ private:
+  int K_;
+  std::vector<double> cos_, sin_;
+};
 
 }  // namespace
 
@@ -46,23 +64,28 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   stats.name = "background transport (gathering)";
   stats.method = fmt::format("{} cosine-weighted Fibonacci-lattice rays per facet (rtcIntersect16)", K);
   // Pass 1: trace and keep, per facet, the facets whose front each ray reaches.
-  std::vector<std::int32_t> hits(n * static_cast<std::size_t>(K), -1);
+  const CosineWeightedLattice lattice(K);
+  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> hits(n * static_cast<std::size_t>(K));
   tbb::enumerable_thread_specific<std::vector<Vec3f>> scratch([&] { return std::vector<Vec3f>(K); });
   Progress progress("background rays", n, showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const auto& range) {
     enableFlushToZeroForThisThread();
     std::vector<Vec3f>& directions = scratch.local();
     for (std::size_t t = range.begin(); t != range.end(); ++t) {
-      if (!facets.valid[t]) continue;
+      std::int32_t* row = hits.data() + t * K;
+      if (!facets.valid[t]) {
+        std::fill_n(row, K, -1);
+        continue;
+      }
       const Vec3f& nt = facets.normal[t];
       const LocalFrame frame = LocalFrame::fromNormal(Vec3d(nt.x, nt.y, nt.z));
       const std::uint64_t h = splitMix64(seed ^ splitMix64(t));
-      const double s1 = unitInterval(h), s2 = unitInterval(splitMix64(h));
+      const double s1 = unitInterval(h), shift = 2 * kPi * unitInterval(splitMix64(h));
+      const double cosShift = std::cos(shift), sinShift = std::sin(shift);
       for (int k = 0; k < K; ++k) {
-        const Vec3d d = frame.worldFromLocal(cosineWeightedDirection(k, K, s1, s2));
+        const Vec3d d = frame.worldFromLocal(lattice.direction(k, s1, cosShift, sinShift));
         directions[k] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
       }
-      std::int32_t* row = hits.data() + t * K;
       tracer.firstHitsFromPoint(rayOriginAbove(facets, t), directions.data(), K, row);
       for (int k = 0; k < K; ++k) {
         // A facet seen from behind sends nothing (facets emit from their front side).

@@ -5,6 +5,8 @@
 //   gathering:      one entry per ray that hits a facet's front, weight = π/K.
 #pragma once
 
+#include "core/huge_page_allocator.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,8 +15,8 @@ namespace plenoscene {
 
 struct TransportMatrix {
   std::vector<std::uint64_t> rowStart;  // facets + 1 entries
-  std::vector<std::uint32_t> source;
-  std::vector<float> weight;            // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1)
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> source;
+  std::vector<float, HugePageAllocator<float>> weight;  // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1)
   int samplesPerRow = 0;                // gathering: K, so that each row's standard error can be estimated; 0: exact
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }

@@ -13,6 +13,7 @@ class Lambertian final : public ReflectanceModel {
   std::string name() const override { return "lambertian"; }
   std::size_t channels() const override { return reflectance_.size(); }
   double brf(const Vec3d&, const Vec3d&, std::size_t channel) const override { return reflectance_[channel]; }
+  bool isotropic() const override { return true; }
   double largestAlbedo(std::size_t channel) const override { return reflectance_[channel]; }
   void radianceFromDirectional(const float* E, const Vec3d&, const Vec3d&, float* L) const override;
   void radianceFromDiffuse(const float* E, const Vec3d&, float* L) const override;

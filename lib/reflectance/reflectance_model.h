@@ -21,6 +21,10 @@ class ReflectanceModel {
   // ρ(ω_i, ω_o, λ) for unit directions toward the source and toward the viewer.
   virtual double brf(const Vec3d& toIncident_local, const Vec3d& toOutgoing_local, std::size_t channel) const = 0;
 
+  // True when the radiance leaving a facet is the same toward every direction for any
+  // incident light (Lambertian): callers may evaluate it once per facet.
+  virtual bool isotropic() const { return false; }
+
   // The largest directional-hemispherical reflectance over incidence directions: the
   // most a facet can send back of what it receives (bounds for bounces use it).
   virtual double largestAlbedo(std::size_t channel) const = 0;

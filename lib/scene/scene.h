@@ -38,7 +38,7 @@ struct BackgroundSettings {
   enum class Estimator { None, Gathering, Exact };
   Estimator estimator = Estimator::Gathering;
   int raysPerFacet = 256;        // gathering K
-  double nearFieldRatio = 10;    // exact: contour form factor for r < ratio · √s
+  double nearFieldRatio = 30;    // exact: contour form factor for r < ratio · √s (point form error ~ 0.1/ratio²)
   int bounces = 0;               // 0: auto, until a bounce adds less than `tolerance`
   int maxBounces = 50;           // auto mode stops here at the latest
   double tolerance = 1e-3;       // relative to each facet's E_in, largest over facets

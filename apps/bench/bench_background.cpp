@@ -1,0 +1,138 @@
+// Benchmark of the background stage (formulas 6–12) on the default scene: the exact pair
+// sum against hemisphere gathering with K = 64, 256, 1024 rays (time, and error against the
+// exact result), sky-via-background on and off, bounces, and the whole `simulate` run with
+// the default settings. Prints one table; units and "better" stated per row. Ratios are
+// measured side by side in one run.
+#include "irradiance/background_irradiance.h"
+#include "irradiance/exact_transport.h"
+#include "irradiance/gathering_transport.h"
+#include "simulate/simulation.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+using namespace plenoscene;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsOf(const std::function<void()>& work) {
+  const auto start = Clock::now();
+  work();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Error {
+  double rms = 0;        // area-weighted RMS of (E − E_ref) / max E_ref, over facets with E_ref > 0
+  double total = 0;      // relative error of Σ s·E over the scene
+  double meanStderr = 0; // area-weighted mean of the stated standard error / max E_ref
+};
+
+Error errorAgainst(const Scene& scene, const SpectralField& E, const SpectralField& reference,
+                   const SpectralField* stderr_) {
+  const std::size_t c = scene.grid.size() / 2;
+  double largest = 0;
+  for (std::size_t f = 0; f < E.facetCount; ++f) largest = std::max(largest, double(reference.at(f, c)));
+  Error e;
+  double area = 0, sum = 0, sumReference = 0;
+  for (std::size_t f = 0; f < E.facetCount; ++f) {
+    const double s = scene.facets.area_m2[f];
+    sum += s * E.at(f, c), sumReference += s * reference.at(f, c);
+    if (reference.at(f, c) <= 0) continue;
+    area += s;
+    e.rms += s * std::pow((E.at(f, c) - reference.at(f, c)) / largest, 2);
+    if (stderr_) e.meanStderr += s * stderr_->at(f, c) / largest;
+  }
+  e.rms = std::sqrt(e.rms / area);
+  e.meanStderr /= area;
+  e.total = sum / sumReference - 1;
+  return e;
+}
+
+void row(const std::string& figure, double value, const std::string& unit, const std::string& better,
+         const std::string& note = "") {
+  fmt::print("| {:<58} | {:>11.4g} | {:<8} | {:<6} | {} |\n", figure, value, unit, better, note);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string scenePath = argc > 1 ? argv[1] : "assets/scenes/sphere-over-ground/scene.json";
+  Scene scene = loadScene(scenePath);
+  const RayTracer tracer(scene.mesh, scene.facets);
+  const IrradianceResult light = [&] {
+    Scene noBackground = loadScene(scenePath);
+    noBackground.background.estimator = BackgroundSettings::Estimator::None;
+    return computeIrradiance(noBackground, tracer, false);
+  }();
+  const std::size_t n = scene.facets.size();
+  const auto oneBounce = [&](const TransportMatrix& m, bool sky, SpectralField* stderr_) {
+    SpectralField sun("E_bkg_sun", "", scene.grid, n), skyPart("E_bkg_sky", "", scene.grid, n);
+    std::vector<BounceTerm> terms{{&light.E_dir, true, &sun}};
+    if (sky) terms.push_back({&light.E_sky, false, &skyPart});
+    gatherBounce(scene, m, terms, stderr_);
+    for (std::size_t i = 0; i < sun.values.size(); ++i) sun.values[i] += skyPart.values[i];
+    return sun;
+  };
+
+  fmt::print("Default scene: {} facets, {} wavelengths; errors at {} against the exact pair sum, one bounce\n\n", n,
+             scene.grid.size(), scene.grid.label(scene.grid.size() / 2));
+  fmt::print("| {:<58} | {:>11} | {:<8} | {:<6} | note |\n", "figure", "value", "unit", "better");
+  fmt::print("|{:-<60}|{:->13}|{:-<10}|{:-<8}|------|\n", "", "", "", "");
+
+  StageStats exactStats;
+  TransportMatrix exact;
+  const double exactBuild_s = secondsOf([&] { exact = buildExactTransport(scene, tracer, scene.background.nearFieldRatio, exactStats, false); });
+  SpectralField reference;
+  const double exactGather_s = secondsOf([&] { reference = oneBounce(exact, true, nullptr); });
+  row("exact pair sum: build (pair tests + visibility rays)", exactBuild_s, "s", "lower",
+      fmt::format("{} rays, {} pairs culled", exactStats.rays, exactStats.raysSkipped));
+  row("exact pair sum: one bounce through the stored matrix", exactGather_s, "s", "lower",
+      fmt::format("{} entries, {:.0f} MiB", exact.entries(), exact.bytes() / 1048576.0));
+  row("exact pair sum: visibility rays per second", exactStats.rays / exactBuild_s / 1e6, "Mrays/s", "higher");
+  exact = TransportMatrix();
+
+  double gather256_s = 0;
+  TransportMatrix gather256;
+  for (int K : {64, 256, 1024}) {
+    StageStats stats;
+    TransportMatrix m;
+    const double build_s = secondsOf([&] { m = buildGatheringTransport(scene, tracer, K, 1, stats, false); });
+    SpectralField E, se("se", "", scene.grid, n);
+    const double gather_s = secondsOf([&] { E = oneBounce(m, true, &se); });
+    const Error e = errorAgainst(scene, E, reference, &se);
+    row(fmt::format("gathering K = {}: trace + one bounce", K), build_s + gather_s, "s", "lower",
+        fmt::format("{:.1f} Mrays/s; {} entries", stats.rays / build_s / 1e6, m.entries()));
+    row(fmt::format("gathering K = {}: RMS error / max E_bkg", K), e.rms, "", "lower",
+        fmt::format("stated standard error (mean) {:.3g}; error of the scene total {:+.2e}", e.meanStderr, e.total));
+    if (K == 256) gather256_s = build_s + gather_s, gather256 = std::move(m);
+  }
+
+  // Sky via background: on shared rays, the sky part is one more spectrum per hit.
+  SpectralField withSky, sunOnly;
+  const double sky_s = secondsOf([&] { withSky = oneBounce(gather256, true, nullptr); });
+  const double sun_s = secondsOf([&] { sunOnly = oneBounce(gather256, false, nullptr); });
+  double skyShare = 0, total = 0;
+  for (std::size_t i = 0; i < withSky.values.size(); ++i) skyShare += withSky.values[i] - sunOnly.values[i], total += withSky.values[i];
+  row("sky via background: share of E_bkg (scene total, all channels)", skyShare / total, "", "-",
+      "the paper: at most 9 %");
+  row("sky via background: bounce time with / without (K = 256)", sky_s / sun_s, "ratio", "lower",
+      "the paper: 70x, tracing the sky again from each background facet");
+  row("sky via background: on / off, whole stage (trace included)", (gather256_s - sun_s + sky_s) / gather256_s, "ratio",
+      "lower");
+
+  SimulateOptions quiet;
+  quiet.showProgress = false;
+  const std::string folder = std::filesystem::temp_directory_path() / "plenoscene-bench-background";
+  nlohmann::json report;
+  const double run_s = secondsOf([&] { report = runSimulate(scenePath, folder, quiet); });
+  row("whole simulate run, default settings (K = 256, auto bounces)", run_s, "s", "lower", "target < 1 s");
+  row("bounces done by auto mode", report["background"]["bounces_done"].get<double>(), "", "-",
+      fmt::format("last bounce's largest share {:.2e}", report["background"]["last_bounce_largest_share"].get<double>()));
+  return 0;
+}
