@@ -3,3 +3,6 @@ target_link_libraries(bench_direct_sky PRIVATE plenoscene embree)
 
 add_executable(bench_background bench_background.cpp)
 target_link_libraries(bench_background PRIVATE plenoscene)
+
+add_executable(bench_sky_quadrature bench_sky_quadrature.cpp)
+target_link_libraries(bench_sky_quadrature PRIVATE plenoscene)

@@ -1,10 +1,13 @@
 // Benchmark of the foundation stages on the default scene: E_dir + E_sky wall time, the
 // pipeline's rays per second against a bare Embree loop over the same rays in the same
-// run, and the whole `simulate` run at 3 and at 211 wavelengths. Prints one table; every
+// run, and the whole `simulate` run (background included, default settings) at 3 and at
+// 211 wavelengths. Prints one table; every
 // figure states its unit and whether higher is better. Not a test: numbers depend on the
 // machine, so compare the ratios, which are measured side by side.
 #include "core/local_frame.h"
 #include "core/json_reader.h"
+#include "irradiance/direct_irradiance.h"
+#include "irradiance/sky_irradiance.h"
 #include "irradiance/sky_quadrature.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"
@@ -128,12 +131,18 @@ struct BareEmbree {
   }
 };
 
-std::string hyperspectralCopy(const std::string& scenePath, const std::string& folder) {
+// A copy of the scene with 211 bands (400-2500 nm at 10 nm) or its own wavelengths, with
+// the background stage on (default settings) or off (the foundation stages only).
+std::string sceneCopy(const std::string& scenePath, const std::string& folder, bool hyperspectral, bool background) {
   nlohmann::json scene = JsonReader::parseFile(scenePath);
-  scene["wavelengths"] = {{"range_nm", {400, 2500, 10}}};
-  for (auto& material : scene["materials"]) material["reflectance"] = 0.2;  // tables may not span 400-2500 nm
-  scene["output"] = {{"previews", {{"wavelengths_nm", {450, 550, 650}}}}};
-  const std::string path = folder + "/scene-211-bands.json";
+  if (hyperspectral) {
+    scene["wavelengths"] = {{"range_nm", {400, 2500, 10}}};
+    for (auto& material : scene["materials"]) material["reflectance"] = 0.2;  // tables may not span 400-2500 nm
+    scene["output"] = {{"previews", {{"wavelengths_nm", {450, 550, 650}}}}};
+  }
+  if (!background) scene["accuracy"]["background"] = {{"estimator", "none"}};
+  const std::string path =
+      fmt::format("{}/scene-{}-{}.json", folder, hyperspectral ? "211" : "own", background ? "bkg" : "nobkg");
   std::ofstream(path) << scene.dump();
   return path;
 }
@@ -152,9 +161,12 @@ int main(int argc, char** argv) {
   const RayTracer tracer(scene.mesh, scene.facets);
 
   std::uint64_t pipelineRays = 0;
+  const SkyQuadrature quadrature = SkyQuadrature::make(scene.sky);
   const double pipeline_s = medianSeconds(repeats, [&] {
-    const IrradianceResult r = computeIrradiance(scene, tracer, false);
-    pipelineRays = r.stages[0].rays + r.stages[1].rays;
+    StageStats direct, sky;
+    computeDirectIrradiance(scene, tracer, direct);
+    computeSkyIrradiance(scene, tracer, quadrature, sky, false);
+    pipelineRays = direct.rays + sky.rays;
   });
   const RaySet rays = raysOfPipeline(scene);
   const BareEmbree bare(scene);
@@ -164,9 +176,13 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(folder);
   SimulateOptions quiet;
   quiet.showProgress = false;
-  const double run3_s = medianSeconds(3, [&] { runSimulate(scenePath, folder + "/run3", quiet); });
-  const std::string hyper = hyperspectralCopy(scenePath, folder);
-  const double run211_s = medianSeconds(3, [&] { runSimulate(hyper, folder + "/run211", quiet); });
+  double run_s[2][2];  // [background][hyperspectral]
+  for (bool background : {false, true}) {
+    for (bool hyperspectral : {false, true}) {
+      const std::string copy = sceneCopy(scenePath, folder, hyperspectral, background);
+      run_s[background][hyperspectral] = medianSeconds(5, [&] { runSimulate(copy, folder + "/run", quiet); });
+    }
+  }
 
   fmt::print("Default scene: {} facets, {} sky directions ({} {}x{}), {} wavelengths; median of {} runs\n\n",
              scene.facets.size(), SkyQuadrature::make(scene.sky).size(), nameOf(scene.sky.zenithRule),
@@ -179,8 +195,11 @@ int main(int argc, char** argv) {
   row("bare Embree rtcOccluded16 loop, same rays", rays.origins.size() / bare_s / 1e6, "Mrays/s", "higher", "");
   row("ratio pipeline / bare Embree", (pipelineRays / pipeline_s) / (rays.origins.size() / bare_s), "", "higher",
       ">= 0.7");
-  row("whole simulate run, 3 wavelengths, outputs included", run3_s, "s", "lower", "< 1");
-  row("whole simulate run, 211 bands (400-2500 nm)", run211_s, "s", "lower", "");
-  row("ratio 211 bands / 3 wavelengths", run211_s / run3_s, "", "lower", "<= 3");
+  row("simulate, E_dir + E_sky, 3 wavelengths, outputs included", run_s[0][0], "s", "lower", "< 1");
+  row("simulate, E_dir + E_sky, 211 bands (400-2500 nm)", run_s[0][1], "s", "lower", "");
+  row("ratio 211 bands / 3 wavelengths (E_dir + E_sky)", run_s[0][1] / run_s[0][0], "", "lower", "<= 3");
+  row("simulate, default (with background), 3 wavelengths", run_s[1][0], "s", "lower", "< 1");
+  row("simulate, default (with background), 211 bands", run_s[1][1], "s", "lower", "");
+  row("ratio 211 bands / 3 wavelengths (with background)", run_s[1][1] / run_s[1][0], "", "lower", "");
   return 0;
 }

@@ -6,6 +6,7 @@
 #include "irradiance/gathering_transport.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,19 +25,18 @@ TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, Stag
   return buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress);
 }
 
-double largest(const SpectralField& f, std::size_t channel) {
-  double m = 0;
-  for (std::size_t t = 0; t < f.facetCount; ++t) m = std::max(m, double(f.at(t, channel)));
-  return m;
-}
-
-// Largest share of a bounce in any facet's total irradiance, over facets and channels.
-double largestShare(const SpectralField& bounce, const SpectralField& total) {
-  double share = 0;
-  for (std::size_t i = 0; i < bounce.values.size(); ++i) {
-    if (total.values[i] > 0) share = std::max(share, double(bounce.values[i]) / total.values[i]);
-  }
-  return share;
+// Largest share of a bounce (sun + sky parts) in any facet's total irradiance, over
+// facets and channels.
+double largestShare(const SpectralField& sun, const SpectralField& sky, const SpectralField& total) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, total.values.size(), 1 << 16), 0.0,
+      [&](const auto& range, double share) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          if (total.values[i] > 0) share = std::max(share, double(sun.values[i] + sky.values[i]) / total.values[i]);
+        }
+        return share;
+      },
+      [](double a, double b) { return std::max(a, b); });
 }
 
 // Per channel, q = max over targets of Σ_e w_e·a(source_e)/π, a the source's largest
@@ -44,31 +44,58 @@ double largestShare(const SpectralField& bounce, const SpectralField& total) {
 // (E_t = Σ w·L_s and L_s <= a·max E/π), so q bounds the operator's ∞-norm.
 std::vector<double> contractionFactors(const Scene& scene, const TransportMatrix& matrix) {
   const std::size_t channels = scene.grid.size();
-  std::vector<double> q(channels, 0.0), row(channels);
-  for (std::size_t t = 0; t < matrix.rows(); ++t) {
-    std::fill(row.begin(), row.end(), 0.0);
-    for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
-      const ReflectanceModel& model = *scene.materials[scene.facets.material[matrix.source[e]]].reflectance;
-      for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weight[e] * model.largestAlbedo(c) / kPi;
-    }
-    for (std::size_t c = 0; c < channels; ++c) q[c] = std::max(q[c], row[c]);
+  std::vector<std::vector<double>> albedoOverPi(scene.materials.size(), std::vector<double>(channels));
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    for (std::size_t c = 0; c < channels; ++c) albedoOverPi[m][c] = scene.materials[m].reflectance->largestAlbedo(c) / kPi;
   }
-  return q;
+  using Factors = std::vector<double>;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, matrix.rows(), 256), Factors(channels, 0.0),
+      [&](const auto& range, Factors q) {
+        Factors row(channels);
+        for (std::size_t t = range.begin(); t != range.end(); ++t) {
+          std::fill(row.begin(), row.end(), 0.0);
+          for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
+            const std::vector<double>& a = albedoOverPi[scene.facets.material[matrix.source[e]]];
+            for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weight[e] * a[c];
+          }
+          for (std::size_t c = 0; c < channels; ++c) q[c] = std::max(q[c], row[c]);
+        }
+        return q;
+      },
+      [](Factors a, const Factors& b) {
+        for (std::size_t c = 0; c < a.size(); ++c) a[c] = std::max(a[c], b[c]);
+        return a;
+      });
 }
 
-// What all bounces after `latest` can add at most: Σ_k latest·q^k = latest·q/(1 − q).
-double residualBound(const SpectralField& latest, const std::vector<double>& q) {
+// What all bounces after the latest can add at most: Σ_k B·q^k = B·q/(1 − q), B the
+// latest bounce's largest value (sun + sky parts) in each channel.
+double residualBound(const SpectralField& sun, const SpectralField& sky, const std::vector<double>& q) {
+  using Largest = std::vector<double>;
+  const Largest largest = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, sun.facetCount, 1024), Largest(q.size(), 0.0),
+      [&](const auto& range, Largest m) {
+        for (std::size_t t = range.begin(); t != range.end(); ++t) {
+          for (std::size_t c = 0; c < m.size(); ++c) m[c] = std::max(m[c], double(sun.at(t, c) + sky.at(t, c)));
+        }
+        return m;
+      },
+      [](Largest a, const Largest& b) {
+        for (std::size_t c = 0; c < a.size(); ++c) a[c] = std::max(a[c], b[c]);
+        return a;
+      });
   double bound = 0;
-  for (std::size_t c = 0; c < latest.channels(); ++c) {
-    const double now = largest(latest, c);
-    if (now <= 0) continue;
-    bound = std::max(bound, q[c] < 1 ? now * q[c] / (1 - q[c]) : INFINITY);
+  for (std::size_t c = 0; c < q.size(); ++c) {
+    if (largest[c] > 0) bound = std::max(bound, q[c] < 1 ? largest[c] * q[c] / (1 - q[c]) : INFINITY);
   }
   return bound;
 }
 
 void addInto(SpectralField& sum, const SpectralField& term) {
-  for (std::size_t i = 0; i < sum.values.size(); ++i) sum.values[i] += term.values[i];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sum.values.size(), 1 << 16), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) sum.values[i] += term.values[i];
+  });
 }
 
 }  // namespace
@@ -80,48 +107,37 @@ namespace {
 class SourceRadiance {
  public:
   SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {
-    bool allIsotropic = true;
-    for (const Material& m : scene.materials) allIsotropic &= m.reflectance->isotropic();
-    if (!allIsotropic) return;
-    // Every source sends the same radiance in every direction: evaluate it once per source.
-    const std::size_t n = scene.facets.size();
-    precomputed_.resize(terms.size());
-    for (std::size_t k = 0; k < terms.size(); ++k) {
-      precomputed_[k] = SpectralField("L", "W m-2 sr-1 nm-1", scene.grid, n);
-      tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
-        if (!scene.facets.valid[s]) return;
-        evaluate(k, s, Vec3d(0, 0, 1), precomputed_[k].row(s));
-      });
-    }
+    for (const Material& m : scene.materials) allIsotropic_ &= m.reflectance->isotropic();
   }
 
-  // L per channel of term k, source s, toward target t.
-  const float* operator()(std::size_t k, std::uint32_t s, std::size_t t, float* scratch) const {
-    if (!precomputed_.empty()) return precomputed_[k].row(s);
-    const FacetTable& facets = scene_.facets;
-    const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-    const Vec3d toTarget = (toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized();  // (8)
-    evaluate(k, s, frame.localFromWorld(toTarget), scratch);
-    return scratch;
-  }
-
- private:
-  void evaluate(std::size_t k, std::uint32_t s, const Vec3d& toTarget_local, float* L) const {
+  // Writes L per channel of term k, source s, toward target t into `L`.
+  void operator()(std::size_t k, std::uint32_t s, std::size_t t, float* L) const {
     const FacetTable& facets = scene_.facets;
     const ReflectanceModel& model = *scene_.materials[facets.material[s]].reflectance;
     const BounceTerm& term = terms_[k];
+    const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+    if (allIsotropic_) {  // the same radiance toward every target: no target direction needed
+      const Vec3d anyDirection(0, 0, 1);
+      if (term.fromSun) {
+        model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()), anyDirection, L);
+      } else {
+        model.radianceFromDiffuse(term.E_source->row(s), anyDirection, L);
+      }
+      return;
+    }
+    const Vec3d toTarget =
+        frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized());  // (8)
     if (term.fromSun) {
-      const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-      model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()),
-                                    toTarget_local, L);
+      model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()), toTarget, L);
     } else {
-      model.radianceFromDiffuse(term.E_source->row(s), toTarget_local, L);
+      model.radianceFromDiffuse(term.E_source->row(s), toTarget, L);
     }
   }
 
+ private:
   const Scene& scene_;
   const std::vector<BounceTerm>& terms_;
-  std::vector<SpectralField> precomputed_;
+  bool allIsotropic_ = true;
 };
 
 }  // namespace
@@ -143,7 +159,8 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
         const float w = matrix.weight[e];
         std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
-          const float* L = radiance(k, s, t, scratch.data());
+          float* L = scratch.data();
+          radiance(k, s, t, L);
           float* out = terms[k].E_out->row(t);
           for (std::size_t c = 0; c < channels; ++c) {
             out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, summed over i
@@ -190,27 +207,30 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
 
   const auto start = std::chrono::steady_clock::now();
   const std::vector<double> q = contractionFactors(scene, matrix);
-  SpectralField total("E_in", unit, scene.grid, n);  // E_dir + E_sky + bounces so far
-  addInto(total, E_dir);
+  SpectralField total = E_dir;  // E_dir + E_sky + the bounces so far
   addInto(total, E_sky);
-  SpectralField sun("sun", unit, scene.grid, n), sky("sky", unit, scene.grid, n);
-  SpectralField previousSun = E_dir, previousSky = E_sky;
+  // Ping-pong buffers: bounce n reads the irradiance of bounce n − 1 and writes its own.
+  SpectralField buffers[4] = {{"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n},
+                              {"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n}};
+  const SpectralField* previousSun = &E_dir;
+  const SpectralField* previousSky = &E_sky;
   const int limit = settings.bounces > 0 ? settings.bounces : settings.maxBounces;
   for (int bounce = 1; bounce <= limit; ++bounce) {
-    std::vector<BounceTerm> terms{{&previousSun, bounce == 1, &sun}};
-    if (settings.skyViaBackground) terms.push_back({&previousSky, false, &sky});
+    SpectralField& sun = buffers[2 * (bounce % 2)];
+    SpectralField& sky = buffers[2 * (bounce % 2) + 1];
+    std::vector<BounceTerm> terms{{previousSun, bounce == 1, &sun}};
+    if (settings.skyViaBackground) terms.push_back({previousSky, false, &sky});
     gatherBounce(scene, matrix, terms, bounce == 1 ? &r.E_bkg_stderr : nullptr);
-    SpectralField added = sun;
-    addInto(added, sky);
     addInto(r.E_bkg_sun, sun);
     addInto(r.E_bkg_sky, sky);
-    addInto(total, added);
+    addInto(total, sun);
+    addInto(total, sky);
     r.bounces = bounce;
-    r.lastBounceShare = largestShare(added, total);
-    r.residualBound = residualBound(added, q);
+    r.lastBounceShare = largestShare(sun, sky, total);
+    r.residualBound = residualBound(sun, sky, q);
     if (settings.bounces == 0 && r.lastBounceShare < settings.tolerance) break;
-    std::swap(previousSun, sun);
-    std::swap(previousSky, sky);
+    previousSun = &sun;
+    previousSky = &sky;
   }
   r.E_bkg = r.E_bkg_sun;
   r.E_bkg.name = "E_bkg";

@@ -31,6 +31,11 @@ struct SkySampling {
   QuadratureRule zenithRule = QuadratureRule::GaussLegendre;
   int zenithSamples = 6;
   int azimuthSamples = 30;
+
+  // `samples` split as n_θ × n_φ with n_φ ≈ 4 n_θ (the azimuth range is four times the
+  // zenith range): n_θ is the divisor of `samples` closest to √(samples/4), at least 2
+  // for the trapezoid rule (whose end points carry no weight).
+  static SkySampling fromTotal(QuadratureRule rule, long samples);
 };
 
 // Formulas (6)–(12): the background estimator and bounces (accuracy.background).

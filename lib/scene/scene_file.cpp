@@ -22,6 +22,16 @@ namespace plenoscene {
 
 Vec3d Sun::towardSun() const { return directionFromAngles(zenith_rad, azimuth_rad); }
 
+SkySampling SkySampling::fromTotal(QuadratureRule rule, long samples) {
+  const double target = std::sqrt(samples / 4.0);
+  long best = 1;
+  for (long d = 1; d <= samples; ++d) {
+    if (samples % d == 0 && std::abs(double(d) - target) < std::abs(double(best) - target)) best = d;
+  }
+  if (rule == QuadratureRule::Trapezoid && best < 2) best = 2;
+  return {rule, static_cast<int>(best), static_cast<int>(samples / best)};
+}
+
 namespace {
 
 SpectralGrid readWavelengths(const JsonReader& w) {
@@ -101,8 +111,6 @@ Sun readSun(const JsonReader& s) {
   return sun;
 }
 
-// N samples split as n_θ × n_φ with n_φ ≈ 4 n_θ (the azimuth range is four times the
-// zenith range), n_θ the divisor of N closest to √(N/4).
 SkySampling readSkySampling(const JsonReader& s) {
   SkySampling sky;
   try {
@@ -114,14 +122,7 @@ SkySampling readSkySampling(const JsonReader& s) {
     if (s.has("zenith_samples") || s.has("azimuth_samples")) {
       throw InputError(s.where("samples") + ": give either samples or zenith_samples and azimuth_samples");
     }
-    const long n = s.integer("samples", 2, 1'000'000);
-    long best = 1;
-    for (long d = 1; d <= n; ++d) {
-      if (n % d == 0 && std::abs(d - std::sqrt(n / 4.0)) < std::abs(best - std::sqrt(n / 4.0))) best = d;
-    }
-    if (sky.zenithRule == QuadratureRule::Trapezoid && best < 2) best = 2;
-    sky.zenithSamples = static_cast<int>(best);
-    sky.azimuthSamples = static_cast<int>(n / best);
+    sky = SkySampling::fromTotal(sky.zenithRule, s.integer("samples", 2, 1'000'000));
   } else {
     sky.zenithSamples = static_cast<int>(s.integer("zenith_samples", 1, 100'000, sky.zenithSamples));
     sky.azimuthSamples = static_cast<int>(s.integer("azimuth_samples", 1, 100'000, sky.azimuthSamples));

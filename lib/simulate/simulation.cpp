@@ -20,6 +20,15 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// Share of sun-via-background in E_bkg per facet and channel (the paper's Fig. 7); 0 where E_bkg = 0.
+SpectralField sunShareOf(const BackgroundResult& bkg) {
+  SpectralField share("bkg_sun_share", "1", bkg.E_bkg.grid, bkg.E_bkg.facetCount);
+  for (std::size_t i = 0; i < share.values.size(); ++i) {
+    share.values[i] = bkg.E_bkg.values[i] > 0 ? bkg.E_bkg_sun.values[i] / bkg.E_bkg.values[i] : 0.f;
+  }
+  return share;
+}
+
 SpectralField sumOf(const std::string& name, const SpectralField& a, const SpectralField& b) {
   SpectralField sum(name, a.unit, a.grid, a.facetCount);
   for (std::size_t i = 0; i < sum.values.size(); ++i) sum.values[i] = a.values[i] + b.values[i];
@@ -98,8 +107,9 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   const BackgroundResult& bkg = irradiance.background;
   std::vector<const SpectralField*> fields{&irradiance.E_dir, &irradiance.E_sky};
   std::vector<const SpectralField*> pictured{&irradiance.E_dir, &irradiance.E_sky};
+  const SpectralField sunShare = sunShareOf(bkg);
   if (scene.background.estimator != BackgroundSettings::Estimator::None) {
-    fields.insert(fields.end(), {&bkg.E_bkg, &bkg.E_bkg_sun, &bkg.E_bkg_sky});
+    fields.insert(fields.end(), {&bkg.E_bkg, &bkg.E_bkg_sun, &bkg.E_bkg_sky, &sunShare});
     pictured.insert(pictured.end(), {&bkg.E_bkg});
     if (scene.background.estimator == BackgroundSettings::Estimator::Gathering) fields.push_back(&bkg.E_bkg_stderr);
   }
