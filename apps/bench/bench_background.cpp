@@ -117,10 +117,19 @@ int main(int argc, char** argv) {
   SpectralField withSky, sunOnly;
   const double sky_s = secondsOf([&] { withSky = oneBounce(gather256, true, nullptr); });
   const double sun_s = secondsOf([&] { sunOnly = oneBounce(gather256, false, nullptr); });
-  double skyShare = 0, total = 0;
-  for (std::size_t i = 0; i < withSky.values.size(); ++i) skyShare += withSky.values[i] - sunOnly.values[i], total += withSky.values[i];
-  row("sky via background: share of E_bkg (scene total, all channels)", skyShare / total, "", "-",
-      "the paper: at most 9 %");
+  // Area-weighted share of the sky part in E_bkg, per material (the paper's Fig. 7 is the sphere's).
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    double skyPart = 0, total = 0;
+    for (std::size_t f = 0; f < n; ++f) {
+      if (scene.facets.material[f] != m) continue;
+      for (std::size_t c = 0; c < scene.grid.size(); ++c) {
+        skyPart += scene.facets.area_m2[f] * (withSky.at(f, c) - sunOnly.at(f, c));
+        total += scene.facets.area_m2[f] * withSky.at(f, c);
+      }
+    }
+    row(fmt::format("sky via background: share of E_bkg on '{}', all channels", scene.materials[m].name),
+        total > 0 ? skyPart / total : 0.0, "", "-", "the paper: at most 9 % on the sphere");
+  }
   row("sky via background: bounce time with / without (K = 256)", sky_s / sun_s, "ratio", "lower",
       "the paper: 70x, tracing the sky again from each background facet");
   row("sky via background: on / off, whole stage (trace included)", (gather256_s - sun_s + sky_s) / gather256_s, "ratio",

@@ -108,6 +108,15 @@ class SourceRadiance {
  public:
   SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {
     for (const Material& m : scene.materials) allIsotropic_ &= m.reflectance->isotropic();
+    bool fromSun = false;
+    for (const BounceTerm& term : terms) fromSun |= term.fromSun;
+    if (!fromSun) return;
+    // The sun's direction in each source's frame, once per source rather than per entry.
+    const Vec3d towardSun = scene.sun.towardSun();
+    toSun_local_.resize(scene.facets.size());
+    tbb::parallel_for(std::size_t{0}, scene.facets.size(), [&](std::size_t s) {
+      toSun_local_[s] = LocalFrame::fromNormal(toDouble(scene.facets.normal[s])).localFromWorld(towardSun);
+    });
   }
 
   // Writes L per channel of term k, source s, toward target t into `L`.
@@ -115,20 +124,13 @@ class SourceRadiance {
     const FacetTable& facets = scene_.facets;
     const ReflectanceModel& model = *scene_.materials[facets.material[s]].reflectance;
     const BounceTerm& term = terms_[k];
-    const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-    if (allIsotropic_) {  // the same radiance toward every target: no target direction needed
-      const Vec3d anyDirection(0, 0, 1);
-      if (term.fromSun) {
-        model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()), anyDirection, L);
-      } else {
-        model.radianceFromDiffuse(term.E_source->row(s), anyDirection, L);
-      }
-      return;
+    Vec3d toTarget(0, 0, 1);  // any direction, when the radiance is the same toward every target
+    if (!allIsotropic_) {
+      const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+      toTarget = frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized());  // (8)
     }
-    const Vec3d toTarget =
-        frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized());  // (8)
     if (term.fromSun) {
-      model.radianceFromDirectional(term.E_source->row(s), frame.localFromWorld(scene_.sun.towardSun()), toTarget, L);
+      model.radianceFromDirectional(term.E_source->row(s), toSun_local_[s], toTarget, L);
     } else {
       model.radianceFromDiffuse(term.E_source->row(s), toTarget, L);
     }
@@ -138,6 +140,7 @@ class SourceRadiance {
   const Scene& scene_;
   const std::vector<BounceTerm>& terms_;
   bool allIsotropic_ = true;
+  std::vector<Vec3d> toSun_local_;
 };
 
 }  // namespace
