@@ -3,9 +3,10 @@
 #pragma once
 
 #include "atmosphere/atmosphere.h"
+#include "atmosphere/sun.h"
 #include "core/quadrature.h"
 #include "core/spectral_grid.h"
-#include "reflectance/reflectance_model.h"
+#include "reflectance/material.h"
 #include "scene/facet_table.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -15,17 +16,6 @@
 #include <vector>
 
 namespace plenoscene {
-
-struct Material {
-  std::string name;
-  std::shared_ptr<const ReflectanceModel> reflectance;
-};
-
-struct Sun {
-  double zenith_rad = 0;   // world frame; > π/2 is below the horizon
-  double azimuth_rad = 0;  // from East (+x) counter-clockwise toward North (+y)
-  Vec3d towardSun() const;
-};
 
 struct SkySampling {
   QuadratureRule zenithRule = QuadratureRule::GaussLegendre;

@@ -1,10 +1,10 @@
 // The scene file reader: JSON → Scene. The format is documented in docs/scene-format.md.
-#include "atmosphere/table_atmosphere_reader.h"
+#include "atmosphere/atmosphere_reader.h"
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
-#include "reflectance/lambertian.h"
+#include "reflectance/material_reader.h"
 #include "scene/geo_origin.h"
 #include "scene/obj_loader.h"
 #include "scene/primitives.h"
@@ -19,8 +19,6 @@
 #include <map>
 
 namespace plenoscene {
-
-Vec3d Sun::towardSun() const { return directionFromAngles(zenith_rad, azimuth_rad); }
 
 SkySampling SkySampling::fromTotal(QuadratureRule rule, long samples) {
   const double target = std::sqrt(samples / 4.0);
@@ -68,47 +66,6 @@ SpectralGrid readWavelengths(const JsonReader& w) {
   }
   w.finish();
   return grid;
-}
-
-// A spectrum given as a number (constant) or {"wavelengths_nm": [...], "values": [...]}.
-std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
-                                 double lo, double hi) {
-  if (parent.isNumber(key)) {
-    return std::vector<double>(grid.size(), parent.numberInRange(key, lo, hi));
-  }
-  const JsonReader s = parent.object(key);
-  const std::vector<double> wavelengths = s.numbers("wavelengths_nm");
-  const std::vector<double> values = s.nonNegativeNumbers("values", wavelengths.size());
-  for (double v : values) {
-    if (v < lo || v > hi) s.fail("values", fmt::format("numbers in [{}, {}]", lo, hi));
-  }
-  s.finish();
-  return TabulatedSpectrum(parent.where(key), wavelengths, values).sampledOn(grid);
-}
-
-std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& grid) {
-  std::vector<Material> materials;
-  for (const std::string& name : m.keys()) {
-    const JsonReader item = m.object(name);
-    Material material;
-    material.name = name;
-    const std::string model = item.string("model", "lambertian");
-    if (model != "lambertian") item.fail("model", "\"lambertian\"");
-    material.reflectance = std::make_shared<Lambertian>(readSpectrum(item, "reflectance", grid, 0, 1));
-    item.finish();
-    materials.push_back(std::move(material));
-  }
-  if (materials.empty()) throw InputError(m.whereSelf() + ": define at least one material");
-  m.finish();
-  return materials;
-}
-
-Sun readSun(const JsonReader& s) {
-  Sun sun;
-  sun.zenith_rad = radiansFromDegrees(s.numberInRange("zenith_deg", 0, 180));
-  sun.azimuth_rad = radiansFromDegrees(s.numberInRange("azimuth_deg", -360, 360, 0));
-  s.finish();
-  return sun;
 }
 
 SkySampling readSkySampling(const JsonReader& s) {
@@ -285,18 +242,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.materials = readMaterials(root.object("materials"), scene.grid);
   scene.sun = readSun(root.object("sun"));
 
-  const JsonReader atmosphere = root.object("atmosphere");
-  const std::string model = atmosphere.string("model");
-  if (model != "table") atmosphere.fail("model", "\"table\"");
-  auto table = readTableAtmosphere(atmosphere, scene.grid);
-  if (scene.sun.zenith_rad < kPi / 2) {  // check the table's sun-zenith range now
-    try {
-      table->directTransmittance(scene.sun.zenith_rad);
-    } catch (const InputError& e) {
-      throw InputError(atmosphere.where("tau_d") + ": " + e.what() + " (the sun's zenith, /sun/zenith_deg)");
-    }
-  }
-  scene.atmosphere = std::move(table);
+  scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
 
   const nlohmann::json empty = nlohmann::json::object();
   if (root.has("accuracy")) {
