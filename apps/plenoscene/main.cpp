@@ -6,18 +6,23 @@
 
 #include <cstdio>
 #include <exception>
+#include <functional>
+#include <vector>
 
 int main(int argc, char** argv) {
   CLI::App app{"plenoscene: spectral light field of 3D scenes for optical remote sensing"};
   app.require_subcommand(1);
-  const auto simulate = plenoscene::cli::addSimulateCommand(app);
+  // Each subcommand registers its options and returns what runs it once parsed.
+  const std::vector<std::function<void()>> commands{
+      plenoscene::cli::addSimulateCommand(app),
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
-    simulate();
+    for (const auto& run : commands) run();
   } catch (const plenoscene::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
