@@ -46,6 +46,8 @@ class JsonReader {
   std::vector<std::vector<std::vector<double>>> blocks(const std::string& key, std::size_t n1, std::size_t n2,
                                                        std::size_t n3, bool nonNegative) const;
 
+  const nlohmann::json& raw(const std::string& key) const { return required(key); }  // for shapes of its own
+
   JsonReader object(const std::string& key) const;
   std::vector<JsonReader> objects(const std::string& key) const;   // an array of objects
   std::vector<std::string> keys() const;                           // for maps such as materials

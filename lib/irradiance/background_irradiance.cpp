@@ -204,7 +204,7 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   if (settings.estimator == BackgroundSettings::Estimator::None) return r;
 
   r.stages.emplace_back();
-  const TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress);
+  TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress);
   r.matrixEntries = matrix.entries();
   r.matrixBytes = matrix.bytes();
 
@@ -244,6 +244,7 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
                                         : "auto, tolerance " + std::to_string(settings.tolerance);
   bounces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.stages.push_back(bounces);
+  r.transport = std::move(matrix);
   return r;
 }
 

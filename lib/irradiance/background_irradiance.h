@@ -21,6 +21,7 @@ struct BackgroundResult {
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in
   double residualBound = 0;    // the most further bounces could add to any facet, W m-2 nm-1
+  TransportMatrix transport;  // kept: the outgoing radiance (13) weights each entry by the BRF
   std::size_t matrixEntries = 0;
   std::size_t matrixBytes = 0;
   std::vector<StageStats> stages;

@@ -21,6 +21,7 @@ struct FacetScratch {
   std::vector<Vec3f> directions;
   std::vector<Vec3d> directions_d;
   std::vector<double> weights;
+  std::vector<std::uint32_t> node;  // quadrature node of each covered direction
   std::vector<std::uint8_t> occluded;
   std::unique_ptr<SkyAccumulator> accumulator;
 };
@@ -28,7 +29,7 @@ struct FacetScratch {
 }  // namespace
 
 SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress) {
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const SkyRadiance& sky = scene.atmosphere->sky();
@@ -42,10 +43,12 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
     s.directions.resize(quadrature.size());
     s.directions_d.resize(quadrature.size());
     s.weights.resize(quadrature.size());
+    s.node.resize(quadrature.size());
     s.occluded.resize(quadrature.size());
     s.accumulator = sky.makeAccumulator();
     return s;
   });
+  if (visibility) visibility->resize(facets.size(), quadrature.size());
   tbb::combinable<std::uint64_t> rays([] { return std::uint64_t{0}; });
   Progress progress("sky", facets.size(), showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 16), [&](const auto& range) {
@@ -61,12 +64,18 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
         if (!sky.covers(d)) continue;
         s.directions_d[n] = d;
         s.directions[n] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
+        s.node[n] = static_cast<std::uint32_t>(k);
         s.weights[n++] = quadrature.weights[k];
       }
       tracer.occludedFromPoint(rayOriginAbove(facets, f), s.directions.data(), n,
                                std::numeric_limits<float>::infinity(), s.occluded.data());
       rays.local() += n;
       s.accumulator->addVisible(s.directions_d.data(), s.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
+      if (visibility) {
+        for (std::size_t k = 0; k < n; ++k) {
+          if (!s.occluded[k]) visibility->set(f, s.node[k]);
+        }
+      }
       s.accumulator->finish(E_sky.row(f));  // (5)
     }
     progress.add(range.size());

@@ -6,12 +6,14 @@
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "irradiance/sky_quadrature.h"
+#include "irradiance/sky_visibility.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
 namespace plenoscene {
 
+// When `visibility` is given, it receives V for every facet and quadrature node.
 SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress);
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility = nullptr);
 
 }  // namespace plenoscene

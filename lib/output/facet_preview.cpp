@@ -15,9 +15,19 @@
 
 namespace plenoscene {
 
-std::string nameOf(PreviewView view) { return view == PreviewView::Top ? "top" : "side"; }
+PreviewCamera PreviewCamera::side() {
+  const double elevation = radiansFromDegrees(30.0);
+  return {"side", "side view (from the South, 30° up)", Vec3d(0, -std::cos(elevation), std::sin(elevation))};
+}
 
-FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, PreviewView view, int longSide_px) {
+PreviewCamera PreviewCamera::along(double zenith_rad, double azimuth_rad, std::string name) {
+  return {std::move(name),
+          fmt::format("seen from zenith {:g}°, azimuth {:g}°", degreesFromRadians(zenith_rad),
+                      degreesFromRadians(azimuth_rad)),
+          directionFromAngles(zenith_rad, azimuth_rad)};
+}
+
+FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const PreviewCamera& camera, int longSide_px) {
   Vec3d lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
   for (std::size_t f = 0; f < scene.facets.size(); ++f) {
     if (!scene.facets.valid[f]) continue;
@@ -30,16 +40,16 @@ FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, PreviewVi
     }
   }
   FacetImage image;
-  image.view = view;
+  image.camera = camera;
   if (lo.x > hi.x) {  // nothing valid to draw
     image.width = image.height = longSide_px;
     image.facetOfPixel.assign(std::size_t(longSide_px) * longSide_px, -1);
     return image;
   }
-  const double elevation = radiansFromDegrees(30.0);
-  const Vec3d forward = view == PreviewView::Top ? Vec3d(0, 0, -1)
-                                                 : Vec3d(0, std::cos(elevation), -std::sin(elevation));
-  const Vec3d right(1, 0, 0);
+  const Vec3d forward = -camera.towardViewer.normalized();
+  // Image x along forward × Up (East for a camera looking North), or East looking straight down.
+  const Vec3d across = forward % Vec3d(0, 0, 1);
+  const Vec3d right = across.length2() > 1e-12 ? across.normalized() : Vec3d(1, 0, 0);
   const Vec3d up = right % forward;
   // Extent of the bounding box across the image plane.
   double uMin = INFINITY, uMax = -INFINITY, vMin = INFINITY, vMax = -INFINITY;

@@ -13,22 +13,26 @@
 
 namespace plenoscene {
 
-enum class PreviewView {
-  Top,  // looking straight down, North up
-  Side  // from the South, 30° above the horizon
-};
+// An orthographic view of the scene from a direction.
+struct PreviewCamera {
+  std::string name;    // in file names, e.g. "top"
+  std::string title;   // in pictures, e.g. "top view"
+  Vec3d towardViewer;  // unit world direction from the scene toward the camera
 
-std::string nameOf(PreviewView view);
+  static PreviewCamera top() { return {"top", "top view", Vec3d(0, 0, 1)}; }  // North up
+  static PreviewCamera side();                                                 // from the South, 30° up
+  static PreviewCamera along(double zenith_rad, double azimuth_rad, std::string name);  // titled with its angles
+};
 
 // Which facet each pixel sees; computed once per view and shared by every picture.
 struct FacetImage {
-  PreviewView view = PreviewView::Top;
+  PreviewCamera camera;
   int width = 0;
   int height = 0;
   std::vector<std::int64_t> facetOfPixel;  // row-major from the top-left; -1: background
 };
 
-FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, PreviewView view, int longSide_px);
+FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const PreviewCamera& camera, int longSide_px);
 
 struct ColourScale {
   double lo = 0;

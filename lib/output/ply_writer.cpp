@@ -27,14 +27,14 @@ std::string header(const Scene& scene, const std::vector<const SpectralField*>& 
   h += "comment frame: x East, y North, z Up, metres, relative to origin_m\n";
   h += fmt::format("comment origin_m {:.3f} {:.3f} {:.3f}\n", o.x, o.y, o.z);
   if (!scene.crs.empty()) h += "comment crs " + scene.crs + "\n";
-  for (const SpectralField* f : fields) h += fmt::format("comment unit {} {}\n", f->name, f->unit);
+  for (const SpectralField* f : fields) h += fmt::format("comment unit {}{} {}\n", f->name, f->qualifier, f->unit);
   h += fmt::format("element vertex {}\n", scene.mesh.vertices_m.size());
   h += "property float x\nproperty float y\nproperty float z\n";
   h += fmt::format("element face {}\n", scene.facets.size());
   h += "property list uchar uint vertex_indices\n";
   h += "property uint material\nproperty uchar valid\nproperty float area_m2\n";
   for (const SpectralField* f : fields) {
-    for (std::size_t c = 0; c < f->channels(); ++c) h += fmt::format("property float {}_{}\n", f->name, f->grid.label(c));
+    for (std::size_t c = 0; c < f->channels(); ++c) h += fmt::format("property float {}_{}{}\n", f->name, f->grid.label(c), f->qualifier);
   }
   return h + "end_header\n";
 }

@@ -58,6 +58,9 @@ struct Scene {
   SkySampling sky;
   BackgroundSettings background;
   PreviewSettings previews;
+  // Directions toward which `simulate` writes L_o (formula 13): world zenith and
+  // azimuth of the direction toward the viewer, radians.
+  std::vector<std::pair<double, double>> viewDirections_rad;
   std::string crs;  // coordinate reference system of world coordinates, if stated
   LocalMesh mesh;
   FacetTable facets;

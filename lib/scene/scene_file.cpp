@@ -211,21 +211,40 @@ std::vector<std::size_t> previewChannels(const JsonReader& p, const SpectralGrid
   return channels;
 }
 
-PreviewSettings readPreviews(const JsonReader& root, const SpectralGrid& grid) {
-  PreviewSettings previews;
-  if (!root.has("output")) {
-    previews.channels = previewChannels(JsonReader(nlohmann::json::object(), root.file(), "/output/previews"), grid);
-    return previews;
+// (zenith, azimuth) pairs in degrees; the paper's three directions by default.
+std::vector<std::pair<double, double>> readViewDirections(const JsonReader& o) {
+  std::vector<std::pair<double, double>> views;
+  if (!o.has("view_directions_deg")) {
+    for (const auto& [zenith, azimuth] : {std::pair{0.0, 0.0}, {30.0, 120.0}, {60.0, 240.0}}) {
+      views.emplace_back(radiansFromDegrees(zenith), radiansFromDegrees(azimuth));
+    }
+    return views;
   }
-  const JsonReader o = root.object("output");
+  const nlohmann::json& list = o.raw("view_directions_deg");
+  if (!list.is_array()) o.fail("view_directions_deg", "an array of [zenith, azimuth] pairs");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& pair = list[i];
+    const bool ok = pair.is_array() && pair.size() == 2 && pair[0].is_number() && pair[1].is_number() &&
+                    pair[0].get<double>() >= 0 && pair[0].get<double>() < 90 && std::isfinite(pair[1].get<double>());
+    if (!ok) {
+      throw InputError(fmt::format("{}/{}: expected [zenith, azimuth] in degrees with zenith in [0, 90), got {}",
+                                   o.where("view_directions_deg"), i, pair.dump()));
+    }
+    views.emplace_back(radiansFromDegrees(pair[0].get<double>()), radiansFromDegrees(pair[1].get<double>()));
+  }
+  return views;
+}
+
+void readOutput(const JsonReader& root, Scene& scene) {
   const nlohmann::json empty = nlohmann::json::object();
+  const JsonReader o = root.has("output") ? root.object("output") : JsonReader(empty, root.file(), "/output");
   const JsonReader p = o.has("previews") ? o.object("previews") : JsonReader(empty, root.file(), "/output/previews");
-  previews.enabled = p.boolean("enabled", true);
-  previews.size_px = static_cast<int>(p.integer("size_px", 64, 8192, previews.size_px));
-  previews.channels = previewChannels(p, grid);
+  scene.previews.enabled = p.boolean("enabled", true);
+  scene.previews.size_px = static_cast<int>(p.integer("size_px", 64, 8192, scene.previews.size_px));
+  scene.previews.channels = previewChannels(p, scene.grid);
   p.finish();
+  scene.viewDirections_rad = readViewDirections(o);
   o.finish();
-  return previews;
 }
 
 }  // namespace
@@ -252,7 +271,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
     if (accuracy.has("background")) scene.background = readBackgroundSettings(accuracy.object("background"));
     accuracy.finish();
   }
-  scene.previews = readPreviews(root, scene.grid);
+  readOutput(root, scene);
 
   std::map<std::string, std::uint32_t> materialIds;
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {

@@ -5,6 +5,7 @@
 #include "output/atomic_file.h"
 #include "output/facet_preview.h"
 #include "output/ply_writer.h"
+#include "radiance/outgoing_radiance.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 
 namespace plenoscene {
 namespace {
@@ -35,34 +37,49 @@ SpectralField sumOf(const std::string& name, const SpectralField& a, const Spect
   return sum;
 }
 
-std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& tracer,
-                                       const std::vector<const SpectralField*>& fields, const std::string& folder) {
+// Pictures of some fields seen from one camera.
+struct PreviewSet {
+  PreviewCamera camera;
+  std::vector<const SpectralField*> fields;
+};
+
+std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& tracer, const std::vector<PreviewSet>& sets,
+                                       const std::string& folder) {
   std::filesystem::create_directories(folder);
+  // Fields of one name (e.g. L_o toward every view direction) share one colour scale.
+  std::map<std::string, ColourScale> scales;
+  for (const PreviewSet& set : sets) {
+    for (const SpectralField* field : set.fields) {
+      const ColourScale s = colourScaleOf(*field, scene.previews.channels, scene.facets);
+      auto [it, inserted] = scales.emplace(field->name, s);
+      if (!inserted) it->second = {std::min(it->second.lo, s.lo), std::max(it->second.hi, s.hi)};
+    }
+  }
   struct Picture {
-    const FacetImage* image;
+    std::size_t image;
     const SpectralField* field;
     std::size_t channel;
-    ColourScale scale;
     std::string name;
   };
-  const std::vector<FacetImage> images{castFacetImage(scene, tracer, PreviewView::Top, scene.previews.size_px),
-                                       castFacetImage(scene, tracer, PreviewView::Side, scene.previews.size_px)};
+  std::vector<FacetImage> images;
   std::vector<Picture> pictures;
-  for (const FacetImage& image : images) {
-    for (const SpectralField* field : fields) {
-      const ColourScale scale = colourScaleOf(*field, scene.previews.channels, scene.facets);
+  for (const PreviewSet& set : sets) {
+    images.push_back(castFacetImage(scene, tracer, set.camera, scene.previews.size_px));
+    for (const SpectralField* field : set.fields) {
       for (std::size_t c : scene.previews.channels) {
-        pictures.push_back({&image, field, c, scale,
-                            fmt::format("{}_{}_{}.png", field->name, scene.grid.label(c), nameOf(image.view))});
+        pictures.push_back({images.size() - 1, field, c,
+                            fmt::format("{}_{}{}_{}.png", field->name, scene.grid.label(c), field->qualifier,
+                                        set.camera.name)});
       }
     }
   }
   // PNG compression dominates: pictures are encoded in parallel.
   tbb::parallel_for(std::size_t{0}, pictures.size(), [&](std::size_t i) {
     const Picture& p = pictures[i];
-    const std::string title = fmt::format("{} at {} — {} view — {}", p.field->name, scene.grid.label(p.channel),
-                                          nameOf(p.image->view), scene.name);
-    writeFacetPreview(folder + "/" + p.name, *p.image, *p.field, p.channel, p.scale, title);
+    const FacetImage& image = images[p.image];
+    const std::string title = fmt::format("{}{} at {} — {} — {}", p.field->name, p.field->qualifier,
+                                          scene.grid.label(p.channel), image.camera.title, scene.name);
+    writeFacetPreview(folder + "/" + p.name, image, *p.field, p.channel, scales.at(p.field->name), title);
   });
   std::vector<std::string> written;
   for (const Picture& p : pictures) written.push_back("previews/" + p.name);
@@ -76,8 +93,9 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
   result.stages.emplace_back();
   result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back());
   result.stages.emplace_back();
-  result.E_sky = computeSkyIrradiance(scene, tracer, SkyQuadrature::make(scene.sky), result.stages.back(),
-                                      showProgress);
+  result.quadrature = SkyQuadrature::make(scene.sky);
+  result.E_sky = computeSkyIrradiance(scene, tracer, result.quadrature, result.stages.back(), showProgress,
+                                      &result.skyVisibility);
   result.background = computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky, showProgress);
   result.stages.insert(result.stages.end(), result.background.stages.begin(), result.background.stages.end());
   result.E_in = sumOf("E_in", sumOf("E_in", result.E_dir, result.E_sky), result.background.E_bkg);  // (1)
@@ -115,17 +133,33 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   }
   fields.push_back(&irradiance.E_in);
   pictured.push_back(&irradiance.E_in);
+  // Formula (13) toward the scene's view directions.
+  const OutgoingRadiance radiance(scene, irradiance.quadrature, irradiance.skyVisibility, irradiance.E_dir,
+                                  irradiance.E_sky, bkg);
+  std::vector<SpectralField> L_o;
+  timed("outgoing radiance", [&] { L_o = outgoingRadianceFields(scene, radiance, scene.viewDirections_rad); });
+  for (const SpectralField& f : L_o) fields.push_back(&f);
+
   std::vector<std::string> outputs{"facets.ply"};
   timed("write facets.ply", [&] { writeFacetsPly(outputDirectory + "/facets.ply", scene, fields); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
-      const auto written = writePreviews(scene, *tracer, pictured, outputDirectory + "/previews");
+      std::vector<PreviewSet> sets{{PreviewCamera::top(), pictured}, {PreviewCamera::side(), pictured}};
+      for (std::size_t d = 0; d < L_o.size(); ++d) {  // the paper's Fig. 8: each seen from its own direction
+        const auto& [zenith, azimuth] = scene.viewDirections_rad[d];
+        sets.push_back({PreviewCamera::along(zenith, azimuth, "view"), {&L_o[d]}});
+      }
+      const auto written = writePreviews(scene, *tracer, sets, outputDirectory + "/previews");
       outputs.insert(outputs.end(), written.begin(), written.end());
     });
   }
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));
   addBackgroundToReport(report, scene, bkg);
+  report["outgoing_radiance"] = {
+      {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},
+      {"view_directions", L_o.size()},
+      {"incident_distribution_bytes_per_facet", radiance.incidentBytesPerFacet()}};
   writeTextFileAtomically(outputDirectory + "/report.json", report.dump(2) + "\n");
   return report;
 }

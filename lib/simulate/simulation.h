@@ -6,6 +6,8 @@
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "irradiance/background_irradiance.h"
+#include "irradiance/sky_quadrature.h"
+#include "irradiance/sky_visibility.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
@@ -19,6 +21,8 @@ namespace plenoscene {
 struct IrradianceResult {
   SpectralField E_dir;
   SpectralField E_sky;
+  SkyQuadrature quadrature;
+  SkyVisibility skyVisibility;  // V per facet and quadrature node, for formula (13)
   BackgroundResult background;
   SpectralField E_in;  // (1) = E_dir + E_sky + E_bkg
   std::vector<StageStats> stages;

@@ -1,0 +1,56 @@
+// Formula (13): the radiance a facet sends toward any direction, from what it receives —
+//   Lo(ω_o) = ρ(ω_s, ω_o)/π · E_dir                                  (the sun, one direction)
+//           + Σ_k V_k w_k Ls(ω_k) · ρ(ω_k, ω_o)/π                   (the sky, quadrature nodes)
+//           + Σ_e w_e L(s_e → t) · ρ(ω_e, ω_o)/π                    (the other facets, transport row)
+// The incident distribution is kept per facet as the sky-visibility bits of the
+// quadrature (24 bytes for 180 directions), its row of the transport matrix (8 bytes per
+// entry) and the irradiance fields, so Lo toward any direction needs no ray.
+// Shared read-only; toward() may be called from many threads.
+#pragma once
+
+#include "core/local_frame.h"
+#include "core/spectral_field.h"
+#include "irradiance/background_irradiance.h"
+#include "irradiance/sky_quadrature.h"
+#include "irradiance/sky_visibility.h"
+#include "scene/scene.h"
+
+#include <vector>
+
+namespace plenoscene {
+
+class OutgoingRadiance {
+ public:
+  OutgoingRadiance(const Scene& scene, const SkyQuadrature& quadrature, const SkyVisibility& visibility,
+                   const SpectralField& E_dir, const SpectralField& E_sky, const BackgroundResult& background);
+
+  // L (W m-2 sr-1 nm-1) per channel toward each unit world direction, written to
+  // L[d · channels + c]; 0 toward directions below the facet's horizon. With
+  // `isotropicShortcut`, a target whose model is isotropic (Lambertian) takes ρ·E_in/π.
+  void toward(std::size_t facet, const std::vector<Vec3d>& toViewer_world, float* L,
+              bool isotropicShortcut = true) const;
+
+  // Memory that keeps the incident distribution, per facet, in bytes (fields excluded).
+  double incidentBytesPerFacet() const;
+
+ private:
+  void addSun(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
+  void addSky(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
+  void addBackground(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local,
+                     float* L) const;
+
+  const Scene& scene_;
+  const SkyQuadrature& quadrature_;
+  const SkyVisibility& visibility_;
+  const SpectralField& E_dir_;
+  const SpectralField& E_sky_;
+  const BackgroundResult& background_;
+  SpectralField diffuse_;  // E_sky + E_bkg: what the sources send as diffuse light
+};
+
+// Lo toward each view direction (zenith, azimuth in the world frame, radians) on every
+// facet, one field per direction named L_o with qualifier "_<zenith>_<azimuth>" (degrees).
+std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,
+                                                  const std::vector<std::pair<double, double>>& views_rad);
+
+}  // namespace plenoscene
