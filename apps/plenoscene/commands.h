@@ -10,4 +10,7 @@ namespace plenoscene::cli {
 // Adds `simulate` to the app; the returned function runs it once arguments are parsed.
 std::function<void()> addSimulateCommand(CLI::App& app);
 
+// Adds `brf` (evaluate a reflectance model on an angle grid; docs/reflectance.md).
+std::function<void()> addBrfCommand(CLI::App& app);
+
 }  // namespace plenoscene::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   // Each subcommand registers its options and returns what runs it once parsed.
   const std::vector<std::function<void()>> commands{
       plenoscene::cli::addSimulateCommand(app),
+      plenoscene::cli::addBrfCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -15,6 +15,9 @@ class Lambertian final : public ReflectanceModel {
   double brf(const Vec3d&, const Vec3d&, std::size_t channel) const override { return reflectance_[channel]; }
   bool isotropic() const override { return true; }
   double largestAlbedo(std::size_t channel) const override { return reflectance_[channel]; }
+  double directionalAlbedo(const Vec3d& toIncident_local, std::size_t channel) const override {
+    return toIncident_local.z > 0 ? reflectance_[channel] : 0.0;
+  }
   void radianceFromDirectional(const float* E, const Vec3d&, const Vec3d&, float* L) const override;
   void radianceFromDiffuse(const float* E, const Vec3d&, float* L) const override;
 

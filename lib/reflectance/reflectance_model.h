@@ -29,6 +29,13 @@ class ReflectanceModel {
   // most a facet can send back of what it receives (bounds for bounces use it).
   virtual double largestAlbedo(std::size_t channel) const = 0;
 
+  // The directional-hemispherical reflectance (black-sky albedo) for light arriving from
+  // ω_i: A(ω_i) = ∫ρ(ω_i, ω) cos θ dω/π over the facet's upper hemisphere; 0 when ω_i is
+  // below the horizon. Energy checks use it: a facet sends back A·E of the E it receives.
+  // The default integrates brf() by quadrature (Gauss–Legendre in cos θ, 48 × 96 nodes);
+  // models override it with something cheaper.
+  virtual double directionalAlbedo(const Vec3d& toIncident_local, std::size_t channel) const;
+
   // Radiance toward ω_o (W m⁻² sr⁻¹ nm⁻¹) from irradiance E (W m⁻² nm⁻¹) arriving along
   // one direction ω_i: L = ρ(ω_i, ω_o)/π · E (the first term of formula 13).
   virtual void radianceFromDirectional(const float* E, const Vec3d& toIncident_local, const Vec3d& toOutgoing_local,

@@ -258,7 +258,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.name = root.string("name", stem == "scene" ? path.parent_path().filename().string() : stem);
   scene.description = root.string("description", "");
   scene.grid = readWavelengths(root.object("wavelengths"));
-  scene.materials = readMaterials(root.object("materials"), scene.grid);
+  scene.materials = readMaterials(root.object("materials"), scene.grid, baseDirectory);
   scene.sun = readSun(root.object("sun"));
 
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);

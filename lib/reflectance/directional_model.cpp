@@ -1,0 +1,182 @@
+#include "reflectance/directional_model.h"
+
+#include "core/quadrature.h"
+#include "core/units.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace plenoscene {
+
+namespace {
+
+// Nodes and weights of ∫₀¹ f(μ) dμ: Gauss–Legendre on three panels, finer toward the
+// horizon where the parametric models change fastest.
+const Quadrature1D& cosineQuadrature() {
+  static const Quadrature1D rule = [] {
+    Quadrature1D all;
+    const double edges[] = {0.0, 0.05, 0.3, 1.0};
+    for (int p = 0; p < 3; ++p) {
+      const Quadrature1D q = makeQuadrature(QuadratureRule::GaussLegendre, 16, edges[p], edges[p + 1]);
+      all.nodes.insert(all.nodes.end(), q.nodes.begin(), q.nodes.end());
+      all.weights.insert(all.weights.end(), q.weights.begin(), q.weights.end());
+    }
+    return all;
+  }();
+  return rule;
+}
+
+const Quadrature1D& azimuthQuadrature() {
+  static const Quadrature1D rule = makePeriodicQuadrature(96, 0.0, 2 * kPi);
+  return rule;
+}
+
+void raiseToGrazing(double& cosine, double& sine) {
+  if (cosine < kGrazingCosine) {
+    cosine = kGrazingCosine;
+    sine = std::sqrt(1 - kGrazingCosine * kGrazingCosine);
+  }
+}
+
+}  // namespace
+
+BrfGeometry brfGeometry(const Vec3d& in, const Vec3d& out) {
+  BrfGeometry g;
+  g.cos_in = std::min(in.z, 1.0);
+  g.cos_out = std::min(out.z, 1.0);
+  const double tIn = std::hypot(in.x, in.y), tOut = std::hypot(out.x, out.y);
+  g.sin_in = tIn;
+  g.sin_out = tOut;
+  if (tIn > 0 && tOut > 0) {
+    // φ = φ_out − φ_in: cos from the dot product, sin from the cross product of the
+    // tangential parts (0 when the viewer is on the sun's side: backscatter).
+    g.cos_phi = std::clamp((in.x * out.x + in.y * out.y) / (tIn * tOut), -1.0, 1.0);
+    g.sin_phi = std::clamp((in.x * out.y - in.y * out.x) / (tIn * tOut), -1.0, 1.0);
+  }
+  raiseToGrazing(g.cos_in, g.sin_in);
+  raiseToGrazing(g.cos_out, g.sin_out);
+  return g;
+}
+
+BrfGeometry brfGeometryFromAngles(double zenithIn, double zenithOut, double phi) {
+  BrfGeometry g;
+  g.cos_in = std::cos(zenithIn), g.sin_in = std::sin(zenithIn);
+  g.cos_out = std::cos(zenithOut), g.sin_out = std::sin(zenithOut);
+  g.cos_phi = std::cos(phi), g.sin_phi = std::sin(phi);
+  raiseToGrazing(g.cos_in, g.sin_in);
+  raiseToGrazing(g.cos_out, g.sin_out);
+  return g;
+}
+
+std::pair<Vec3d, Vec3d> directionsFromAngles(double zenithIn, double zenithOut, double phi) {
+  return {Vec3d(std::sin(zenithIn), 0, std::cos(zenithIn)),
+          Vec3d(std::sin(zenithOut) * std::cos(phi), std::sin(zenithOut) * std::sin(phi), std::cos(zenithOut))};
+}
+
+double DirectionalModel::brf(const BrfGeometry& g, std::size_t channel) const {
+  const double rho = evaluate(g, channel);
+  return rho > 0 ? rho : 0.0;  // kernel sums can dip below 0 at grazing angles (as DISORT 3 clips)
+}
+
+double DirectionalModel::brf(const Vec3d& in, const Vec3d& out, std::size_t channel) const {
+  if (!(in.z > 0) || !(out.z > 0)) return 0.0;
+  return brf(brfGeometry(in, out), channel);
+}
+
+// First term of formula (13): L = ρ(ω_i, ω_o)/π · E.
+void DirectionalModel::radianceFromDirectional(const float* E, const Vec3d& in, const Vec3d& out, float* L) const {
+  if (!(in.z > 0) || !(out.z > 0)) {
+    std::fill(L, L + channels_, 0.0f);
+    return;
+  }
+  const BrfGeometry g = brfGeometry(in, out);
+  for (std::size_t c = 0; c < channels_; ++c) L[c] = static_cast<float>(brf(g, c) / kPi * E[c]);
+}
+
+double DirectionalModel::tableValue(const std::vector<float>& table, double cosZenith, std::size_t c) const {
+  const double t = std::acos(std::min(cosZenith, 1.0)) * (kTableIntervals / (0.5 * kPi));
+  const int j = std::min(static_cast<int>(t), kTableIntervals - 1);
+  const double w = t - j;
+  return (1 - w) * table[std::size_t(j) * channels_ + c] + w * table[std::size_t(j + 1) * channels_ + c];
+}
+
+// L = (1/π)·D(θ_o)·E for a diffuse irradiance E (sky and background terms of formula 13).
+void DirectionalModel::radianceFromDiffuse(const float* E, const Vec3d& out, float* L) const {
+  if (!(out.z > 0)) {
+    std::fill(L, L + channels_, 0.0f);
+    return;
+  }
+  const double t = std::acos(std::min(out.z, 1.0)) * (kTableIntervals / (0.5 * kPi));
+  const int j = std::min(static_cast<int>(t), kTableIntervals - 1);
+  const float w = static_cast<float>(t - j);
+  const float* lo = &diffuseOverPi_[std::size_t(j) * channels_];
+  const float* hi = lo + channels_;
+  for (std::size_t c = 0; c < channels_; ++c) L[c] = ((1 - w) * lo[c] + w * hi[c]) * E[c];
+}
+
+double DirectionalModel::directionalAlbedo(const Vec3d& in, std::size_t channel) const {
+  if (!(in.z > 0)) return 0.0;
+  return tableValue(albedo_, in.z, channel);
+}
+
+double DirectionalModel::albedoByQuadrature(double zenithIn, std::size_t channel) const {
+  const Quadrature1D& mu = cosineQuadrature();
+  const Quadrature1D& phi = azimuthQuadrature();
+  double sum = 0;
+  for (std::size_t a = 0; a < mu.nodes.size(); ++a) {
+    const double zenithOut = std::acos(mu.nodes[a]);
+    for (std::size_t b = 0; b < phi.nodes.size(); ++b) {
+      sum += mu.weights[a] * phi.weights[b] * mu.nodes[a] *
+             brf(brfGeometryFromAngles(zenithIn, zenithOut, phi.nodes[b]), channel);
+    }
+  }
+  return sum / kPi;
+}
+
+double DirectionalModel::diffuseFactorByQuadrature(double zenithOut, std::size_t channel) const {
+  const Quadrature1D& mu = cosineQuadrature();
+  const Quadrature1D& phi = azimuthQuadrature();
+  double sum = 0;
+  for (std::size_t a = 0; a < mu.nodes.size(); ++a) {
+    const double zenithIn = std::acos(mu.nodes[a]);
+    for (std::size_t b = 0; b < phi.nodes.size(); ++b) {
+      sum += mu.weights[a] * phi.weights[b] * mu.nodes[a] *
+             brf(brfGeometryFromAngles(zenithIn, zenithOut, phi.nodes[b]), channel);
+    }
+  }
+  return sum / kPi;
+}
+
+void DirectionalModel::tabulate() {
+  const std::size_t nodes = kTableIntervals + 1;
+  albedo_.assign(nodes * channels_, 0.0f);
+  diffuseOverPi_.assign(nodes * channels_, 0.0f);
+  largestAlbedo_.assign(channels_, 0.0);
+  // Channels with the same parameters share one computation (constant spectra are common).
+  std::map<std::vector<double>, std::size_t> firstWithKey;
+  std::vector<std::size_t> source(channels_);
+  std::vector<std::size_t> distinct;
+  for (std::size_t c = 0; c < channels_; ++c) {
+    const auto [it, inserted] = firstWithKey.emplace(parameterKey(c), c);
+    source[c] = it->second;
+    if (inserted) distinct.push_back(c);
+  }
+  tbb::parallel_for(std::size_t{0}, nodes * distinct.size(), [&](std::size_t k) {
+    const std::size_t node = k % nodes, c = distinct[k / nodes];
+    const double zenith = 0.5 * kPi * double(node) / kTableIntervals;
+    albedo_[node * channels_ + c] = static_cast<float>(albedoByQuadrature(zenith, c));
+    diffuseOverPi_[node * channels_ + c] = static_cast<float>(diffuseFactorByQuadrature(zenith, c) / kPi);
+  });
+  for (std::size_t c = 0; c < channels_; ++c) {
+    for (std::size_t node = 0; node < nodes; ++node) {
+      albedo_[node * channels_ + c] = albedo_[node * channels_ + source[c]];
+      diffuseOverPi_[node * channels_ + c] = diffuseOverPi_[node * channels_ + source[c]];
+      largestAlbedo_[c] = std::max(largestAlbedo_[c], double(albedo_[node * channels_ + c]));
+    }
+  }
+}
+
+}  // namespace plenoscene
