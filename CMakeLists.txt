@@ -23,6 +23,9 @@ find_package(Catch2 2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(PNG REQUIRED)
+pkg_check_modules(HEALPIX REQUIRED IMPORTED_TARGET healpix_cxx)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion)
 

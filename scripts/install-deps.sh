@@ -8,6 +8,7 @@ packages=(
   libopenexr-dev libimath-dev
   catch2 libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libfmt-dev
   libcairo2-dev libpng-dev fonts-dejavu-core
+  libhealpix-cxx-dev
 )
 missing=()
 for p in "${packages[@]}"; do

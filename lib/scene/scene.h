@@ -41,6 +41,15 @@ struct BackgroundSettings {
   std::uint64_t seed = 1;
 };
 
+// The light-field store (lightfield.vdb): lobes per voxel and wavelength.
+struct StoreSettings {
+  bool enabled = true;
+  std::string basis = "sh";  // "sh" (real spherical harmonics) or "healpix" (radiance at equal-area directions)
+  int order = 4;             // SH degree, or HEALPix N_side
+  double voxelSize_m = 0;    // 0: twice the median facet edge
+  bool halfFloats = false;
+};
+
 struct PreviewSettings {
   bool enabled = true;
   int size_px = 640;
@@ -58,6 +67,7 @@ struct Scene {
   SkySampling sky;
   BackgroundSettings background;
   PreviewSettings previews;
+  StoreSettings store;
   // Directions toward which `simulate` writes L_o (formula 13): world zenith and
   // azimuth of the direction toward the viewer, radians.
   std::vector<std::pair<double, double>> viewDirections_rad;

@@ -235,6 +235,22 @@ std::vector<std::pair<double, double>> readViewDirections(const JsonReader& o) {
   return views;
 }
 
+StoreSettings readStore(const JsonReader& s) {
+  StoreSettings store;
+  store.enabled = s.boolean("enabled", store.enabled);
+  store.basis = s.string("basis", store.basis);
+  if (store.basis != "sh" && store.basis != "healpix") s.fail("basis", "\"sh\" or \"healpix\"");
+  store.order = static_cast<int>(s.integer("order", 0, 64, store.basis == "sh" ? 4 : 4));
+  if (store.basis == "healpix" && (store.order < 1 || (store.order & (store.order - 1)) != 0)) {
+    s.fail("order", "a power of two (HEALPix N_side) for the healpix basis");
+  }
+  if (store.basis == "sh" && store.order > 16) s.fail("order", "an SH degree in [0, 16]");
+  store.voxelSize_m = s.numberInRange("voxel_size_m", 1e-6, 1e6, 0);
+  store.halfFloats = s.boolean("half_floats", store.halfFloats);
+  s.finish();
+  return store;
+}
+
 void readOutput(const JsonReader& root, Scene& scene) {
   const nlohmann::json empty = nlohmann::json::object();
   const JsonReader o = root.has("output") ? root.object("output") : JsonReader(empty, root.file(), "/output");
@@ -244,6 +260,7 @@ void readOutput(const JsonReader& root, Scene& scene) {
   scene.previews.channels = previewChannels(p, scene.grid);
   p.finish();
   scene.viewDirections_rad = readViewDirections(o);
+  if (o.has("store")) scene.store = readStore(o.object("store"));
   o.finish();
 }
 

@@ -5,7 +5,11 @@
 #include "output/atomic_file.h"
 #include "output/facet_preview.h"
 #include "output/ply_writer.h"
+#include "core/units.h"
 #include "radiance/outgoing_radiance.h"
+#include "store/lightfield_file.h"
+#include "store/lobe_error.h"
+#include "store/voxel_lobes.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
@@ -86,6 +90,50 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
   return written;
 }
 
+// Lobes per voxel, their reconstruction error, and lightfield.vdb.
+template <class Timed>
+nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, const std::string& path, Timed& timed) {
+  const std::unique_ptr<LobeBasis> basis = makeLobeBasis(scene.store.basis, scene.store.order);
+  const double voxelSize = scene.store.voxelSize_m > 0 ? scene.store.voxelSize_m : defaultVoxelSize(scene.facets);
+  VoxelLobes lobes;
+  timed("store lobes", [&] { lobes = buildVoxelLobes(scene, radiance, *basis, voxelSize); });
+  LobeError error;
+  timed("store lobe error", [&] {
+    error = measureLobeError(scene, radiance, *basis, lobes, std::max<std::size_t>(1, lobes.voxels.size() / 500), 64);
+  });
+  StoreDescription d;
+  d.grid = scene.grid;
+  d.basis = basis->name();
+  d.order = basis->order();
+  d.origin_m = scene.mesh.origin_m;
+  d.crs = scene.crs;
+  d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
+  d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
+  d.atmosphere = scene.atmosphere->description();
+  d.settings = {{"scene", scene.file},
+                {"sky", {{"rule", nameOf(scene.sky.zenithRule)}, {"zenith_samples", scene.sky.zenithSamples},
+                         {"azimuth_samples", scene.sky.azimuthSamples}}},
+                {"background_rays", scene.background.raysPerFacet},
+                {"voxel_size_m", voxelSize}};
+  d.halfFloats = scene.store.halfFloats;
+  timed("write lightfield.vdb", [&] { writeLightField(path, lobes, d); });
+  const double fileBytes = static_cast<double>(std::filesystem::file_size(path));
+  const std::size_t V = std::max<std::size_t>(1, lobes.voxels.size());
+  return {{"file", "lightfield.vdb"},
+          {"basis", d.basis},
+          {"order", d.order},
+          {"coefficients_per_lobe", basis->size()},
+          {"voxel_size_m", voxelSize},
+          {"active_voxels", lobes.voxels.size()},
+          {"file_bytes", fileBytes},
+          {"file_bytes_per_voxel", fileBytes / V},
+          {"value_bytes_per_voxel", (lobes.channels + 1) * basis->size() * (d.halfFloats ? 2 : 4) + 4},
+          {"reconstruction_error", {{"against", "direct evaluation of formula (13) at 64 golden-spiral directions"},
+                                    {"rms_relative", error.rms},
+                                    {"largest_relative", error.largest},
+                                    {"voxels_checked", error.voxelsChecked}}}};
+}
+
 }  // namespace
 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
@@ -141,6 +189,11 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   for (const SpectralField& f : L_o) fields.push_back(&f);
 
   std::vector<std::string> outputs{"facets.ply"};
+  nlohmann::json storeReport;
+  if (scene.store.enabled) {
+    storeReport = writeStore(scene, radiance, outputDirectory + "/lightfield.vdb", timed);
+    outputs.push_back("lightfield.vdb");
+  }
   timed("write facets.ply", [&] { writeFacetsPly(outputDirectory + "/facets.ply", scene, fields); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
@@ -156,6 +209,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));
   addBackgroundToReport(report, scene, bkg);
+  if (!storeReport.is_null()) report["store"] = storeReport;
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},
       {"view_directions", L_o.size()},

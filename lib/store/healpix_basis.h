@@ -1,0 +1,36 @@
+// Radiance at the centres of the 12·N_side² equal-area HEALPix pixels (Górski et al. 2005,
+// ApJ 622:759; libhealpix-cxx), interpolated between the four nearest pixel centres by
+// HEALPix's own bilinear rule, weighted by the projected area at each node so that a node
+// from which nothing is seen does not pull the lobe toward zero. Reproduces its nodes
+// exactly.
+#pragma once
+
+#include "store/lobe_basis.h"
+
+#include <memory>
+
+namespace plenoscene {
+
+class HealpixBasis final : public LobeBasis {
+ public:
+  explicit HealpixBasis(int nside);
+  ~HealpixBasis() override;
+
+  std::string name() const override { return "healpix"; }
+  int order() const override { return nside_; }
+  std::size_t size() const override { return directions_.size(); }
+  const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
+  void fit(const float* values, const float* weights, float* coefficients) const override;
+  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+
+  // The HEALPix pixel centres, unit vectors (z = world Up), in RING order.
+  static std::vector<Vec3d> pixelCentres(int nside);
+
+ private:
+  struct Impl;
+  int nside_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Vec3d> directions_;
+};
+
+}  // namespace plenoscene

@@ -1,0 +1,39 @@
+// A directional lobe: radiance over the sphere of world directions, as a few
+// coefficients. The store keeps one lobe per voxel and channel, fitted to samples of the
+// voxel's aggregated outgoing radiance; directions from which nothing of the voxel can be
+// seen carry zero weight and lie outside the fit. Shared read-only by every thread.
+#pragma once
+
+#include "core/direction.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+class LobeBasis {
+ public:
+  virtual ~LobeBasis() = default;
+  virtual std::string name() const = 0;  // "sh" or "healpix"
+  virtual int order() const = 0;         // SH degree ℓ_max, or HEALPix N_side
+  virtual std::size_t size() const = 0;  // coefficients per lobe
+
+  // The directions at which lobes are sampled to be fitted (unit, world frame).
+  virtual const std::vector<Vec3d>& sampleDirections() const = 0;
+
+  // Coefficients of the lobe that best matches values[j] at sampleDirections()[j], where
+  // weights[j] > 0 (the voxel's projected area toward direction j); samples of weight 0
+  // are outside the fit.
+  virtual void fit(const float* values, const float* weights, float* coefficients) const = 0;
+
+  // The lobe toward a unit direction. `areaCoefficients`, the lobe of the projected
+  // area fitted with the same basis, lets a basis weight its interpolation by what can be
+  // seen (the HEALPix basis does; SH ignores it).
+  virtual double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const = 0;
+};
+
+// "sh" with degree ℓ_max ≥ 0, or "healpix" with N_side a power of two. Throws InputError.
+std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order);
+
+}  // namespace plenoscene

@@ -1,0 +1,31 @@
+// Real spherical harmonics up to degree ℓ_max, (ℓ_max + 1)² coefficients, orthonormal on
+// the sphere (the convention of Sloan, "Stupid Spherical Harmonics Tricks", 2008), fitted
+// by least squares over the visible samples of an equal-area (HEALPix) direction set,
+// with a small ridge term so that lobes seen from few directions stay bounded.
+#pragma once
+
+#include "store/lobe_basis.h"
+
+namespace plenoscene {
+
+class SphericalHarmonicsBasis final : public LobeBasis {
+ public:
+  explicit SphericalHarmonicsBasis(int degree);
+
+  std::string name() const override { return "sh"; }
+  int order() const override { return degree_; }
+  std::size_t size() const override { return static_cast<std::size_t>((degree_ + 1) * (degree_ + 1)); }
+  const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
+  void fit(const float* values, const float* weights, float* coefficients) const override;
+  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+
+  // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m.
+  void evaluateBasis(const Vec3d& direction, double* y) const;
+
+ private:
+  int degree_;
+  std::vector<Vec3d> directions_;
+  std::vector<double> basisAtSamples_;  // [sample · size + index]
+};
+
+}  // namespace plenoscene
