@@ -117,3 +117,36 @@ TEST_CASE("a directional BRF under an isotropic sky and the sun follows the anal
   // The three directions of the paper differ for this BRF, as they must not for a Lambertian one.
   CHECK(L[0] != Approx(L[s->scene.grid.size()]).epsilon(1e-3));
 }
+
+TEST_CASE("the paper's three view directions differ over a grass ground and not over a Lambertian one",
+          "[radiance]") {
+  // Sphere over ground, coarse. With the RPV grass set (Rahman et al. 1993, k < 1, backward
+  // scattering) the ground's Lo toward (0°, 0°), (30°, 120°), (60°, 240°) must differ by more
+  // than rounding; with a Lambertian ground (ρ·E_in/π, direction-free) it must not.
+  for (const bool grass : {true, false}) {
+    json d = baseScene();
+    d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 0}};
+    d["materials"]["grass"] = grass ? json{{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}}
+                                    : json{{"reflectance", 0.3}};
+    json ground = rectangle(10, 10, 200);
+    ground["material"] = "grass";
+    d["geometry"] = {ground, sphere(2, 200, {0, 0, 4})};
+    d["accuracy"]["background"] = {{"rays", 64}, {"bounces", 1}};
+    const auto s = simulate(d);
+    const OutgoingRadiance radiance(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky, s->background);
+    const std::size_t channels = s->scene.grid.size();
+    std::vector<float> L(kViews.size() * channels);
+    double largestSpread = 0;
+    for (std::size_t f = 0; f < 200; ++f) {  // the ground facets
+      radiance.toward(f, kViews, L.data());
+      for (std::size_t c = 0; c < channels; ++c) {
+        const double lo = std::min({L[c], L[channels + c], L[2 * channels + c]});
+        const double hi = std::max({L[c], L[channels + c], L[2 * channels + c]});
+        if (hi > 0) largestSpread = std::max(largestSpread, (hi - lo) / hi);
+      }
+    }
+    INFO((grass ? "grass" : "Lambertian") << ": largest relative spread over the three directions " << largestSpread);
+    if (grass) CHECK(largestSpread > 0.05);
+    if (!grass) CHECK(largestSpread < 1e-6);
+  }
+}

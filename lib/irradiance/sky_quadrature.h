@@ -15,9 +15,14 @@ namespace plenoscene {
 struct SkyQuadrature {
   std::vector<Vec3d> localDirections;  // in the facet frame (z = normal)
   std::vector<double> weights;         // sr, cosine-weighted
+  std::vector<double> zenithNodes_rad;  // node k = zenith index · azimuthCount + azimuth index
+  int azimuthCount = 0;
 
   static SkyQuadrature make(const SkySampling& sampling);
   std::size_t size() const { return weights.size(); }
+
+  // The node nearest to a direction of the facet's upper hemisphere (facet frame).
+  std::size_t nearestNode(const Vec3d& local) const;
 };
 
 }  // namespace plenoscene

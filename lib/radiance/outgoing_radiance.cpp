@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace plenoscene {
 namespace {
@@ -44,31 +45,89 @@ void OutgoingRadiance::addSun(std::size_t f, const LocalFrame& frame, const std:
   }
 }
 
-void OutgoingRadiance::addSky(std::size_t f, const LocalFrame& frame, const std::vector<Vec3d>& out,
-                              float* L) const {
-  const std::size_t channels = scene_.grid.size();
-  const ReflectanceModel& model = *scene_.materials[scene_.facets.material[f]].reflectance;
-  const SkyRadiance& sky = scene_.atmosphere->sky();
-  for (std::size_t k = 0; k < quadrature_.size(); ++k) {
-    if (!visibility_.visible(f, k)) continue;
-    const Vec3d& in = quadrature_.localDirections[k];
-    const std::vector<double> Ls = sky.radiance(frame.worldFromLocal(in));
-    for (std::size_t d = 0; d < out.size(); ++d) {
-      if (out[d].z <= 0) continue;
-      for (std::size_t c = 0; c < channels; ++c) {
-        L[d * channels + c] += static_cast<float>(quadrature_.weights[k] * Ls[c] * model.brf(in, out[d], c) / kPi);
+namespace {
+
+// ρ(ω_k, ω_d, λ)/π for every sky node k and outgoing direction d of one facet frame, kept
+// per thread for the last (material, normal, directions) seen: facets that share a normal
+// and a material (a flat ground) share the table, so the BRF is evaluated once for all of
+// them rather than once per facet.
+struct BrfTable {
+  std::uint32_t material = ~0u;
+  Vec3f normal;
+  std::uint64_t directionsKey = 0;
+  std::vector<float> values;           // [(k · directions + d) · channels + c]
+  std::vector<std::uint32_t> visible;  // the directions d above the facet's horizon
+};
+
+std::uint64_t keyOf(const std::vector<Vec3d>& directions) {
+  std::uint64_t h = directions.size();
+  for (const Vec3d& d : directions) {
+    for (double x : {d.x, d.y, d.z}) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 0x100000001b3ull;  // FNV-1a over the coordinates' bits
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+// The sky and background terms of (13) as Σ_k c_k(λ)·ρ(ω_k, ω_o, λ)/π over the sky
+// quadrature's nodes: c_k = V_k w_k Ls(ω_k) for the sky; each background entry adds
+// w_e·L(s_e → t) at the node nearest its direction. The BRF table comes from a
+// per-thread cache, so a flat ground evaluates its BRF once for all its facets.
+void OutgoingRadiance::addDiffuse(std::size_t f, const LocalFrame& frame, const std::vector<Vec3d>& out,
+                                  float* L) const {
+  const std::size_t channels = scene_.grid.size(), K = quadrature_.size(), D = out.size();
+  const std::uint32_t material = scene_.facets.material[f];
+  const ReflectanceModel& model = *scene_.materials[material].reflectance;
+  thread_local BrfTable table;
+  const std::uint64_t key = keyOf(out);
+  if (table.material != material || table.normal != scene_.facets.normal[f] || table.directionsKey != key ||
+      table.values.size() != K * D * channels) {
+    table.material = material;
+    table.normal = scene_.facets.normal[f];
+    table.directionsKey = key;
+    table.values.assign(K * D * channels, 0.f);
+    table.visible.clear();
+    for (std::size_t d = 0; d < D; ++d) {
+      if (out[d].z > 0) table.visible.push_back(static_cast<std::uint32_t>(d));
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+      for (std::uint32_t d : table.visible) {
+        for (std::size_t c = 0; c < channels; ++c) {
+          table.values[(k * D + d) * channels + c] =
+              static_cast<float>(model.brf(quadrature_.localDirections[k], out[d], c) / kPi);
+        }
       }
+    }
+  }
+  std::vector<double> incident(K * channels, 0.0);  // c_k(λ), W m-2 nm-1
+  const SkyRadiance& sky = scene_.atmosphere->sky();
+  for (std::size_t k = 0; k < K; ++k) {
+    if (!visibility_.visible(f, k)) continue;
+    const std::vector<double> Ls = sky.radiance(frame.worldFromLocal(quadrature_.localDirections[k]));
+    for (std::size_t c = 0; c < channels; ++c) incident[k * channels + c] += quadrature_.weights[k] * Ls[c];
+  }
+  addBackground(f, frame, incident);
+  for (std::size_t k = 0; k < K; ++k) {
+    const double* c_k = &incident[k * channels];
+    bool any = false;
+    for (std::size_t c = 0; c < channels; ++c) any |= c_k[c] != 0;
+    if (!any) continue;
+    const float* rho = &table.values[k * D * channels];
+    for (std::uint32_t d : table.visible) {
+      for (std::size_t c = 0; c < channels; ++c) L[d * channels + c] += static_cast<float>(c_k[c]) * rho[d * channels + c];
     }
   }
 }
 
-void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, const std::vector<Vec3d>& out,
-                                     float* L) const {
+void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, std::vector<double>& incident) const {
   const TransportMatrix& m = background_.transport;
   if (m.rows() == 0) return;
   const std::size_t channels = scene_.grid.size();
   const FacetTable& facets = scene_.facets;
-  const ReflectanceModel& model = *scene_.materials[facets.material[t]].reflectance;
   std::vector<float> arriving(channels), part(channels);
   const Vec3d target = toDouble(facets.centroid_m[t]);
   for (std::uint64_t e = m.rowStart[t]; e < m.rowStart[t + 1]; ++e) {
@@ -82,13 +141,9 @@ void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, con
                                         arriving.data());
     sourceModel.radianceFromDiffuse(diffuse_.row(s), toTarget_s, part.data());
     const Vec3d in = frame.localFromWorld(toSource_world);
-    for (std::size_t d = 0; d < out.size(); ++d) {
-      if (out[d].z <= 0) continue;
-      for (std::size_t c = 0; c < channels; ++c) {
-        L[d * channels + c] +=
-            static_cast<float>(m.weight[e] * (arriving[c] + part[c]) * model.brf(in, out[d], c) / kPi);
-      }
-    }
+    if (in.z <= 0) continue;
+    double* c_k = &incident[quadrature_.nearestNode(in) * channels];
+    for (std::size_t c = 0; c < channels; ++c) c_k[c] += m.weight[e] * (arriving[c] + part[c]);
   }
 }
 
@@ -113,8 +168,7 @@ void OutgoingRadiance::toward(std::size_t f, const std::vector<Vec3d>& toViewer_
     return;
   }
   addSun(f, frame, out, L);
-  addSky(f, frame, out, L);
-  addBackground(f, frame, out, L);
+  addDiffuse(f, frame, out, L);
 }
 
 std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,

@@ -2,6 +2,8 @@
 //   Lo(ω_o) = ρ(ω_s, ω_o)/π · E_dir                                  (the sun, one direction)
 //           + Σ_k V_k w_k Ls(ω_k) · ρ(ω_k, ω_o)/π                   (the sky, quadrature nodes)
 //           + Σ_e w_e L(s_e → t) · ρ(ω_e, ω_o)/π                    (the other facets, transport row)
+// with each background entry carried at the sky node nearest its direction ω_e (node
+// spacing 90°/n_θ × 360°/n_φ), so that both diffuse terms share one BRF table.
 // The incident distribution is kept per facet as the sky-visibility bits of the
 // quadrature (24 bytes for 180 directions), its row of the transport matrix (8 bytes per
 // entry) and the irradiance fields, so Lo toward any direction needs no ray.
@@ -35,9 +37,9 @@ class OutgoingRadiance {
 
  private:
   void addSun(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
-  void addSky(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
-  void addBackground(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local,
-                     float* L) const;
+  void addDiffuse(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
+  // Adds each transport entry's w_e·L(s_e → t) at the sky node nearest its direction.
+  void addBackground(std::size_t facet, const LocalFrame& frame, std::vector<double>& incident) const;
 
   const Scene& scene_;
   const SkyQuadrature& quadrature_;
