@@ -35,6 +35,21 @@ void throwOnEmbreeError(RTCDevice device, const char* what) {
   }
 }
 
+// Lane k of a packet: a ray from o along d over (0, tfar).
+void setLane(RTCRay16& packet, std::size_t k, const Vec3f& o, const Vec3f& d, float tfar) {
+  packet.org_x[k] = o.x;
+  packet.org_y[k] = o.y;
+  packet.org_z[k] = o.z;
+  packet.dir_x[k] = d.x;
+  packet.dir_y[k] = d.y;
+  packet.dir_z[k] = d.z;
+  packet.tnear[k] = 0.f;
+  packet.tfar[k] = tfar;
+  packet.mask[k] = 0xFFFFFFFFu;
+  packet.time[k] = 0.f;
+  packet.flags[k] = 0;
+}
+
 // Occlusion of `count` rays in packets of 16 (rtcOccluded16: about twice the rate of
 // single rays for rays that escape, see ../shared/LIBRARIES.md).
 template <class OriginOf, class DirectionOf, class TfarOf>
@@ -49,19 +64,7 @@ void traceOcclusion(RTCScene scene, std::size_t count, std::uint8_t* occluded, O
     for (std::size_t k = 0; k < 16; ++k) {
       valid[k] = k < n ? -1 : 0;
       const std::size_t i = first + std::min(k, n - 1);
-      const Vec3f& o = originOf(i);
-      const Vec3f& d = directionOf(i);
-      packet.org_x[k] = o.x;
-      packet.org_y[k] = o.y;
-      packet.org_z[k] = o.z;
-      packet.dir_x[k] = d.x;
-      packet.dir_y[k] = d.y;
-      packet.dir_z[k] = d.z;
-      packet.tnear[k] = 0.f;
-      packet.tfar[k] = tfarOf(i);
-      packet.mask[k] = 0xFFFFFFFFu;
-      packet.time[k] = 0.f;
-      packet.flags[k] = 0;
+      setLane(packet, k, originOf(i), directionOf(i), tfarOf(i));
     }
     rtcOccluded16(valid, scene, &context, &packet);
     for (std::size_t k = 0; k < n; ++k) occluded[first + k] = packet.tfar[k] < 0 ? 1 : 0;
@@ -142,18 +145,7 @@ void RayTracer::firstHitsFromPoint(const Vec3f& origin, const Vec3f* directions,
     const std::size_t n = std::min<std::size_t>(16, count - first);
     for (std::size_t k = 0; k < 16; ++k) {
       valid[k] = k < n ? -1 : 0;
-      const Vec3f& d = directions[first + std::min(k, n - 1)];
-      packet.ray.org_x[k] = origin.x;
-      packet.ray.org_y[k] = origin.y;
-      packet.ray.org_z[k] = origin.z;
-      packet.ray.dir_x[k] = d.x;
-      packet.ray.dir_y[k] = d.y;
-      packet.ray.dir_z[k] = d.z;
-      packet.ray.tnear[k] = 0.f;
-      packet.ray.tfar[k] = std::numeric_limits<float>::infinity();
-      packet.ray.mask[k] = 0xFFFFFFFFu;
-      packet.ray.time[k] = 0.f;
-      packet.ray.flags[k] = 0;
+      setLane(packet.ray, k, origin, directions[first + std::min(k, n - 1)], std::numeric_limits<float>::infinity());
       packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
