@@ -1,10 +1,8 @@
 // What sky accuracy costs in time (the paper's Table 1): E_sky by the rectangle, trapezoid
 // and Gauss–Legendre zenith rules at the paper's sample counts, at two probe facets of the
-// default scene — the sphere's top facet (nothing above it: reference π·Ls·(1 + cos β)/2 for
-// its tilt β) and the
-// ground facet below the sphere's centre (partly blocked: reference from Gauss 400 × 1600,
-// and analytically π·Ls·(1 − (R/h)²) for the true sphere) — with the stage's wall time for
-// all facets. Prints a markdown table.
+// default scene — the sphere's top facet (nothing above it) and the ground facet below the
+// sphere's centre (partly blocked) — against references from Gauss 400 × 1600 in the same
+// run, with the stage's wall time for all facets. Prints a markdown table.
 #include "core/units.h"
 #include "irradiance/sky_irradiance.h"
 #include "scene/scene.h"
@@ -35,24 +33,17 @@ int main(int argc, char** argv) {
   const std::size_t top = nearestFacet(scene, Vec3f(0, 0, 14), groundCount, scene.facets.size());
   const std::size_t centre = nearestFacet(scene, Vec3f(0, 0, 0), 0, groundCount);
   const std::size_t c = scene.grid.size() / 2;
-  const double Ls = scene.atmosphere->sky().radiance(Vec3d(0, 0, 1))[c];
-
   const auto run = [&](const SkySampling& sampling, StageStats& stats) {
     scene.sky = sampling;
     return computeSkyIrradiance(scene, tracer, SkyQuadrature::make(sampling), stats, false);
   };
   StageStats referenceStats;
-  const double centreReference = run({QuadratureRule::GaussLegendre, 400, 1600}, referenceStats).at(centre, c);
-  // The top facet is tilted by β from the zenith, so a sky that ends at the horizon gives it
-  // π·Ls·(1 + cos β)/2 (the view factor of a tilted plane to the sky dome).
-  const double cosBeta = scene.facets.normal[top].z;
-  const double topReference = kPi * Ls * (1 + cosBeta) / 2;
-  const double R = 2, h = 12 - scene.facets.centroid_m[centre].z;
-
-  fmt::print("E_sky at {} (Ls = {:.6g} W m-2 sr-1 nm-1). Probes: sphere top facet {} (tilt {:.2f} deg; reference pi*Ls*(1+cos beta)/2 = {:.6g}) and "
-             "ground facet {} below the centre (reference {:.6g} from Gauss 400 x 1600; the true sphere gives "
-             "pi*Ls*(1-(R/h)^2) = {:.6g}).\n\n",
-             scene.grid.label(c), Ls, top, degreesFromRadians(std::acos(cosBeta)), topReference, centre, centreReference, kPi * Ls * (1 - R * R / (h * h)));
+  const SpectralField reference = run({QuadratureRule::GaussLegendre, 400, 1600}, referenceStats);
+  const double topReference = reference.at(top, c), centreReference = reference.at(centre, c);
+  fmt::print("E_sky at {} ({}). Probes: sphere top facet {} (tilt {:.2f} deg; reference {:.6g}) and ground facet {} "
+             "below the centre (reference {:.6g}); references from Gauss 400 x 1600, W m-2 nm-1.\n\n",
+             scene.grid.label(c), scene.atmosphere->description(), top,
+             degreesFromRadians(std::acos(scene.facets.normal[top].z)), topReference, centre, centreReference);
   fmt::print("| rule | samples | zenith x azimuth | E_sky top | error top | E_sky ground centre | error ground centre | "
              "stage time, all {} facets (s) |\n|---|---|---|---|---|---|---|---|\n",
              scene.facets.size());
