@@ -23,7 +23,8 @@ openvdb::FloatGrid::Ptr newGrid(const std::string& name, const std::string& unit
 std::string joined(const SpectralGrid& grid, bool fwhm) {
   std::string s;
   for (std::size_t c = 0; c < grid.size(); ++c) {
-    s += (c ? "," : "") + fmt::format("{:.10g}", fwhm ? grid[c].fwhm_nm : grid[c].centre_nm);
+    // "{}" is the shortest text that reads back to the same double: the round trip is exact.
+    s += (c ? "," : "") + fmt::format("{}", fwhm ? grid[c].fwhm_nm : grid[c].centre_nm);
   }
   return s;
 }
@@ -90,8 +91,12 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
 
   AtomicFile file(path);
   openvdb::io::File out(file.temporaryPath());
-  out.setCompression(openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
-                                                                  : openvdb::io::COMPRESS_ZIP);
+  // ACTIVE_MASK (OpenVDB's default, which setCompression replaces) writes only the active
+  // values of each leaf: without it every leaf's 512 values went to Blosc and the default
+  // scene's store was 2 500 bytes per voxel instead of a few hundred.
+  out.setCompression(openvdb::io::COMPRESS_ACTIVE_MASK | (openvdb::io::Archive::hasBloscCompression()
+                                                              ? openvdb::io::COMPRESS_BLOSC
+                                                              : openvdb::io::COMPRESS_ZIP));
   out.write(grids, meta);
   out.close();
   file.commit();

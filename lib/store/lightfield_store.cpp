@@ -3,10 +3,13 @@
 #include "core/error.h"
 
 #include <fmt/format.h>
+#include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace plenoscene {
@@ -59,13 +62,32 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
   LightFieldStore store;
   store.grids_ = std::make_unique<Grids>();
   try {
-    openvdb::io::File file(path);
-    file.open(false);  // read everything now, no delayed loading from a file that may change
-    const openvdb::MetaMap::Ptr meta = file.getMetadata();
+    // One pass through a stream that throws at a short read: io::File goes on after one and
+    // then trusts garbage lengths (a file cut inside its metadata made it allocate gigabytes;
+    // one cut inside its last grid opened with corrupt coefficients). Everything is read now:
+    // no delayed loading from a file that may change.
+    std::ifstream in(path, std::ios::binary);
+    std::int64_t magic = 0;
+    if (!in.read(reinterpret_cast<char*>(&magic), sizeof magic) || magic != openvdb::OPENVDB_MAGIC) {
+      throw InputError(path + ": not an OpenVDB file (it does not start with the VDB magic number)");
+    }
+    in.seekg(0);
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    openvdb::io::Stream stream(in, false);
+    const openvdb::MetaMap::Ptr meta = stream.getMetadata();
+    const openvdb::GridPtrVecPtr all = stream.getGrids();
+    std::map<std::string, openvdb::GridBase::Ptr> byName;
+    for (const auto& g : *all) byName[g->getName()] = g;
     if (!meta->getMetadata<openvdb::Int32Metadata>("plenoscene_format_version")) {
-      throw InputError(path + ": an OpenVDB file, but not a plenoscene light-field store (no plenoscene_format_version)");
+      std::string names;
+      for (const auto& g : *all) names += (names.empty() ? "" : ", ") + g->getName();
+      throw InputError(fmt::format("{}: an OpenVDB file, but not a plenoscene light-field store (no "
+                                   "plenoscene_format_version metadata; grids: {})",
+                                   path, names.empty() ? "none" : names));
     }
     const int version = metaValue<int>(*meta, "plenoscene_format_version", path);
+    store.formatVersion_ = version;
+    if (const auto writer = meta->getMetadata<openvdb::StringMetadata>("plenoscene_version")) store.writtenBy_ = writer->value();
     if (version > kStoreFormatVersion) {
       throw InputError(fmt::format("{}: store format version {} is newer than this plenoscene reads ({})", path,
                                    version, kStoreFormatVersion));
@@ -92,8 +114,9 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
       throw InputError(path + ": the coefficient count does not match the basis");
     }
     const auto grid = [&](const std::string& name) {
-      if (!file.hasGrid(name)) throw InputError(path + ": grid '" + name + "' is missing");
-      openvdb::FloatGrid::Ptr g = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(name));
+      const auto it = byName.find(name);
+      if (it == byName.end()) throw InputError(path + ": grid '" + name + "' is missing");
+      openvdb::FloatGrid::Ptr g = openvdb::gridPtrCast<openvdb::FloatGrid>(it->second);
       if (!g) throw InputError(path + ": grid '" + name + "' is not a float grid");
       return g;
     };
@@ -102,9 +125,10 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     for (std::size_t c = 0; c < d.grid.size(); ++c) {
       for (std::size_t k = 0; k < N; ++k) store.grids_->radiance.push_back(grid(fmt::format("L_{}_{:03d}", d.grid.label(c), k)));
     }
-    file.close();
   } catch (const InputError&) {
     throw;
+  } catch (const std::ios_base::failure&) {
+    throw InputError(path + ": the light-field store is truncated or damaged (the file ends before its data)");
   } catch (const std::exception& e) {
     throw InputError(fmt::format("{}: cannot read the light-field store: {}", path, e.what()));
   }
@@ -112,6 +136,18 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
 }
 
 std::size_t LightFieldStore::activeVoxels() const { return grids_->surface->activeVoxelCount(); }
+
+std::vector<LightFieldStore::GridSummary> LightFieldStore::grids() const {
+  std::vector<GridSummary> summary;
+  const auto add = [&](const openvdb::FloatGrid::Ptr& g) {
+    const auto unit = g->getMetadata<openvdb::StringMetadata>("unit");
+    summary.push_back({g->getName(), unit ? unit->value() : "", static_cast<std::size_t>(g->activeVoxelCount())});
+  };
+  add(grids_->surface);
+  for (const auto& g : grids_->area) add(g);
+  for (const auto& g : grids_->radiance) add(g);
+  return summary;
+}
 
 std::size_t LightFieldStore::channelOf(double wavelength_nm) const {
   std::string stored;

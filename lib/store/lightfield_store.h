@@ -25,6 +25,16 @@ class LightFieldStore {
   const LobeBasis& basis() const { return *basis_; }
   double voxelSize_m() const { return voxelSize_m_; }
   std::size_t activeVoxels() const;
+  int formatVersion() const { return formatVersion_; }             // plenoscene_format_version of the file
+  const std::string& writtenBy() const { return writtenBy_; }      // plenoscene_version that wrote it
+
+  // The file's grids in the order they are read: surface_area, A_<k>, L_<label>_<k>.
+  struct GridSummary {
+    std::string name;
+    std::string unit;
+    std::size_t activeVoxels = 0;
+  };
+  std::vector<GridSummary> grids() const;
 
   // The channel of a stored wavelength (nm, within 1e-6), or an InputError listing them.
   std::size_t channelOf(double wavelength_nm) const;
@@ -56,6 +66,8 @@ class LightFieldStore {
   StoreDescription description_;
   std::unique_ptr<LobeBasis> basis_;
   double voxelSize_m_ = 0;
+  int formatVersion_ = 0;
+  std::string writtenBy_;
   std::unique_ptr<Grids> grids_;
 };
 

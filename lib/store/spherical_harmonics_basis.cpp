@@ -99,11 +99,14 @@ void SphericalHarmonicsBasis::fit(const float* values, const float* weights, flo
     std::fill_n(coefficients, n, 0.f);
     return;
   }
-  // Ridge: 1e-3 of the mean diagonal keeps directions no sample constrains near zero.
+  // Ridge: 1e-3 of the mean diagonal on every ℓ ≥ 1 coefficient keeps directions no sample
+  // constrains near zero. Y00 is left free, so a lobe constant over the visible directions
+  // (a Lambertian voxel) is fitted exactly: a ridge on it too pulls the fit toward the
+  // smaller-norm "constant above the horizon, zero below" and biased such lobes by up to 5 %.
   double trace = 0;
   for (std::size_t r = 0; r < n; ++r) trace += A[r * n + r];
   for (std::size_t r = 0; r < n; ++r) {
-    A[r * n + r] += 1e-3 * trace / n;
+    if (r > 0) A[r * n + r] += 1e-3 * trace / n;
     for (std::size_t c = r + 1; c < n; ++c) A[r * n + c] = A[c * n + r];
   }
   solveCholesky(A, b, n);

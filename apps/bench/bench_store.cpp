@@ -1,0 +1,103 @@
+// What the light-field store costs per basis (issue 6): on the default scene, for SH
+// degrees 2, 4, 6, 8 and HEALPix N_side 2, 4, 8 — lobe build time, write time, file size,
+// bytes per voxel, and the reconstruction error against a direct evaluation of formula (13)
+// (measureLobeError: every 4th voxel, 256 golden-spiral directions, relative to the voxel's
+// largest radiance in the channel) — and the default settings' write against the targets
+// (< 1 s, < 50 MB). Prints a markdown table. Not a test: times depend on the machine.
+#include "simulate/simulation.h"
+#include "store/lightfield_file.h"
+#include "store/lightfield_store.h"
+#include "store/lobe_error.h"
+#include "store/voxel_lobes.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+
+using namespace plenoscene;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Row {
+  std::string basis;
+  int order;
+  std::size_t coefficients;
+  double buildSeconds, writeSeconds, openSeconds, bytes, bytesPerVoxel, rms, largest;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string scenePath = argc > 1 ? argv[1] : "assets/scenes/sphere-over-ground/scene.json";
+  const Scene scene = loadScene(scenePath);
+  const RayTracer tracer(scene.mesh, scene.facets);
+  const auto t0 = Clock::now();
+  const IrradianceResult irradiance = computeIrradiance(scene, tracer, false);
+  const double irradianceSeconds = secondsSince(t0);
+  const OutgoingRadiance radiance(scene, irradiance.quadrature, irradiance.skyVisibility, irradiance.E_dir,
+                                  irradiance.E_sky, irradiance.background);
+  const double voxelSize = scene.store.voxelSize_m > 0 ? scene.store.voxelSize_m : defaultVoxelSize(scene.facets);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "plenoscene_bench_store";
+  std::filesystem::create_directories(folder);
+
+  const auto run = [&](const std::string& name, int order) {
+    const auto basis = makeLobeBasis(name, order);
+    auto t = Clock::now();
+    const VoxelLobes lobes = buildVoxelLobes(scene, radiance, *basis, voxelSize);
+    Row row{name, order, basis->size(), secondsSince(t), 0, 0, 0, 0, 0, 0};
+    StoreDescription d;
+    d.grid = scene.grid;
+    d.basis = name;
+    d.order = order;
+    d.origin_m = scene.mesh.origin_m;
+    d.atmosphere = scene.atmosphere->description();
+    d.settings = {{"scene", scenePath}, {"voxel_size_m", voxelSize}};
+    d.halfFloats = scene.store.halfFloats;
+    const std::string path = (folder / fmt::format("{}{}.vdb", name, order)).string();
+    t = Clock::now();
+    writeLightField(path, lobes, d);
+    row.writeSeconds = secondsSince(t);
+    t = Clock::now();
+    const LightFieldStore store = LightFieldStore::open(path);
+    row.openSeconds = secondsSince(t);
+    row.bytes = static_cast<double>(std::filesystem::file_size(path));
+    row.bytesPerVoxel = row.bytes / static_cast<double>(store.activeVoxels());
+    const LobeError e = measureLobeError(scene, radiance, *basis, lobes, 4, 256);
+    row.rms = e.rms;
+    row.largest = e.largest;
+    std::filesystem::remove(path);
+    return std::make_pair(row, lobes.voxels.size());
+  };
+
+  std::vector<Row> rows;
+  std::size_t voxels = 0;
+  for (int order : {2, 4, 6, 8}) rows.push_back(run("sh", order).first);
+  for (int nside : {2, 4, 8}) rows.push_back(run("healpix", nside).first);
+  const auto [defaults, defaultVoxels] = run(scene.store.basis, scene.store.order);
+  voxels = defaultVoxels;
+
+  fmt::print("Light-field store on {} ({} facets, {} channels; irradiance stages {:.2f} s): voxel size {:.4g} m "
+             "(default), {} active voxels, Blosc, {} floats. Error: lobe vs direct formula (13) at 256 "
+             "golden-spiral directions on every 4th voxel, relative to the voxel's largest radiance.\n\n",
+             scenePath, scene.facets.size(), scene.grid.size(), irradianceSeconds, voxelSize, voxels,
+             scene.store.halfFloats ? "half" : "32-bit");
+  fmt::print("| basis | order | coefficients per lobe | lobe build (s, lower is better) | write (s, lower is better) "
+             "| open (s, lower is better) | file (MB, lower is better) | bytes per voxel (lower is better) "
+             "| RMS error (%, lower is better) | largest error (%, lower is better) |\n"
+             "|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.0f} | {:.2f} | {:.1f} |\n", r.basis, r.order,
+               r.coefficients, r.buildSeconds, r.writeSeconds, r.openSeconds, r.bytes / 1e6, r.bytesPerVoxel,
+               100 * r.rms, 100 * r.largest);
+  }
+  const bool timeOk = defaults.writeSeconds < 1, sizeOk = defaults.bytes < 50e6;
+  fmt::print("\nDefault settings ({} order {}): write {:.3f} s (target < 1 s: {}), lobes + write {:.3f} s, file "
+             "{:.2f} MB (target < 50 MB: {}).\n",
+             defaults.basis, defaults.order, defaults.writeSeconds, timeOk ? "met" : "MISSED",
+             defaults.buildSeconds + defaults.writeSeconds, defaults.bytes / 1e6, sizeOk ? "met" : "MISSED");
+  return 0;
+}

@@ -1,0 +1,317 @@
+// The light-field file (store/lightfield_file.h) and its reader (store/lightfield_store.h):
+// a write → read round trip is bit-identical; damaged or foreign files give an InputError
+// naming the file, never a crash; a geo-referenced scene stores the same lobes as the
+// centred one. References: the values written (round trip), translation invariance (offset).
+#include "core/error.h"
+#include "radiance/outgoing_radiance.h"
+#include "scene_fixtures.h"
+#include "simulate/simulation.h"
+#include "store/lightfield_store.h"
+#include "store/voxel_lobes.h"
+
+// The library is built with delayed loading on (OpenVDB's CMake target defines it), which
+// changes LeafBuffer's layout: match it here, where OpenVDB is used to forge damaged files.
+#ifndef OPENVDB_USE_DELAYED_LOADING
+#define OPENVDB_USE_DELAYED_LOADING
+#endif
+#include <openvdb/openvdb.h>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+using namespace plenoscene;
+using namespace plenoscene::test;
+
+namespace {
+
+struct Simulated {
+  Scene scene;
+  std::unique_ptr<RayTracer> tracer;
+  SkyQuadrature quadrature;
+  SkyVisibility visibility;
+  SpectralField E_dir, E_sky;
+  BackgroundResult background;
+  std::unique_ptr<OutgoingRadiance> radiance;
+};
+
+std::unique_ptr<Simulated> simulate(const json& document) {
+  auto s = std::make_unique<Simulated>();
+  s->scene = makeScene(document);
+  s->tracer = std::make_unique<RayTracer>(s->scene.mesh, s->scene.facets);
+  s->quadrature = SkyQuadrature::make(s->scene.sky);
+  StageStats ignored;
+  s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
+  s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
+  s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
+  s->radiance = std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky,
+                                                   s->background);
+  return s;
+}
+
+// A ground plate and a sphere above it, two bands whose centres and widths are not short
+// decimals (so a writer that rounds the metadata text would be caught).
+json plateAndSphere(double dx = 0, double dy = 0, double dz = 0) {
+  json d = baseScene();
+  d["wavelengths"] = {{"bands", {{{"centre_nm", 450}, {"fwhm_nm", 10}},
+                                 {{"centre_nm", 532.1234567891234}, {"fwhm_nm", 1.0 / 3}}}}};
+  d["sun"] = {{"zenith_deg", 25}, {"azimuth_deg", 130}};
+  d["accuracy"]["background"] = {{"estimator", "gathering"}, {"rays", 64}, {"bounces", 2}};
+  d["geometry"] = {rectangle(4, 4, 32, {dx, dy, dz}), sphere(1, 200, {dx + 0.3, dy - 0.2, dz + 2.5})};
+  return d;
+}
+
+StoreDescription describe(const Scene& scene, const LobeBasis& basis) {
+  StoreDescription d;
+  d.grid = scene.grid;
+  d.basis = basis.name();
+  d.order = basis.order();
+  d.origin_m = Vec3d(500000.25, 4000000.5, 7.125);
+  d.crs = "EPSG:32633";
+  d.sunZenith_deg = 25.000000000000004;
+  d.sunAzimuth_deg = 130;
+  d.atmosphere = "table: test values";
+  d.settings = {{"scene", "test.json"}, {"voxel_size_m", 0.1}, {"sky", {{"rule", "gauss"}, {"zenith_samples", 6}}}};
+  return d;
+}
+
+std::string writeStore(const std::filesystem::path& path, const Simulated& s, const std::string& basisName,
+                       int order, bool halfFloats = false) {
+  const auto basis = makeLobeBasis(basisName, order);
+  const VoxelLobes lobes = buildVoxelLobes(s.scene, *s.radiance, *basis, 0.5);
+  StoreDescription d = describe(s.scene, *basis);
+  d.halfFloats = halfFloats;
+  writeLightField(path.string(), lobes, d);
+  return path.string();
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+using VoxelIndex = std::map<std::array<std::int32_t, 3>, std::size_t>;
+VoxelIndex indexOf(const VoxelLobes& lobes) {
+  VoxelIndex index;
+  for (std::size_t v = 0; v < lobes.voxels.size(); ++v) index[lobes.voxels[v]] = v;
+  return index;
+}
+
+// Rewrites a store through OpenVDB with its grids and file metadata edited.
+void rewrite(const std::string& from, const std::string& to,
+             const std::function<void(openvdb::GridPtrVec&, openvdb::MetaMap&)>& edit) {
+  openvdb::initialize();
+  openvdb::io::File in(from);
+  in.open(false);
+  openvdb::GridPtrVec grids = *in.getGrids();
+  openvdb::MetaMap::Ptr meta = in.getMetadata();
+  in.close();
+  edit(grids, *meta);
+  openvdb::io::File out(to);
+  out.write(grids, *meta);
+  out.close();
+}
+
+// The message of the InputError that opening `path` throws ("" if it opens).
+std::string openError(const std::string& path) {
+  try {
+    LightFieldStore::open(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("lightfield store: round trip: coefficients and metadata read back bit-identical", "[lightfield]") {
+  // Reference: the VoxelLobes and StoreDescription handed to writeLightField.
+  const auto s = simulate(plateAndSphere());
+  const TempDirectory dir;
+  for (const auto& [name, order] : std::vector<std::pair<std::string, int>>{{"sh", 3}, {"healpix", 2}}) {
+    CAPTURE(name, order);
+    const auto basis = makeLobeBasis(name, order);
+    const VoxelLobes written = buildVoxelLobes(s->scene, *s->radiance, *basis, 0.5);
+    const StoreDescription d = describe(s->scene, *basis);
+    const std::string path = (dir.path() / (name + ".vdb")).string();
+    writeLightField(path, written, d);
+
+    const LightFieldStore store = LightFieldStore::open(path);
+    const StoreDescription& r = store.description();
+    REQUIRE(r.grid.size() == d.grid.size());
+    for (std::size_t c = 0; c < d.grid.size(); ++c) {
+      CHECK(r.grid[c].centre_nm == d.grid[c].centre_nm);  // exact: 532.1234567891234 survives the text
+      CHECK(r.grid[c].fwhm_nm == d.grid[c].fwhm_nm);
+    }
+    CHECK(r.basis == d.basis);
+    CHECK(r.order == d.order);
+    CHECK(r.origin_m == d.origin_m);
+    CHECK(r.crs == d.crs);
+    CHECK(r.sunZenith_deg == d.sunZenith_deg);
+    CHECK(r.sunAzimuth_deg == d.sunAzimuth_deg);
+    CHECK(r.atmosphere == d.atmosphere);
+    CHECK(r.settings == d.settings);
+    CHECK(r.halfFloats == d.halfFloats);
+    CHECK(store.voxelSize_m() == written.voxelSize_m);
+    CHECK(store.formatVersion() == kStoreFormatVersion);
+    CHECK(store.basis().size() == basis->size());
+
+    const VoxelLobes read = store.lobes();
+    REQUIRE(read.channels == written.channels);
+    REQUIRE(read.coefficients == written.coefficients);
+    REQUIRE(read.voxels.size() == written.voxels.size());
+    CHECK(store.activeVoxels() == written.voxels.size());
+    const VoxelIndex at = indexOf(read);
+    const std::size_t N = written.coefficients, C = written.channels;
+    std::size_t differing = 0;
+    for (std::size_t v = 0; v < written.voxels.size(); ++v) {
+      const auto it = at.find(written.voxels[v]);
+      REQUIRE(it != at.end());
+      const std::size_t u = it->second;
+      differing += !sameBits(read.surfaceArea[u], written.surfaceArea[v]);
+      for (std::size_t k = 0; k < N; ++k) differing += !sameBits(read.areaLobe(u)[k], written.areaLobe(v)[k]);
+      for (std::size_t c = 0; c < C; ++c) {
+        for (std::size_t k = 0; k < N; ++k) differing += !sameBits(read.lobe(u, c)[k], written.lobe(v, c)[k]);
+      }
+    }
+    CHECK(differing == 0);
+
+    // Grids: surface_area, N area coefficients, C·N radiance coefficients, all of one topology.
+    const auto grids = store.grids();
+    REQUIRE(grids.size() == 1 + N + C * N);
+    CHECK(grids[0].name == "surface_area");
+    CHECK(grids[1].name == "A_000");
+    CHECK(grids.back().name == fmt::format("L_{}_{:03d}", d.grid.label(C - 1), N - 1));
+    CHECK(grids.back().unit == "W m-2 sr-1 nm-1");
+    for (const auto& g : grids) CHECK(g.activeVoxels == written.voxels.size());
+
+    // The accessor evaluates the same lobes at a voxel centre, (i, j, k)·voxel size.
+    const auto access = store.accessor();
+    const Vec3d toViewer = Vec3d(0.2, -0.1, 1).normalized();
+    for (std::size_t v = 0; v < written.voxels.size(); v += 7) {
+      const auto& ijk = written.voxels[v];
+      const Vec3d centre = Vec3d(ijk[0], ijk[1], ijk[2]) * written.voxelSize_m;
+      REQUIRE(access.occupied(centre));
+      const std::optional<double> L = access.radiance(centre, toViewer, 1);
+      if (basis->evaluate(written.areaLobe(v), nullptr, toViewer) <= 0) {
+        CHECK(!L);
+      } else {
+        REQUIRE(L);
+        CHECK(*L == basis->evaluate(written.lobe(v, 1), written.areaLobe(v), toViewer));
+      }
+    }
+  }
+}
+
+TEST_CASE("lightfield store: half floats: the store holds the coefficients rounded to half precision", "[lightfield]") {
+  // Reference: IEEE half keeps an 11-bit significand, relative rounding ≤ 2^-11 for normal numbers.
+  const auto s = simulate(plateAndSphere());
+  const TempDirectory dir;
+  const std::string full = writeStore(dir.path() / "full.vdb", *s, "sh", 4);
+  const std::string halved = writeStore(dir.path() / "half.vdb", *s, "sh", 4, true);
+  // Blosc packs the float grids well already: halves save little on disk (measured 6 %).
+  CHECK(std::filesystem::file_size(halved) < std::filesystem::file_size(full));
+  const VoxelLobes a = LightFieldStore::open(full).lobes(), b = LightFieldStore::open(halved).lobes();
+  REQUIRE(a.voxels == b.voxels);  // same file order: same topology
+  double worst = 0;
+  for (std::size_t i = 0; i < a.radiance.size(); ++i) {
+    if (std::abs(a.radiance[i]) > 1e-4) worst = std::max(worst, std::abs(b.radiance[i] / a.radiance[i] - 1.0));
+  }
+  CHECK(worst <= std::ldexp(1.0, -11));
+}
+
+TEST_CASE("lightfield store: damaged and foreign files give a clear InputError, never a crash", "[lightfield]") {
+  const auto s = simulate(plateAndSphere());
+  const TempDirectory dir;
+  const std::string good = writeStore(dir.path() / "good.vdb", *s, "sh", 2);
+  REQUIRE(openError(good).empty());
+
+  SECTION("a missing file") {
+    const std::string path = (dir.path() / "none.vdb").string();
+    CHECK_THAT(openError(path), Catch::Contains(path) && Catch::Contains("no such"));
+  }
+  SECTION("a file that is not OpenVDB") {
+    const std::string text = dir.write("text.vdb", "plenoscene light field? no, just text\n").string();
+    CHECK_THAT(openError(text), Catch::Contains(text) && Catch::Contains("not an OpenVDB file"));
+    const std::string empty = dir.write("empty.vdb", "").string();
+    CHECK_THAT(openError(empty), Catch::Contains(empty) && Catch::Contains("not an OpenVDB file"));
+  }
+  SECTION("an OpenVDB file that is not a store") {
+    openvdb::initialize();
+    openvdb::FloatGrid::Ptr density = openvdb::FloatGrid::create(0.f);
+    density->setName("density");
+    density->tree().setValue(openvdb::Coord(1, 2, 3), 1.f);
+    const std::string path = (dir.path() / "density.vdb").string();
+    openvdb::io::File(path).write({density});
+    CHECK_THAT(openError(path), Catch::Contains("not a plenoscene light-field store") && Catch::Contains("density"));
+  }
+  SECTION("a newer format version") {
+    const std::string path = (dir.path() / "future.vdb").string();
+    rewrite(good, path, [](openvdb::GridPtrVec&, openvdb::MetaMap& meta) {
+      meta.removeMeta("plenoscene_format_version");
+      meta.insertMeta("plenoscene_format_version", openvdb::Int32Metadata(kStoreFormatVersion + 1));
+    });
+    CHECK_THAT(openError(path), Catch::Contains(path) && Catch::Contains(fmt::format("version {} is newer", kStoreFormatVersion + 1)));
+  }
+  SECTION("a grid missing") {
+    const std::string path = (dir.path() / "missing.vdb").string();
+    const std::string gone = fmt::format("L_{}_003", s->scene.grid.label(1));
+    rewrite(good, path, [&](openvdb::GridPtrVec& grids, openvdb::MetaMap&) {
+      grids.erase(std::remove_if(grids.begin(), grids.end(), [&](const auto& g) { return g->getName() == gone; }),
+                  grids.end());
+    });
+    CHECK_THAT(openError(path), Catch::Contains("grid '" + gone + "' is missing"));
+  }
+  SECTION("metadata missing or of the wrong type") {
+    const std::string path = (dir.path() / "meta.vdb").string();
+    rewrite(good, path, [](openvdb::GridPtrVec&, openvdb::MetaMap& meta) {
+      meta.removeMeta("voxel_size_m");
+      meta.insertMeta("voxel_size_m", openvdb::StringMetadata("half a metre"));
+    });
+    CHECK_THAT(openError(path), Catch::Contains("'voxel_size_m' is missing or of the wrong type"));
+  }
+  SECTION("a truncated file") {
+    // Cut at the header, in the metadata, in the grid descriptors and data, and one byte short.
+    const auto size = std::filesystem::file_size(good);
+    std::string bytes(size, '\0');
+    std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
+    for (const std::size_t keep : {std::size_t{12}, std::size_t{200}, size / 4, size / 2, size * 9 / 10, size - 1}) {
+      CAPTURE(keep, size);
+      const std::filesystem::path cut = dir.path() / fmt::format("cut_{}.vdb", keep);
+      std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
+      CHECK_THAT(openError(cut.string()), Catch::Contains(cut.string()) && Catch::Contains("truncated"));
+    }
+  }
+}
+
+TEST_CASE("lightfield store: a geo-referenced scene stores the same lobes as the centred one", "[lightfield]") {
+  // Reference: translation invariance. The scene moved by (500000, 4000000, 0) m with
+  // georeference.origin_m at that offset has the same local frame, so every voxel and lobe
+  // must match the centred scene's to float rounding; the file records the origin.
+  const TempDirectory dir;
+  const auto run = [&](const std::string& name, json document) {
+    document["output"]["store"] = {{"basis", "sh"}, {"order", 4}, {"voxel_size_m", 0.5}};
+    const std::filesystem::path scenePath = dir.write(name + ".json", document.dump());
+    runSimulate(scenePath.string(), (dir.path() / name).string(), SimulateOptions{false, false});
+    return LightFieldStore::open((dir.path() / name / "lightfield.vdb").string());
+  };
+  json shifted = plateAndSphere(500000, 4000000, 0);
+  shifted["georeference"] = {{"crs", "EPSG:32633"}, {"origin_m", {500000, 4000000, 0}}};
+  const LightFieldStore here = run("centred", plateAndSphere()), there = run("shifted", shifted);
+  CHECK(here.description().origin_m == Vec3d(0, 0, 0));
+  CHECK(there.description().origin_m == Vec3d(500000, 4000000, 0));
+  CHECK(there.description().crs == "EPSG:32633");
+  const VoxelLobes a = here.lobes(), b = there.lobes();
+  REQUIRE(a.voxels.size() > 50);
+  REQUIRE(a.voxels == b.voxels);
+  double scale = 0, worst = 0;
+  for (float x : a.radiance) scale = std::max(scale, double(std::abs(x)));
+  for (std::size_t i = 0; i < a.radiance.size(); ++i) worst = std::max(worst, double(std::abs(a.radiance[i] - b.radiance[i])));
+  double areaWorst = 0;
+  for (std::size_t i = 0; i < a.area.size(); ++i) areaWorst = std::max(areaWorst, double(std::abs(a.area[i] - b.area[i])));
+  CAPTURE(worst, scale, areaWorst);
+  CHECK(worst <= 1e-5 * scale);
+  CHECK(areaWorst <= 1e-6);
+}

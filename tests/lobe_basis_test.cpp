@@ -1,0 +1,222 @@
+// The lobe bases of the light-field store (store/lobe_basis.h) against independent
+// references: orthonormality of the real spherical harmonics by Gauss–Legendre × uniform
+// quadrature and Sloan's closed forms; a voxel of one Lambertian facet sends ρ·E_in/π toward
+// every direction it can be seen from, which every basis must reproduce to rounding; the
+// HEALPix basis returns its node values; the SH error falls as the order rises for the
+// RPV grass BRF (measured against direct evaluation of formula 13 by measureLobeError).
+#include "core/units.h"
+#include "radiance/outgoing_radiance.h"
+#include "scene_fixtures.h"
+#include "store/healpix_basis.h"
+#include "store/lobe_error.h"
+#include "store/spherical_harmonics_basis.h"
+#include "store/voxel_lobes.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace plenoscene;
+using namespace plenoscene::test;
+
+namespace {
+
+struct Simulated {
+  Scene scene;
+  std::unique_ptr<RayTracer> tracer;
+  SkyQuadrature quadrature;
+  SkyVisibility visibility;
+  SpectralField E_dir, E_sky;
+  BackgroundResult background;
+  std::unique_ptr<OutgoingRadiance> radiance;
+};
+
+std::unique_ptr<Simulated> simulate(const json& document) {
+  auto s = std::make_unique<Simulated>();
+  s->scene = makeScene(document);
+  s->tracer = std::make_unique<RayTracer>(s->scene.mesh, s->scene.facets);
+  s->quadrature = SkyQuadrature::make(s->scene.sky);
+  StageStats ignored;
+  s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
+  s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
+  s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
+  s->radiance = std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky,
+                                                   s->background);
+  return s;
+}
+
+// Gauss–Legendre nodes and weights on [−1, 1] by Newton's method on P_n (Numerical Recipes
+// §4.6, gauleg): exact for polynomials of degree ≤ 2n − 1.
+void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  x.assign(n, 0);
+  w.assign(n, 0);
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      double p0 = 1, p1 = 0;
+      for (int j = 1; j <= n; ++j) {
+        const double p2 = p1;
+        p1 = p0;
+        p0 = ((2 * j - 1) * z * p1 - (j - 1) * p2) / j;
+      }
+      dp = n * (z * p0 - p1) / (z * z - 1);
+      const double step = p0 / dp;
+      z -= step;
+      if (std::abs(step) < 1e-15) break;
+    }
+    x[i] = -z;
+    x[n - 1 - i] = z;
+    w[i] = w[n - 1 - i] = 2 / ((1 - z * z) * dp * dp);
+  }
+}
+
+// A 1 m² horizontal rectangle (two coplanar facets), optionally tilted, alone under the
+// sun at 30° and an isotropic sky: both facets receive the same E_in.
+json openPlate(const json& rotate_deg, const json& material) {
+  json d = baseScene();
+  d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 40}};
+  d["materials"] = {{"grey", material}};
+  d["geometry"] = {rectangle(1, 1, 2, {0, 0, 0}, rotate_deg)};
+  d["accuracy"]["background"] = {{"estimator", "none"}};
+  return d;
+}
+
+const json kGrass = {{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}};
+
+}  // namespace
+
+TEST_CASE("lobe basis: real spherical harmonics are orthonormal on the sphere and match Sloan's closed forms", "[lobe]") {
+  // Reference: ∫ Y_i Y_j dω = δ_ij, by a product rule exact for the degree-2ℓ_max integrand:
+  // Gauss–Legendre in cos θ (24 nodes, exact to degree 47) × 48 uniform azimuths (exact for
+  // cos/sin up to order 47).
+  const int L = 8;
+  const SphericalHarmonicsBasis basis(L);
+  const std::size_t n = basis.size();
+  REQUIRE(n == 81);
+  std::vector<double> mu, weight;
+  gaussLegendre(24, mu, weight);
+  const int azimuths = 48;
+  std::vector<double> gram(n * n, 0.0), y(n);
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    const double s = std::sqrt(1 - mu[i] * mu[i]);
+    for (int a = 0; a < azimuths; ++a) {
+      const double phi = 2 * kPi * (a + 0.5) / azimuths;
+      basis.evaluateBasis(Vec3d(s * std::cos(phi), s * std::sin(phi), mu[i]), y.data());
+      const double dw = weight[i] * 2 * kPi / azimuths;
+      for (std::size_t r = 0; r < n; ++r) {
+        for (std::size_t c = 0; c < n; ++c) gram[r * n + c] += y[r] * y[c] * dw;
+      }
+    }
+  }
+  double worst = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t c = 0; c < n; ++c) worst = std::max(worst, std::abs(gram[r * n + c] - (r == c ? 1.0 : 0.0)));
+  }
+  CAPTURE(worst);
+  CHECK(worst < 1e-12);
+
+  // Reference: Sloan (2008), appendix A2 — Y00 = 1/(2√π), Y1,−1 = −√(3/4π)·y,
+  // Y10 = √(3/4π)·z, Y11 = −√(3/4π)·x, Y2,−2 = √(15/4π)·xy, Y20 = √(5/16π)·(3z² − 1),
+  // Y22 = √(15/16π)·(x² − y²).
+  const Vec3d d = Vec3d(0.3, -0.5, 0.7).normalized();
+  basis.evaluateBasis(d, y.data());
+  CHECK(y[0] == Approx(0.5 / std::sqrt(kPi)).epsilon(1e-12));
+  CHECK(y[1] == Approx(-std::sqrt(3 / (4 * kPi)) * d.y).epsilon(1e-12));
+  CHECK(y[2] == Approx(std::sqrt(3 / (4 * kPi)) * d.z).epsilon(1e-12));
+  CHECK(y[3] == Approx(-std::sqrt(3 / (4 * kPi)) * d.x).epsilon(1e-12));
+  CHECK(y[4] == Approx(std::sqrt(15 / (4 * kPi)) * d.x * d.y).epsilon(1e-12));
+  CHECK(y[6] == Approx(std::sqrt(5 / (16 * kPi)) * (3 * d.z * d.z - 1)).epsilon(1e-12));
+  CHECK(y[8] == Approx(std::sqrt(15 / (16 * kPi)) * (d.x * d.x - d.y * d.y)).epsilon(1e-12));
+}
+
+TEST_CASE("lobe basis: a voxel of one Lambertian facet is constant where it can be seen, and every basis reproduces it",
+          "[lobe]") {
+  // Reference: formula (13) for a Lambertian facet, ρ·E_in/π toward every direction above
+  // its plane (ρ = 0.5, E_in = E_dir + E_sky; nothing else in the scene, so no background).
+  const auto [tilt, label] = GENERATE(table<double, const char*>({{0.0, "horizontal"}, {35.0, "tilted 35 deg"}}));
+  CAPTURE(label);
+  const auto s = simulate(openPlate({tilt, 0, 20}, {{"reflectance", 0.5}}));
+  REQUIRE(s->scene.facets.size() == 2);
+  const std::size_t C = s->scene.grid.size();
+  const Vec3f nf = s->scene.facets.normal[0];
+  const Vec3d n(nf.x, nf.y, nf.z);
+  const std::vector<Vec3d> checks = goldenSpiralDirections(4000);
+  for (const auto& [name, order] : std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 8}, {"healpix", 2}, {"healpix", 8}}) {
+    CAPTURE(name, order);
+    const auto basis = makeLobeBasis(name, order);
+    const VoxelLobes lobes = buildVoxelLobes(s->scene, *s->radiance, *basis, 4.0);  // one voxel holds the plate
+    REQUIRE(lobes.voxels.size() == 1);
+    CHECK(lobes.surfaceArea[0] == Approx(1.0).epsilon(1e-6));
+    std::size_t seen = 0, declaredUnseen = 0;
+    double worst = 0;
+    for (std::size_t c = 0; c < C; ++c) {
+      const double E_in = s->E_dir.at(0, c) + s->E_sky.at(0, c);
+      REQUIRE(s->E_dir.at(1, c) + s->E_sky.at(1, c) == Approx(E_in).epsilon(1e-6));
+      const double expected = 0.5 * E_in / kPi;
+      for (const Vec3d& w : checks) {
+        if ((n ^ w) <= 1e-3) continue;  // below or grazing the plate's horizon: outside the fit
+        if (c == 0) ++seen;
+        // A basis that interpolates the projected area may call a direction just above the
+        // horizon unseen (all its nodes below); that is the store's answer there too.
+        if (basis->evaluate(lobes.areaLobe(0), nullptr, w) <= 0) {
+          if (c == 0) ++declaredUnseen;
+          continue;
+        }
+        const double L = basis->evaluate(lobes.lobe(0, c), lobes.areaLobe(0), w);
+        worst = std::max(worst, std::abs(L - expected) / expected);
+      }
+    }
+    CAPTURE(worst, seen, declaredUnseen);
+    CHECK(worst < 1e-5);  // float coefficients: rounding of a sum of up to 81 terms
+    CHECK(declaredUnseen <= seen / 50);
+  }
+}
+
+TEST_CASE("lobe basis: the HEALPix basis reproduces its nodes exactly", "[lobe]") {
+  // Reference: the fitted samples themselves — direct evaluation of formula (13) at the
+  // pixel centres (sampleVoxel), here for the directional RPV grass BRF so that the nodes differ.
+  const auto s = simulate(openPlate({20, 0, 0}, kGrass));
+  const std::size_t C = s->scene.grid.size();
+  for (int nside : {1, 4, 16}) {
+    CAPTURE(nside);
+    const HealpixBasis basis(nside);
+    const VoxelLobes lobes = buildVoxelLobes(s->scene, *s->radiance, basis, 4.0);
+    REQUIRE(lobes.voxels.size() == 1);
+    const VoxelMembers members = binFacets(s->scene, 4.0);
+    const VoxelSamples direct = sampleVoxel(s->scene, *s->radiance, members, 0, basis.sampleDirections());
+    std::size_t nodes = 0;
+    for (std::size_t j = 0; j < basis.size(); ++j) {
+      if (!(direct.area[j] > 0)) continue;
+      ++nodes;
+      for (std::size_t c = 0; c < C; ++c) {
+        CHECK(basis.evaluate(lobes.lobe(0, c), lobes.areaLobe(0), basis.sampleDirections()[j]) ==
+              Approx(direct.radiance[j * C + c]).epsilon(1e-6));
+      }
+      CHECK(basis.evaluate(lobes.areaLobe(0), nullptr, basis.sampleDirections()[j]) ==
+            Approx(direct.area[j]).epsilon(1e-6));
+    }
+    CHECK(nodes >= basis.size() / 3);
+  }
+}
+
+TEST_CASE("lobe basis: the SH reconstruction error falls as the order rises for the RPV grass BRF", "[lobe]") {
+  // Reference: direct evaluation of formula (13) at 1000 golden-spiral directions
+  // (measureLobeError), for RPV grass (ρ0 = 0.183, k = 0.780, Θ = −0.1; Rahman et al. 1993)
+  // under the sun at 30°: a smooth lobe with a hot spot, so the SH series converges.
+  const auto s = simulate(openPlate({0, 0, 0}, kGrass));
+  std::vector<double> rms;
+  for (int order : {2, 4, 6, 8}) {
+    const auto basis = makeLobeBasis("sh", order);
+    const VoxelLobes lobes = buildVoxelLobes(s->scene, *s->radiance, *basis, 4.0);
+    const LobeError e = measureLobeError(s->scene, *s->radiance, *basis, lobes, 1, 1000);
+    UNSCOPED_INFO("sh " << order << ": rms " << e.rms << ", largest " << e.largest << ", samples " << e.samples);
+    REQUIRE(e.samples > 400);
+    rms.push_back(e.rms);
+  }
+  for (std::size_t i = 1; i < rms.size(); ++i) CHECK(rms[i] < rms[i - 1]);
+  // RPV with k < 1 grows toward grazing view ([μ_i μ_o (μ_i + μ_o)]^(k−1)), so the series
+  // converges slowly near the horizon: measured 6.4 % (ℓ 2) → 3.7 % (ℓ 8) of the lobe's peak.
+  CHECK(rms.back() < 0.65 * rms.front());
+  CHECK(rms.back() < 0.045);
+}
+
