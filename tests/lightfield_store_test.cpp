@@ -195,11 +195,12 @@ TEST_CASE("lightfield store: round trip: coefficients and metadata read back bit
       const Vec3d centre = Vec3d(ijk[0], ijk[1], ijk[2]) * written.voxelSize_m;
       REQUIRE(access.occupied(centre));
       const std::optional<double> L = access.radiance(centre, toViewer, 1);
-      if (basis->evaluate(written.areaLobe(v), nullptr, toViewer) <= 0) {
+      // Seen: a projected area above 1 % of the voxel's facet area (LightFieldStore::Accessor).
+      if (basis->evaluate(written.areaLobe(v), nullptr, toViewer) <= 1e-2 * written.surfaceArea[v]) {
         CHECK(!L);
       } else {
         REQUIRE(L);
-        CHECK(*L == basis->evaluate(written.lobe(v, 1), written.areaLobe(v), toViewer));
+        CHECK(*L == std::max(0.0, basis->evaluate(written.lobe(v, 1), written.areaLobe(v), toViewer)));
       }
     }
   }

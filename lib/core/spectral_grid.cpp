@@ -45,7 +45,7 @@ SpectralGrid SpectralGrid::fromRange(double start_nm, double stop_nm, double ste
 std::string SpectralGrid::label(std::size_t i) const {
   const double c = channels_[i].centre_nm;
   if (std::abs(c - std::round(c)) < 1e-9) return fmt::format("{}nm", static_cast<long>(std::round(c)));
-  return fmt::format("{:g}nm", c);
+  return fmt::format("{}nm", c);  // shortest exact form: close wavelengths keep distinct labels
 }
 
 }  // namespace plenoscene

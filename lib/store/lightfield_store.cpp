@@ -179,7 +179,6 @@ double LightFieldStore::Accessor::projectedArea(const Vec3d& p, const Vec3d& toV
   const openvdb::Coord ijk = voxelOf(p, impl_->store->voxelSize_m_);
   if (!impl_->surface.isValueOn(ijk)) return 0;
   for (std::size_t k = 0; k < impl_->area.size(); ++k) impl_->areaCoefficients[k] = impl_->area[k].getValue(ijk);
-  const std::vector<float> ones(impl_->area.size(), 1.f);
   return std::max(0.0, impl_->store->basis_->evaluate(impl_->areaCoefficients.data(), nullptr, toViewer));
 }
 
@@ -193,8 +192,11 @@ std::optional<double> LightFieldStore::Accessor::radiance(const Vec3d& p, const 
     impl_->coefficients[k] = impl_->radiance[channel * N + k].getValue(ijk);
   }
   const LobeBasis& basis = *impl_->store->basis_;
-  if (basis.evaluate(impl_->areaCoefficients.data(), nullptr, toViewer) <= 0) return std::nullopt;
-  return basis.evaluate(impl_->coefficients.data(), impl_->areaCoefficients.data(), toViewer);
+  // Seen edge-on or from behind: a projected area below 1 % of the voxel's facet area is
+  // where an SH area lobe rings around zero, beyond the directions the lobe was fitted to.
+  const double area = basis.evaluate(impl_->areaCoefficients.data(), nullptr, toViewer);
+  if (area <= 1e-2 * impl_->surface.getValue(ijk)) return std::nullopt;
+  return std::max(0.0, basis.evaluate(impl_->coefficients.data(), impl_->areaCoefficients.data(), toViewer));
 }
 
 VoxelLobes LightFieldStore::lobes() const {

@@ -36,7 +36,9 @@ double defaultVoxelSize(const FacetTable& facets) {
   }
   if (areas.empty()) return 1.0;
   std::nth_element(areas.begin(), areas.begin() + areas.size() / 2, areas.end());
-  return 2 * std::sqrt(2.0 * areas[areas.size() / 2]);
+  const double size = 2 * std::sqrt(2.0 * areas[areas.size() / 2]);
+  const double scale = std::pow(10.0, std::floor(std::log10(size)) - 2);  // three significant digits
+  return std::round(size / scale) * scale;
 }
 
 // Each facet is split into m² sub-triangles no longer than half a voxel; each part's area

@@ -32,7 +32,8 @@ struct VoxelLobes {
   const float* areaLobe(std::size_t voxel) const { return &area[voxel * coefficients]; }
 };
 
-// A voxel size from the facets: twice the median facet edge (√(2·area) of a right triangle).
+// A voxel size from the facets: twice the median facet edge (√(2·area) of a right
+// triangle), to three significant digits.
 double defaultVoxelSize(const FacetTable& facets);
 
 VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
