@@ -13,4 +13,10 @@ std::function<void()> addSimulateCommand(CLI::App& app);
 // Adds `brf` (evaluate a reflectance model on an angle grid; docs/reflectance.md).
 std::function<void()> addBrfCommand(CLI::App& app);
 
+// Adds `atmosphere` (spectra, path terms and sky of a scene's atmosphere; docs/atmosphere.md).
+std::function<void()> addAtmosphereCommand(CLI::App& app);
+
+// Adds `inspect` (summary of a light-field store; docs/store-format.md).
+std::function<void()> addInspectCommand(CLI::App& app);
+
 }  // namespace plenoscene::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   const std::vector<std::function<void()>> commands{
       plenoscene::cli::addSimulateCommand(app),
       plenoscene::cli::addBrfCommand(app),
+      plenoscene::cli::addAtmosphereCommand(app),
+      plenoscene::cli::addInspectCommand(app),
   };
   try {
     app.parse(argc, argv);

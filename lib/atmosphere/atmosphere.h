@@ -1,6 +1,8 @@
 // The atmosphere as the irradiance stages see it, sampled on the scene's spectral grid:
-// E0 (W m⁻² nm⁻¹), τd toward the sun, and the downwelling sky radiance Ls
-// (W m⁻² sr⁻¹ nm⁻¹) over world directions.
+// E0 (W m⁻² nm⁻¹), τd toward the sun, the downwelling sky radiance Ls
+// (W m⁻² sr⁻¹ nm⁻¹) over world directions, and the path terms τu, L_path of formula (14)
+// between a surface point and a sensor. Models: table_atmosphere.h (tables, inline, CSV or
+// libRadtran), clear_sky_atmosphere.h (built in); docs/atmosphere.md.
 #pragma once
 
 #include "core/direction.h"
@@ -42,6 +44,12 @@ class SkyRadiance {
   double lowestCoveredZ_;
 };
 
+// Formula (14) terms for one straight path, per channel.
+struct PathTerms {
+  std::vector<double> transmittance;  // τu, dimensionless
+  std::vector<double> radiance;       // L_path, W m⁻² sr⁻¹ nm⁻¹, toward the sensor
+};
+
 // Shared read-only by every thread.
 class Atmosphere {
  public:
@@ -50,6 +58,11 @@ class Atmosphere {
   // τd per channel for the direct beam from a sun at this zenith angle.
   virtual std::vector<double> directTransmittance(double sunZenith_rad) const = 0;
   virtual const SkyRadiance& sky() const = 0;
+  // (14) τu and L_path along the straight path from a surface point to a sensor, both in
+  // world coordinates (x East, y North, z Up, metres). Altitude above sea level is the
+  // atmosphere's "surface_altitude_m" (the altitude of the scene's z = 0) plus z.
+  // τu = 1 and L_path = 0 exactly when the two points coincide. Thread-safe.
+  virtual PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const = 0;
   virtual std::string description() const = 0;  // model and source, for reports
 };
 

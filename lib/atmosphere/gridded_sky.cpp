@@ -7,56 +7,87 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace plenoscene {
 namespace {
 
-// Accumulates bilinear node weights, then Σ_nodes W_n · Ls_n(λ) over the nodes touched:
-// O(1) per direction and O(nodes · channels) per facet.
+// Accumulates Σ_k w_k · Ls(ω_k, λ). Facets with the same normal (a flat ground) ask for the
+// same world directions one after another, so the interpolated spectra Ls(ω_k) of the last
+// call are kept and reused when the next call's directions are bitwise the same: then a
+// direction costs one multiply-add per channel. Otherwise every direction is interpolated
+// (bilinear over four contiguous node spectra) and the cache refilled.
 class GriddedAccumulator final : public SkyAccumulator {
  public:
-  explicit GriddedAccumulator(const GriddedSky& sky) : sky_(sky), nodeWeight_(sky.nodeCount(), 0.0) {}
+  explicit GriddedAccumulator(const GriddedSky& sky) : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
 
   void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
                   std::size_t count) override {
+    if (count != directions_.size() ||
+        std::memcmp(directions_.data(), towardSky_world, count * sizeof(Vec3d)) != 0) {
+      refill(towardSky_world, count);
+    }
     for (std::size_t d = 0; d < count; ++d) {
       if (occluded[d]) continue;
-      const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world[d]);
-      for (int k = 0; k < 4; ++k) {
-        if (w.weight[k] == 0) continue;
-        if (nodeWeight_[w.node[k]] == 0) touched_.push_back(w.node[k]);
-        nodeWeight_[w.node[k]] += weights[d] * w.weight[k];
-      }
+      const double w = weights[d];
+      const double* L = spectra_.data() + d * channels_;
+      for (std::size_t c = 0; c < channels_; ++c) sum_[c] += w * L[c];
     }
   }
 
   void finish(float* out) override {
-    const std::size_t channels = sky_.channelCount();
-    std::vector<double>& sum = scratch_;
-    sum.assign(channels, 0.0);
-    for (std::size_t node : touched_) {
-      const std::vector<double>& L = sky_.nodeRadiance(node);
-      const double w = nodeWeight_[node];
-      for (std::size_t c = 0; c < channels; ++c) sum[c] += w * L[c];
-      nodeWeight_[node] = 0;
+    for (std::size_t c = 0; c < channels_; ++c) {
+      out[c] = static_cast<float>(sum_[c]);
+      sum_[c] = 0;
     }
-    touched_.clear();
-    for (std::size_t c = 0; c < channels; ++c) out[c] = static_cast<float>(sum[c]);
   }
 
  private:
+  void refill(const Vec3d* towardSky_world, std::size_t count) {
+    directions_.assign(towardSky_world, towardSky_world + count);
+    spectra_.assign(count * channels_, 0.0);
+    const double* nodes = sky_.flatRadiance();
+    for (std::size_t d = 0; d < count; ++d) {
+      const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world[d]);
+      double* L = spectra_.data() + d * channels_;
+      for (int k = 0; k < 4; ++k) {
+        if (w.weight[k] == 0) continue;
+        const double* node = nodes + w.node[k] * channels_;
+        for (std::size_t c = 0; c < channels_; ++c) L[c] += w.weight[k] * node[c];
+      }
+    }
+  }
+
   const GriddedSky& sky_;
-  std::vector<double> nodeWeight_;
-  std::vector<std::size_t> touched_;
-  std::vector<double> scratch_;
+  std::size_t channels_;
+  std::vector<double> sum_;
+  std::vector<Vec3d> directions_;  // of the last call
+  std::vector<double> spectra_;    // Ls of those directions, [direction · channels + channel]
 };
 
-// Index i with v[i] <= x <= v[i+1] and the fraction t of the way, for increasing v.
-std::pair<std::size_t, double> bracket(const std::vector<double>& v, double x) {
+// Index i with v[i] <= x <= v[i+1] and the fraction t of the way, for increasing v; `bins`
+// (see makeBins) gives a starting index so that the search is O(1) on near-uniform grids.
+std::pair<std::size_t, double> bracket(const std::vector<double>& v, const std::vector<std::uint32_t>& bins, double x) {
   if (v.size() == 1 || x <= v.front()) return {0, 0.0};
   if (x >= v.back()) return {v.size() - 2, 1.0};
-  const auto i = static_cast<std::size_t>(std::upper_bound(v.begin(), v.end(), x) - v.begin()) - 1;
+  const double scale = bins.size() / (v.back() - v.front());
+  std::size_t i = bins[std::min(bins.size() - 1, static_cast<std::size_t>((x - v.front()) * scale))];
+  while (i + 2 < v.size() && v[i + 1] <= x) ++i;
   return {i, (x - v[i]) / (v[i + 1] - v[i])};
+}
+
+// bins[b] = the last node index i ≤ size − 2 with v[i] ≤ the start of bin b.
+std::vector<std::uint32_t> makeBins(const std::vector<double>& v) {
+  if (v.size() < 2) return {0};
+  const std::size_t count = 4 * v.size();
+  std::vector<std::uint32_t> bins(count);
+  std::size_t i = 0;
+  for (std::size_t b = 0; b < count; ++b) {
+    const double start = v.front() + (v.back() - v.front()) * b / count;
+    while (i + 2 < v.size() && v[i + 1] <= start) ++i;
+    bins[b] = static_cast<std::uint32_t>(i);
+  }
+  return bins;
 }
 
 }  // namespace
@@ -65,6 +96,12 @@ GriddedSky::GriddedSky(std::vector<double> zenith_rad, std::vector<double> azimu
                        std::vector<std::vector<double>> perChannel)
     : SkyRadiance(zenith_rad.empty() ? 2.0 : std::cos(zenith_rad.back()) - 1e-12),
       zenith_rad_(std::move(zenith_rad)), azimuth_rad_(std::move(azimuth_rad)), perChannel_(std::move(perChannel)) {
+  for (const auto& spectrum : perChannel_) {
+    if (spectrum.size() != perChannel_.front().size()) throw InputError("sky radiance grid: spectra of unequal length");
+    flat_.insert(flat_.end(), spectrum.begin(), spectrum.end());
+  }
+  zenithBins_ = makeBins(zenith_rad_);
+  azimuthBins_ = makeBins(azimuth_rad_);
   if (zenith_rad_.empty() || std::abs(zenith_rad_.front()) > 1e-12) {
     throw InputError("sky radiance grid: zenith_deg must start at 0");
   }
@@ -88,7 +125,7 @@ GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
   const double zenith = std::acos(std::clamp(d.z, -1.0, 1.0));
   double azimuth = std::atan2(d.y, d.x);
   if (azimuth < 0) azimuth += 2 * kPi;
-  const auto [iz, tz] = bracket(zenith_rad_, zenith);
+  const auto [iz, tz] = bracket(zenith_rad_, zenithBins_, zenith);
   const std::size_t nz = zenith_rad_.size(), na = azimuth_rad_.size();
   const std::size_t iz1 = std::min(iz + 1, nz - 1);
   // Periodic azimuth: the cell from the last node wraps to the first node + 2π.
@@ -103,7 +140,7 @@ GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
       const double a = azimuth >= start ? azimuth : azimuth + 2 * kPi;
       ta = (a - start) / width;
     } else {
-      const auto [i, t] = bracket(azimuth_rad_, azimuth);
+      const auto [i, t] = bracket(azimuth_rad_, azimuthBins_, azimuth);
       ia0 = i;
       ia1 = i + 1;
       ta = t;

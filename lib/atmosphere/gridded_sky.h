@@ -6,6 +6,7 @@
 #include "atmosphere/atmosphere.h"
 
 #include <array>
+#include <cstdint>
 
 namespace plenoscene {
 
@@ -28,11 +29,15 @@ class GriddedSky final : public SkyRadiance {
   std::size_t nodeCount() const { return perChannel_.size(); }
   std::size_t channelCount() const { return perChannel_.front().size(); }
   const std::vector<double>& nodeRadiance(std::size_t node) const { return perChannel_[node]; }
+  // The node spectra back to back: flatRadiance()[node · channelCount() + channel].
+  const double* flatRadiance() const { return flat_.data(); }
 
  private:
   std::vector<double> zenith_rad_;
   std::vector<double> azimuth_rad_;
   std::vector<std::vector<double>> perChannel_;
+  std::vector<double> flat_;
+  std::vector<std::uint32_t> zenithBins_, azimuthBins_;  // starting indices for the node search
 };
 
 }  // namespace plenoscene

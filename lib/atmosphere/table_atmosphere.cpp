@@ -6,12 +6,29 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace plenoscene {
 
 TableAtmosphere::TableAtmosphere(std::string source, std::vector<double> E0, DirectTransmittanceTable tau_d,
-                                 std::unique_ptr<SkyRadiance> sky)
-    : source_(std::move(source)), E0_(std::move(E0)), tau_d_(std::move(tau_d)), sky_(std::move(sky)) {}
+                                 std::unique_ptr<SkyRadiance> sky, std::unique_ptr<PathTable> path)
+    : source_(std::move(source)), E0_(std::move(E0)), tau_d_(std::move(tau_d)), sky_(std::move(sky)),
+      path_(std::move(path)) {}
+
+std::string TableAtmosphere::description() const {
+  return "table: " + source_ +
+         (path_ ? "; tau_u and L_path from " + path_->source() : "; no path terms (tau_u = 1, L_path = 0)");
+}
+
+// (14) from the path table by view zenith and sensor height above the surface point.
+PathTerms TableAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) const {
+  const Vec3d d = sensor - surface;
+  const double length = d.length();
+  if (!path_ || !(length > 0)) {
+    return PathTerms{std::vector<double>(E0_.size(), 1.0), std::vector<double>(E0_.size(), 0.0)};
+  }
+  return path_->at(std::acos(std::clamp(d.z / length, -1.0, 1.0)), d.z);
+}
 
 std::vector<double> TableAtmosphere::directTransmittance(double sunZenith_rad) const {
   const auto& z = tau_d_.sunZenith_rad;

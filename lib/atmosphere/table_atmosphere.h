@@ -1,9 +1,11 @@
 // An atmosphere typed or imported by the user as tables (e.g. from MODTRAN or
-// libRadtran runs): E0(λ), τd(λ) or τd(θs, λ), and a sky radiance model (isotropic_sky.h,
-// gridded_sky.h), all sampled onto the scene's spectral grid when the scene is read.
+// libRadtran runs): E0(λ), τd(λ) or τd(θs, λ), a sky radiance model (isotropic_sky.h,
+// gridded_sky.h) and optionally τu, L_path (path_table.h), all sampled onto the scene's
+// spectral grid when the scene is read. Without a path table, τu = 1 and L_path = 0.
 #pragma once
 
 #include "atmosphere/atmosphere.h"
+#include "atmosphere/path_table.h"
 
 namespace plenoscene {
 
@@ -16,18 +18,20 @@ struct DirectTransmittanceTable {
 class TableAtmosphere final : public Atmosphere {
  public:
   TableAtmosphere(std::string source, std::vector<double> E0, DirectTransmittanceTable tau_d,
-                  std::unique_ptr<SkyRadiance> sky);
+                  std::unique_ptr<SkyRadiance> sky, std::unique_ptr<PathTable> path = nullptr);
 
   const std::vector<double>& extraterrestrialIrradiance() const override { return E0_; }
   std::vector<double> directTransmittance(double sunZenith_rad) const override;
   const SkyRadiance& sky() const override { return *sky_; }
-  std::string description() const override { return "table: " + source_; }
+  PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const override;
+  std::string description() const override;
 
  private:
   std::string source_;
   std::vector<double> E0_;
   DirectTransmittanceTable tau_d_;
   std::unique_ptr<SkyRadiance> sky_;
+  std::unique_ptr<PathTable> path_;
 };
 
 }  // namespace plenoscene

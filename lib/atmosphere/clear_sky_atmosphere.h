@@ -1,0 +1,78 @@
+// The built-in clear-sky atmosphere ("model": "clear_sky"; docs/atmosphere.md):
+//   E0: Gueymard (2004) or ASTM G173 extraterrestrial spectrum × Spencer's (1971) Earth–Sun
+//       factor for the date;
+//   τd: SPCTRAL2 (Bird & Riordan 1986) Tr·Ta·Tw·To·Tu with Bodhaine et al. (1999) Rayleigh,
+//       Ångström aerosol, Kasten & Young (1989) air mass;
+//   Ls: SPCTRAL2's diffuse horizontal irradiance spread over the sky by a CIE standard
+//       general sky (gridded, exactly normalised);
+//   τu, L_path (14): Beer–Lambert and single scattering (Rayleigh + Henyey–Greenstein) along
+//       the straight path through exponential profiles (slant_path.h), the sun attenuated
+//       to each scattering point. Multiple scattering is not included in L_path.
+#pragma once
+
+#include "atmosphere/atmosphere.h"
+#include "atmosphere/clear_sky_physics.h"
+#include "atmosphere/gridded_sky.h"
+#include "atmosphere/slant_path.h"
+#include "atmosphere/sun.h"
+#include "core/spectral_grid.h"
+
+#include <memory>
+#include <string>
+
+namespace plenoscene {
+
+struct ClearSkyParameters {
+  std::string solarSpectrum = "gueymard2004";  // or "astm_g173"
+  int dayOfYear = 0;                           // 0: mean Earth–Sun distance (factor 1)
+  double latitude_deg = 45;                    // gravity in Bodhaine's τR
+  double co2_ppm = 400;
+  double surfacePressure_hPa = 1013.25;
+  std::string profile = "us_standard_1976";
+  clearsky::ColumnState column;                // water, ozone, pressure ratio, g, ground albedo
+  std::string aerosolType = "rural";
+  double tau500 = 0.084;                       // aerosol optical depth at 500 nm
+  double alpha = 1.14;                         // Ångström exponent
+  double ssa400 = 0.945;                       // ω at 400 nm, eq. 3-16 shape
+  VerticalProfiles profiles;
+  int cieType = 12;
+  double skyZenithStep_deg = 2.5, skyAzimuthStep_deg = 5;
+  std::string aerosolSource = "tau500 default";  // how τ500 was set, for description()
+};
+
+class ClearSkyAtmosphere final : public Atmosphere {
+ public:
+  // Throws InputError when a channel lies outside 300–4000 nm (SPCTRAL2's tables).
+  ClearSkyAtmosphere(const ClearSkyParameters& parameters, const SpectralGrid& grid, const Sun& sun);
+
+  const std::vector<double>& extraterrestrialIrradiance() const override { return E0_; }
+  std::vector<double> directTransmittance(double sunZenith_rad) const override;
+  const SkyRadiance& sky() const override { return *sky_; }
+  PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const override;
+  std::string description() const override;
+
+  // Diffuse horizontal irradiance for the scene's sun, W m⁻² nm⁻¹ per channel.
+  const std::vector<double>& diffuseHorizontal() const { return Ed_; }
+  const ClearSkyParameters& parameters() const { return p_; }
+  // The state of one wavelength (for tests and reports).
+  clearsky::SpectralCoefficients coefficientsAt(double wavelength_nm) const;
+  static constexpr double kMinWavelength_nm = 300, kMaxWavelength_nm = 4000;
+
+ private:
+  struct SpectralNode {
+    double weight;  // of the channel's response, Σ = 1 per channel
+    double E0;      // at the date, W m⁻² nm⁻¹
+    clearsky::SpectralCoefficients k;
+  };
+  double gasTransmittance(const clearsky::SpectralCoefficients& k, const Columns& c) const;
+
+  ClearSkyParameters p_;
+  Sun sun_;
+  SlantPath slant_;
+  double distanceFactor_;
+  std::vector<std::vector<SpectralNode>> nodes_;  // per channel
+  std::vector<double> E0_, Ed_;
+  std::unique_ptr<GriddedSky> sky_;
+};
+
+}  // namespace plenoscene
