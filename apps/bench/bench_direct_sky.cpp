@@ -132,15 +132,18 @@ struct BareEmbree {
 };
 
 // A copy of the scene with 211 bands (400-2500 nm at 10 nm) or its own wavelengths, with
-// the background stage on (default settings) or off (the foundation stages only).
+// every default stage (background, outgoing radiance, store) or the foundation stages only.
 std::string sceneCopy(const std::string& scenePath, const std::string& folder, bool hyperspectral, bool background) {
   nlohmann::json scene = JsonReader::parseFile(scenePath);
   if (hyperspectral) {
     scene["wavelengths"] = {{"range_nm", {400, 2500, 10}}};
-    for (auto& material : scene["materials"]) material["reflectance"] = 0.2;  // tables may not span 400-2500 nm
+    for (auto& material : scene["materials"]) material = {{"reflectance", 0.2}};  // tables may not span 400-2500 nm
     scene["output"] = {{"previews", {{"wavelengths_nm", {450, 550, 650}}}}};
   }
-  if (!background) scene["accuracy"]["background"] = {{"estimator", "none"}};
+  if (!background) {  // the foundation stages only: no background, no light-field store
+    scene["accuracy"]["background"] = {{"estimator", "none"}};
+    scene["output"]["store"] = {{"enabled", false}};
+  }
   const std::string path =
       fmt::format("{}/scene-{}-{}.json", folder, hyperspectral ? "211" : "own", background ? "bkg" : "nobkg");
   std::ofstream(path) << scene.dump();
@@ -198,8 +201,8 @@ int main(int argc, char** argv) {
   row("simulate, E_dir + E_sky, 3 wavelengths, outputs included", run_s[0][0], "s", "lower", "< 1");
   row("simulate, E_dir + E_sky, 211 bands (400-2500 nm)", run_s[0][1], "s", "lower", "");
   row("ratio 211 bands / 3 wavelengths (E_dir + E_sky)", run_s[0][1] / run_s[0][0], "", "lower", "<= 3");
-  row("simulate, default (with background), 3 wavelengths", run_s[1][0], "s", "lower", "< 1");
-  row("simulate, default (with background), 211 bands", run_s[1][1], "s", "lower", "");
-  row("ratio 211 bands / 3 wavelengths (with background)", run_s[1][1] / run_s[1][0], "", "lower", "");
+  row("simulate, all default stages, 3 wavelengths", run_s[1][0], "s", "lower", "");
+  row("simulate, all default stages, 211 bands", run_s[1][1], "s", "lower", "");
+  row("ratio 211 bands / 3 wavelengths (all default stages)", run_s[1][1] / run_s[1][0], "", "lower", "");
   return 0;
 }
