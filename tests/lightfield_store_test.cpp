@@ -4,7 +4,7 @@
 // centred one. References: the values written (round trip), translation invariance (offset).
 #include "core/error.h"
 #include "radiance/outgoing_radiance.h"
-#include "scene_fixtures.h"
+#include "simulated_scene.h"
 #include "simulate/simulation.h"
 #include "store/lightfield_store.h"
 #include "store/voxel_lobes.h"
@@ -29,30 +29,6 @@ using namespace plenoscene;
 using namespace plenoscene::test;
 
 namespace {
-
-struct Simulated {
-  Scene scene;
-  std::unique_ptr<RayTracer> tracer;
-  SkyQuadrature quadrature;
-  SkyVisibility visibility;
-  SpectralField E_dir, E_sky;
-  BackgroundResult background;
-  std::unique_ptr<OutgoingRadiance> radiance;
-};
-
-std::unique_ptr<Simulated> simulate(const json& document) {
-  auto s = std::make_unique<Simulated>();
-  s->scene = makeScene(document);
-  s->tracer = std::make_unique<RayTracer>(s->scene.mesh, s->scene.facets);
-  s->quadrature = SkyQuadrature::make(s->scene.sky);
-  StageStats ignored;
-  s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
-  s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
-  s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
-  s->radiance = std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky,
-                                                   s->background);
-  return s;
-}
 
 // A ground plate and a sphere above it, two bands whose centres and widths are not short
 // decimals (so a writer that rounds the metadata text would be caught).

@@ -6,7 +6,7 @@
 // RPV grass BRF (measured against direct evaluation of formula 13 by measureLobeError).
 #include "core/units.h"
 #include "radiance/outgoing_radiance.h"
-#include "scene_fixtures.h"
+#include "simulated_scene.h"
 #include "store/healpix_basis.h"
 #include "store/lobe_error.h"
 #include "store/spherical_harmonics_basis.h"
@@ -20,30 +20,6 @@ using namespace plenoscene;
 using namespace plenoscene::test;
 
 namespace {
-
-struct Simulated {
-  Scene scene;
-  std::unique_ptr<RayTracer> tracer;
-  SkyQuadrature quadrature;
-  SkyVisibility visibility;
-  SpectralField E_dir, E_sky;
-  BackgroundResult background;
-  std::unique_ptr<OutgoingRadiance> radiance;
-};
-
-std::unique_ptr<Simulated> simulate(const json& document) {
-  auto s = std::make_unique<Simulated>();
-  s->scene = makeScene(document);
-  s->tracer = std::make_unique<RayTracer>(s->scene.mesh, s->scene.facets);
-  s->quadrature = SkyQuadrature::make(s->scene.sky);
-  StageStats ignored;
-  s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
-  s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
-  s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
-  s->radiance = std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky,
-                                                   s->background);
-  return s;
-}
 
 // Gauss–Legendre nodes and weights on [−1, 1] by Newton's method on P_n (Numerical Recipes
 // §4.6, gauleg): exact for polynomials of degree ≤ 2n − 1.

@@ -2,7 +2,7 @@
 // sends ρ·E_in/π in every direction; a facet with the reciprocal BRF ρ = a + b·μi·μo under
 // an isotropic sky sends L·(a + 2b·μo/3) and, from the sun, (a + b·μs·μo)·E_dir/π.
 #include "radiance/outgoing_radiance.h"
-#include "scene_fixtures.h"
+#include "simulated_scene.h"
 
 #include <catch2/catch.hpp>
 
@@ -35,27 +35,6 @@ class LinearCosineBrf final : public ReflectanceModel {
   double a_, b_;
   std::size_t channels_;
 };
-
-struct Simulated {
-  Scene scene;
-  std::unique_ptr<RayTracer> tracer;
-  SkyQuadrature quadrature;
-  SkyVisibility visibility;
-  SpectralField E_dir, E_sky;
-  BackgroundResult background;
-};
-
-std::unique_ptr<Simulated> simulate(json document) {
-  auto s = std::make_unique<Simulated>();
-  s->scene = makeScene(document);
-  s->tracer = std::make_unique<RayTracer>(s->scene.mesh, s->scene.facets);
-  s->quadrature = SkyQuadrature::make(s->scene.sky);
-  StageStats ignored;
-  s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
-  s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
-  s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
-  return s;
-}
 
 const std::vector<Vec3d> kViews{directionFromAngles(0, 0), directionFromAngles(M_PI / 6, 2 * M_PI / 3),
                                 directionFromAngles(M_PI / 3, 4 * M_PI / 3)};
