@@ -16,7 +16,7 @@ build: deps
 
 run: build
 	$(BUILD)/apps/plenoscene/plenoscene simulate $(SCENE) -o $(OUT)
-	@echo "Results are in $(OUT)/ (facets.ply, report.json, previews/*.png)"
+	@echo "Results are in $(OUT)/ (facets.ply, lightfield.vdb, report.json, previews/*.png)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
