@@ -122,12 +122,17 @@ double DirectionalModel::directionalAlbedo(const Vec3d& in, std::size_t channel)
   return tableValue(albedo_, in.z, channel);
 }
 
-double DirectionalModel::albedoByQuadrature(double zenithIn, std::size_t channel) const {
+// (1/π)·∫ρ·cos θ dω over the hemisphere of the free direction, the other one held at
+// `fixedZenith`: the directional albedo (incidence fixed) or the diffuse factor (view
+// fixed). The two differ for a non-reciprocal (tabulated) BRF.
+double DirectionalModel::hemisphericalIntegral(double fixedZenith, bool incidenceFixed, std::size_t channel) const {
   const Quadrature1D& mu = cosineQuadrature();
   const Quadrature1D& phi = azimuthQuadrature();
   double sum = 0;
   for (std::size_t a = 0; a < mu.nodes.size(); ++a) {
-    const double zenithOut = std::acos(mu.nodes[a]);
+    const double freeZenith = std::acos(mu.nodes[a]);
+    const double zenithIn = incidenceFixed ? fixedZenith : freeZenith;
+    const double zenithOut = incidenceFixed ? freeZenith : fixedZenith;
     for (std::size_t b = 0; b < phi.nodes.size(); ++b) {
       sum += mu.weights[a] * phi.weights[b] * mu.nodes[a] *
              brf(brfGeometryFromAngles(zenithIn, zenithOut, phi.nodes[b]), channel);
@@ -136,18 +141,12 @@ double DirectionalModel::albedoByQuadrature(double zenithIn, std::size_t channel
   return sum / kPi;
 }
 
+double DirectionalModel::albedoByQuadrature(double zenithIn, std::size_t channel) const {
+  return hemisphericalIntegral(zenithIn, true, channel);
+}
+
 double DirectionalModel::diffuseFactorByQuadrature(double zenithOut, std::size_t channel) const {
-  const Quadrature1D& mu = cosineQuadrature();
-  const Quadrature1D& phi = azimuthQuadrature();
-  double sum = 0;
-  for (std::size_t a = 0; a < mu.nodes.size(); ++a) {
-    const double zenithIn = std::acos(mu.nodes[a]);
-    for (std::size_t b = 0; b < phi.nodes.size(); ++b) {
-      sum += mu.weights[a] * phi.weights[b] * mu.nodes[a] *
-             brf(brfGeometryFromAngles(zenithIn, zenithOut, phi.nodes[b]), channel);
-    }
-  }
-  return sum / kPi;
+  return hemisphericalIntegral(zenithOut, false, channel);
 }
 
 void DirectionalModel::tabulate() {

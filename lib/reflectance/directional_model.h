@@ -64,6 +64,7 @@ class DirectionalModel : public ReflectanceModel {
   // The hemispherical integrals by quadrature, without the tables (for tests and checks):
   //   albedo:  A(θ_in)  = ∫ρ(ω_in, ω) cos θ dω/π
   //   diffuse: D(θ_out) = ∫ρ(ω, ω_out) cos θ dω/π
+  double hemisphericalIntegral(double fixedZenith, bool incidenceFixed, std::size_t channel) const;
   double albedoByQuadrature(double zenithIn_rad, std::size_t channel) const;
   double diffuseFactorByQuadrature(double zenithOut_rad, std::size_t channel) const;
 
