@@ -16,6 +16,9 @@ std::function<void()> addBrfCommand(CLI::App& app);
 // Adds `atmosphere` (spectra, path terms and sky of a scene's atmosphere; docs/atmosphere.md).
 std::function<void()> addAtmosphereCommand(CLI::App& app);
 
+// Adds `generate` (a procedural test scene of a chosen facet count; docs/scene-generator.md).
+std::function<void()> addGenerateCommand(CLI::App& app);
+
 // Adds `inspect` (summary of a light-field store; docs/store-format.md).
 std::function<void()> addInspectCommand(CLI::App& app);
 
