@@ -13,20 +13,28 @@ namespace plenoscene {
 namespace {
 
 // Accumulates Σ_k w_k · Ls(ω_k, λ). Facets with the same normal (a flat ground) ask for the
-// same world directions one after another, so the interpolated spectra Ls(ω_k) of the last
-// call are kept and reused when the next call's directions are bitwise the same: then a
-// direction costs one multiply-add per channel. Otherwise every direction is interpolated
-// (bilinear over four contiguous node spectra) and the cache refilled.
+// same world directions one after another: when a call's directions are bitwise those of
+// the call before, the interpolated spectra Ls(ω_k) of every direction are kept and reused,
+// so that a direction then costs one multiply-add per channel. Directions seen for the
+// first time (a facet whose normal differs from the previous one's, as on terrain with
+// relief) are interpolated only where the sky is visible.
 class GriddedAccumulator final : public SkyAccumulator {
  public:
   explicit GriddedAccumulator(const GriddedSky& sky) : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
 
   void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
                   std::size_t count) override {
-    if (count != directions_.size() ||
-        std::memcmp(directions_.data(), towardSky_world, count * sizeof(Vec3d)) != 0) {
-      refill(towardSky_world, count);
+    const bool repeated = count == directions_.size() &&
+                          std::memcmp(directions_.data(), towardSky_world, count * sizeof(Vec3d)) == 0;
+    if (!repeated) {
+      directions_.assign(towardSky_world, towardSky_world + count);
+      spectra_.clear();
+      for (std::size_t d = 0; d < count; ++d) {
+        if (!occluded[d]) addInterpolated(towardSky_world[d], weights[d], sum_.data());
+      }
+      return;
     }
+    if (spectra_.empty()) refill(towardSky_world, count);
     for (std::size_t d = 0; d < count; ++d) {
       if (occluded[d]) continue;
       const double w = weights[d];
@@ -43,26 +51,27 @@ class GriddedAccumulator final : public SkyAccumulator {
   }
 
  private:
-  void refill(const Vec3d* towardSky_world, std::size_t count) {
-    directions_.assign(towardSky_world, towardSky_world + count);
-    spectra_.assign(count * channels_, 0.0);
+  // L += scale · Ls(ω): bilinear over four contiguous node spectra.
+  void addInterpolated(const Vec3d& towardSky_world, double scale, double* L) const {
+    const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world);
     const double* nodes = sky_.flatRadiance();
-    for (std::size_t d = 0; d < count; ++d) {
-      const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world[d]);
-      double* L = spectra_.data() + d * channels_;
-      for (int k = 0; k < 4; ++k) {
-        if (w.weight[k] == 0) continue;
-        const double* node = nodes + w.node[k] * channels_;
-        for (std::size_t c = 0; c < channels_; ++c) L[c] += w.weight[k] * node[c];
-      }
+    for (int k = 0; k < 4; ++k) {
+      if (w.weight[k] == 0) continue;
+      const double* node = nodes + w.node[k] * channels_;
+      for (std::size_t c = 0; c < channels_; ++c) L[c] += scale * w.weight[k] * node[c];
     }
+  }
+
+  void refill(const Vec3d* towardSky_world, std::size_t count) {
+    spectra_.assign(count * channels_, 0.0);
+    for (std::size_t d = 0; d < count; ++d) addInterpolated(towardSky_world[d], 1.0, spectra_.data() + d * channels_);
   }
 
   const GriddedSky& sky_;
   std::size_t channels_;
   std::vector<double> sum_;
   std::vector<Vec3d> directions_;  // of the last call
-  std::vector<double> spectra_;    // Ls of those directions, [direction · channels + channel]
+  std::vector<double> spectra_;    // Ls of those directions once seen twice, [direction · channels + channel]
 };
 
 // Index i with v[i] <= x <= v[i+1] and the fraction t of the way, for increasing v; `bins`

@@ -12,6 +12,8 @@ struct StageStats {
   std::uint64_t rays = 0;         // visibility rays traced
   std::uint64_t raysSkipped = 0;  // rays not traced because their answer was known (see stage)
   std::string method;             // e.g. "shadow ray per lit facet", "gauss 6 x 30"
+  double cpuSeconds = 0;          // processor time of all threads during the stage, when measured
+  double residentMiB = 0;         // resident memory at the stage's end, when measured
 };
 
 }  // namespace plenoscene

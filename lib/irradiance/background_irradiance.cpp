@@ -1,6 +1,7 @@
 #include "irradiance/background_irradiance.h"
 
 #include "core/local_frame.h"
+#include "core/process_usage.h"
 #include "core/units.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
@@ -104,43 +105,60 @@ namespace {
 
 // Radiance of source s toward target t for one term (formula 6 for bounce 1, the same
 // with the previous bounce's irradiance after), from the source's reflectance model.
+// Isotropic (Lambertian) sources send the same radiance toward every target: it is
+// computed once per source and term, so an entry costs a copy; other sources evaluate
+// their model toward each target.
 class SourceRadiance {
  public:
   SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {
-    for (const Material& m : scene.materials) allIsotropic_ &= m.reflectance->isotropic();
+    const FacetTable& facets = scene.facets;
+    for (const Material& m : scene.materials) isotropicMaterial_.push_back(m.reflectance->isotropic());
     bool fromSun = false;
     for (const BounceTerm& term : terms) fromSun |= term.fromSun;
-    if (!fromSun) return;
     // The sun's direction in each source's frame, once per source rather than per entry.
-    const Vec3d towardSun = scene.sun.towardSun();
-    toSun_local_.resize(scene.facets.size());
-    tbb::parallel_for(std::size_t{0}, scene.facets.size(), [&](std::size_t s) {
-      toSun_local_[s] = LocalFrame::fromNormal(toDouble(scene.facets.normal[s])).localFromWorld(towardSun);
-    });
+    if (fromSun) {
+      const Vec3d towardSun = scene.sun.towardSun();
+      toSun_local_.resize(facets.size());
+      tbb::parallel_for(std::size_t{0}, facets.size(), [&](std::size_t s) {
+        toSun_local_[s] = LocalFrame::fromNormal(toDouble(facets.normal[s])).localFromWorld(towardSun);
+      });
+    }
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+      isotropicRadiance_.emplace_back("L", "W m-2 sr-1 nm-1", scene.grid, facets.size());
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 4096), [&](const auto& range) {
+        for (std::size_t s = range.begin(); s != range.end(); ++s) {
+          if (isotropicMaterial_[facets.material[s]]) evaluate(k, static_cast<std::uint32_t>(s), Vec3d(0, 0, 1), isotropicRadiance_[k].row(s));
+        }
+      });
+    }
   }
 
-  // Writes L per channel of term k, source s, toward target t into `L`.
-  void operator()(std::size_t k, std::uint32_t s, std::size_t t, float* L) const {
+  // Writes L per channel of term k, source s, toward target t into `L`, or returns the
+  // row that holds it.
+  const float* operator()(std::size_t k, std::uint32_t s, std::size_t t, float* L) const {
     const FacetTable& facets = scene_.facets;
-    const ReflectanceModel& model = *scene_.materials[facets.material[s]].reflectance;
-    const BounceTerm& term = terms_[k];
-    Vec3d toTarget(0, 0, 1);  // any direction, when the radiance is the same toward every target
-    if (!allIsotropic_) {
-      const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-      toTarget = frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized());  // (8)
-    }
-    if (term.fromSun) {
-      model.radianceFromDirectional(term.E_source->row(s), toSun_local_[s], toTarget, L);
-    } else {
-      model.radianceFromDiffuse(term.E_source->row(s), toTarget, L);
-    }
+    if (isotropicMaterial_[facets.material[s]]) return isotropicRadiance_[k].row(s);
+    const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
+    evaluate(k, s, frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized()), L);  // (8)
+    return L;
   }
 
  private:
+  void evaluate(std::size_t k, std::uint32_t s, const Vec3d& toTarget_local, float* L) const {
+    const ReflectanceModel& model = *scene_.materials[scene_.facets.material[s]].reflectance;
+    const BounceTerm& term = terms_[k];
+    if (term.fromSun) {
+      model.radianceFromDirectional(term.E_source->row(s), toSun_local_[s], toTarget_local, L);
+    } else {
+      model.radianceFromDiffuse(term.E_source->row(s), toTarget_local, L);
+    }
+  }
+
   const Scene& scene_;
   const std::vector<BounceTerm>& terms_;
-  bool allIsotropic_ = true;
+  std::vector<std::uint8_t> isotropicMaterial_;
   std::vector<Vec3d> toSun_local_;
+  std::vector<SpectralField> isotropicRadiance_;  // per term: L of isotropic sources, any direction
 };
 
 }  // namespace
@@ -162,8 +180,7 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
         const float w = matrix.weight[e];
         std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
-          float* L = scratch.data();
-          radiance(k, s, t, L);
+          const float* L = radiance(k, s, t, scratch.data());
           float* out = terms[k].E_out->row(t);
           for (std::size_t c = 0; c < channels; ++c) {
             out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, summed over i
@@ -204,11 +221,15 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   if (settings.estimator == BackgroundSettings::Estimator::None) return r;
 
   r.stages.emplace_back();
+  const double transportCpu0 = processCpuSeconds();
   TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress);
+  r.stages.back().cpuSeconds = processCpuSeconds() - transportCpu0;
+  r.stages.back().residentMiB = residentMemory_MiB();
   r.matrixEntries = matrix.entries();
   r.matrixBytes = matrix.bytes();
 
   const auto start = std::chrono::steady_clock::now();
+  const double bouncesCpu0 = processCpuSeconds();
   const std::vector<double> q = contractionFactors(scene, matrix);
   SpectralField total = E_dir;  // E_dir + E_sky + the bounces so far
   addInto(total, E_sky);
@@ -243,6 +264,8 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   bounces.method = settings.bounces > 0 ? std::to_string(settings.bounces) + " bounce(s)"
                                         : "auto, tolerance " + std::to_string(settings.tolerance);
   bounces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bounces.cpuSeconds = processCpuSeconds() - bouncesCpu0;
+  bounces.residentMiB = residentMemory_MiB();
   r.stages.push_back(bounces);
   r.transport = std::move(matrix);
   return r;

@@ -1,59 +1,17 @@
 #include "irradiance/gathering_transport.h"
 
-#include "core/huge_page_allocator.h"
-#include "core/local_frame.h"
 #include "core/progress.h"
 #include "core/units.h"
+#include "irradiance/cosine_lattice.h"
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 
 namespace plenoscene {
-namespace {
-
-// SplitMix64 (Steele, Lea & Flood 2014): a well-mixed hash of (seed, facet) for the shift.
-std::uint64_t splitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
-// The Fibonacci lattice ((k + ½)/K, k/φ mod 1), shifted per facet by (s1, s2) mod 1 and
-// mapped to the cosine-weighted hemisphere: r = √u1, azimuth 2π·u2 (Malley's method).
-// The shift s2 in u2 is a rotation in azimuth, so the cosine and sine of the unshifted
-// azimuths are computed once and rotated per facet.
-class CosineWeightedLattice {
- public:
-  explicit CosineWeightedLattice(int K) : K_(K) {
-    constexpr double kInverseGoldenRatio = 0.6180339887498949;
-    for (int k = 0; k < K; ++k) {
-      const double u2 = k * kInverseGoldenRatio - std::floor(k * kInverseGoldenRatio);
-      cos_.push_back(std::cos(2 * kPi * u2));
-      sin_.push_back(std::sin(2 * kPi * u2));
-    }
-  }
-
-  Vec3d direction(int k, double s1, double cosShift, double sinShift) const {
-    double u1 = (k + 0.5) / K_ + s1;
-    u1 -= std::floor(u1);
-    const double r = std::sqrt(u1);
-    const double c = cos_[k] * cosShift - sin_[k] * sinShift, s = sin_[k] * cosShift + cos_[k] * sinShift;
-    return {r * c, r * s, std::sqrt(std::max(0.0, 1 - u1))};
-  }
-
- private:
-  int K_;
-  std::vector<double> cos_, sin_;
-};
-
-}  // namespace
 
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
                                         std::uint64_t seed, StageStats& stats, bool showProgress) {
@@ -63,52 +21,49 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   const int K = raysPerFacet;
   stats.name = "background transport (gathering)";
   stats.method = fmt::format("{} cosine-weighted Fibonacci-lattice rays per facet (rtcIntersect16)", K);
-  // Pass 1: trace and keep, per facet, the facets whose front each ray reaches.
+  // Facets in blocks of fixed size, so that each block's rows can be kept compact as they
+  // are traced (no facets × K array of hits) and joined in facet order afterwards.
   const CosineWeightedLattice lattice(K);
-  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> hits(n * static_cast<std::size_t>(K));
-  tbb::enumerable_thread_specific<std::vector<Vec3f>> scratch([&] { return std::vector<Vec3f>(K); });
-  Progress progress("background rays", n, showProgress);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const auto& range) {
-    enableFlushToZeroForThisThread();
-    std::vector<Vec3f>& directions = scratch.local();
-    for (std::size_t t = range.begin(); t != range.end(); ++t) {
-      std::int32_t* row = hits.data() + t * K;
-      if (!facets.valid[t]) {
-        std::fill_n(row, K, -1);
-        continue;
-      }
-      const Vec3f& nt = facets.normal[t];
-      const LocalFrame frame = LocalFrame::fromNormal(Vec3d(nt.x, nt.y, nt.z));
-      const std::uint64_t h = splitMix64(seed ^ splitMix64(t));
-      const double s1 = unitInterval(h), shift = 2 * kPi * unitInterval(splitMix64(h));
-      const double cosShift = std::cos(shift), sinShift = std::sin(shift);
-      for (int k = 0; k < K; ++k) {
-        const Vec3d d = frame.worldFromLocal(lattice.direction(k, s1, cosShift, sinShift));
-        directions[k] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
-      }
-      tracer.firstHitsFromPoint(rayOriginAbove(facets, t), directions.data(), K, row);
-      for (int k = 0; k < K; ++k) {
-        // A facet seen from behind sends nothing (facets emit from their front side).
-        if (row[k] >= 0 && (facets.normal[row[k]] ^ directions[k]) >= 0) row[k] = -1;
-      }
-    }
-    progress.add(range.size());
-  });
-  // Pass 2: compact into rows.
+  constexpr std::size_t kBlock = 1024;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::uint32_t>> sourcesOfBlock(blocks);
   TransportMatrix matrix;
   matrix.samplesPerRow = K;
   matrix.rowStart.assign(n + 1, 0);
-  for (std::size_t t = 0; t < n; ++t) {
-    std::uint64_t count = 0;
-    for (int k = 0; k < K; ++k) count += hits[t * K + k] >= 0;
-    matrix.rowStart[t + 1] = matrix.rowStart[t] + count;
-  }
-  matrix.source.reserve(matrix.rowStart[n]);
-  const float weight = static_cast<float>(kPi / K);
-  for (std::int32_t h : hits) {
-    if (h >= 0) matrix.source.push_back(static_cast<std::uint32_t>(h));
-  }
-  matrix.weight.assign(matrix.source.size(), weight);
+  struct Scratch {
+    std::vector<Vec3f> directions;
+    std::vector<std::int32_t> hits;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K)}; });
+  Progress progress("background rays", n, showProgress);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
+    enableFlushToZeroForThisThread();
+    Scratch& s = scratch.local();
+    for (std::size_t b = range.begin(); b != range.end(); ++b) {
+      std::vector<std::uint32_t>& sources = sourcesOfBlock[b];
+      const std::size_t last = std::min(n, (b + 1) * kBlock);
+      for (std::size_t t = b * kBlock; t < last; ++t) {
+        if (!facets.valid[t]) continue;
+        lattice.directionsFor(facets.normal[t], seed, t, s.directions.data());
+        tracer.firstHitsFromPoint(rayOriginAbove(facets, t), s.directions.data(), K, s.hits.data());
+        const std::size_t before = sources.size();
+        for (int k = 0; k < K; ++k) {
+          // A facet seen from behind sends nothing (facets emit from their front side).
+          const std::int32_t hit = s.hits[k];
+          if (hit >= 0 && (facets.normal[hit] ^ s.directions[k]) < 0) sources.push_back(static_cast<std::uint32_t>(hit));
+        }
+        matrix.rowStart[t + 1] = sources.size() - before;
+      }
+      progress.add(last - b * kBlock);
+    }
+  });
+  for (std::size_t t = 0; t < n; ++t) matrix.rowStart[t + 1] += matrix.rowStart[t];
+  matrix.source.resize(matrix.rowStart[n]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::copy(sourcesOfBlock[b].begin(), sourcesOfBlock[b].end(), matrix.source.begin() + matrix.rowStart[b * kBlock]);
+    std::vector<std::uint32_t>().swap(sourcesOfBlock[b]);
+  });
+  matrix.weight.assign(matrix.source.size(), static_cast<float>(kPi / K));
   stats.rays = static_cast<std::uint64_t>(n - facets.degenerateCount) * K;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;

@@ -1,8 +1,8 @@
 #include "irradiance/sky_irradiance.h"
 
-#include "core/local_frame.h"
 #include "core/progress.h"
 #include "core/quadrature.h"
+#include "irradiance/sky_rays.h"
 
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
@@ -16,12 +16,9 @@
 namespace plenoscene {
 namespace {
 
-// Per-thread scratch: the world directions of one facet's covered quadrature nodes.
+// Per-thread scratch: one facet's rays, their answers and the sky accumulator.
 struct FacetScratch {
-  std::vector<Vec3f> directions;
-  std::vector<Vec3d> directions_d;
-  std::vector<double> weights;
-  std::vector<std::uint32_t> node;  // quadrature node of each covered direction
+  FacetSkyRays rays;
   std::vector<std::uint8_t> occluded;
   std::unique_ptr<SkyAccumulator> accumulator;
 };
@@ -38,16 +35,8 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
   stats.method = fmt::format("{} {} x periodic {} ({} directions), rtcOccluded16", nameOf(scene.sky.zenithRule),
                              scene.sky.zenithSamples, scene.sky.azimuthSamples, quadrature.size());
 
-  tbb::enumerable_thread_specific<FacetScratch> scratch([&] {
-    FacetScratch s;
-    s.directions.resize(quadrature.size());
-    s.directions_d.resize(quadrature.size());
-    s.weights.resize(quadrature.size());
-    s.node.resize(quadrature.size());
-    s.occluded.resize(quadrature.size());
-    s.accumulator = sky.makeAccumulator();
-    return s;
-  });
+  tbb::enumerable_thread_specific<FacetScratch> scratch(
+      [&] { return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()), sky.makeAccumulator()}; });
   if (visibility) visibility->resize(facets.size(), quadrature.size());
   tbb::combinable<std::uint64_t> rays([] { return std::uint64_t{0}; });
   Progress progress("sky", facets.size(), showProgress);
@@ -56,24 +45,14 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
     FacetScratch& s = scratch.local();
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       if (!facets.valid[f]) continue;
-      const Vec3f& normal = facets.normal[f];
-      const LocalFrame frame = LocalFrame::fromNormal(Vec3d(normal.x, normal.y, normal.z));
-      std::size_t n = 0;
-      for (std::size_t k = 0; k < quadrature.size(); ++k) {
-        const Vec3d d = frame.worldFromLocal(quadrature.localDirections[k]);
-        if (!sky.covers(d)) continue;
-        s.directions_d[n] = d;
-        s.directions[n] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
-        s.node[n] = static_cast<std::uint32_t>(k);
-        s.weights[n++] = quadrature.weights[k];
-      }
-      tracer.occludedFromPoint(rayOriginAbove(facets, f), s.directions.data(), n,
+      const std::size_t n = s.rays.fill(quadrature, sky, facets.normal[f]);
+      tracer.occludedFromPoint(rayOriginAbove(facets, f), s.rays.directions.data(), n,
                                std::numeric_limits<float>::infinity(), s.occluded.data());
       rays.local() += n;
-      s.accumulator->addVisible(s.directions_d.data(), s.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
+      s.accumulator->addVisible(s.rays.directions_d.data(), s.rays.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
       if (visibility) {
         for (std::size_t k = 0; k < n; ++k) {
-          if (!s.occluded[k]) visibility->set(f, s.node[k]);
+          if (!s.occluded[k]) visibility->set(f, s.rays.node[k]);
         }
       }
       s.accumulator->finish(E_sky.row(f));  // (5)

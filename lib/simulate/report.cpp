@@ -1,10 +1,10 @@
 #include "simulate/report.h"
 
+#include "core/process_usage.h"
 #include "core/units.h"
 
 #include <cairo.h>
 #include <embree3/rtcore_config.h>
-#include <sys/resource.h>
 #include <tbb/info.h>
 #include <tbb/version.h>
 
@@ -65,12 +65,6 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
                           {"transport_MiB", background.matrixBytes / 1048576.0}};
 }
 
-double peakResidentMemory_MiB() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
 nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralField*>& fields,
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds) {
@@ -114,6 +108,8 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   double traceSeconds = 0;
   for (const StageStats& s : stages) {
     nlohmann::json j = {{"name", s.name}, {"seconds", s.seconds}};
+    if (s.cpuSeconds > 0) j["cpu_seconds"] = s.cpuSeconds;
+    if (s.residentMiB > 0) j["resident_MiB_after"] = s.residentMiB;
     if (!s.method.empty()) j["method"] = s.method;
     if (s.rays || s.raysSkipped) {
       j["rays"] = s.rays;

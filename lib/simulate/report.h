@@ -18,6 +18,4 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
 // The background estimator, bounces and the sun/sky shares of E_bkg.
 void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background);
 
-double peakResidentMemory_MiB();
-
 }  // namespace plenoscene

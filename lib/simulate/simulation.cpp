@@ -5,6 +5,7 @@
 #include "output/atomic_file.h"
 #include "output/facet_preview.h"
 #include "output/ply_writer.h"
+#include "core/process_usage.h"
 #include "core/units.h"
 #include "radiance/outgoing_radiance.h"
 #include "store/lightfield_file.h"
@@ -25,6 +26,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Runs a stage that times itself and adds its processor time and the memory left after it.
+template <class Work>
+void measured(StageStats& stats, Work&& work) {
+  const double cpu0 = processCpuSeconds();
+  work();
+  stats.cpuSeconds = processCpuSeconds() - cpu0;
+  stats.residentMiB = residentMemory_MiB();
+}
 
 // Share of sun-via-background in E_bkg per facet and channel (the paper's Fig. 7); 0 where E_bkg = 0.
 SpectralField sunShareOf(const BackgroundResult& bkg) {
@@ -139,11 +149,13 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
   IrradianceResult result;
   result.stages.emplace_back();
-  result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back());
+  measured(result.stages.back(), [&] { result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back()); });
   result.stages.emplace_back();
   result.quadrature = SkyQuadrature::make(scene.sky);
-  result.E_sky = computeSkyIrradiance(scene, tracer, result.quadrature, result.stages.back(), showProgress,
-                                      &result.skyVisibility);
+  measured(result.stages.back(), [&] {
+    result.E_sky = computeSkyIrradiance(scene, tracer, result.quadrature, result.stages.back(), showProgress,
+                                        &result.skyVisibility);
+  });
   result.background = computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky, showProgress);
   result.stages.insert(result.stages.end(), result.background.stages.begin(), result.background.stages.end());
   result.E_in = sumOf("E_in", sumOf("E_in", result.E_dir, result.E_sky), result.background.E_bkg);  // (1)
@@ -156,8 +168,8 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   std::vector<StageStats> stages;
   const auto timed = [&](const std::string& name, auto&& work) {
     const auto t0 = Clock::now();
-    work();
     StageStats s;
+    measured(s, work);
     s.name = name;
     s.seconds = secondsSince(t0);
     stages.push_back(s);

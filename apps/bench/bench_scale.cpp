@@ -1,0 +1,426 @@
+// How `simulate` scales with the scene (issue 9): for each size (default 10 k, 100 k, 1 M and
+// 5 M facets) a town is generated in a temporary folder (`plenoscene generate`, seed 1) and
+// simulated with the generated scene's accuracy (Gauss 6 × 30 sky directions, gathering
+// K = 64, one bounce, the SH-4 store, 3 wavelengths, previews), each size in its own child
+// process so that its peak memory (VmHWM) is its own. Then, in the same child, bare loops
+// over the same rays (the RayTracer calls the stages make, on rays generated beforehand and
+// not timed) give each ray stage's throughput ratio (higher is better, target >= 0.7).
+// Prints time per stage, peak memory, memory per facet and the fitted growth exponents
+// (log-log least squares), and draws time and memory against facets into a PNG.
+// Not a test: times depend on the machine; compare ratios measured in the same run.
+#include "core/process_usage.h"
+#include "generate/town_scene.h"
+#include "irradiance/cosine_lattice.h"
+#include "irradiance/sky_rays.h"
+#include "output/png_writer.h"
+#include "simulate/simulation.h"
+#include "trace/ray_tracer.h"
+
+#include <CLI/CLI.hpp>
+#include <cairo.h>
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+
+using namespace plenoscene;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Wall and processor seconds of the timed parts of a loop.
+struct Cost {
+  double wall = 0, cpu = 0;
+  template <class Work>
+  void add(Work&& work) {
+    const auto t0 = Clock::now();
+    const double c0 = processCpuSeconds();
+    work();
+    wall += secondsSince(t0);
+    cpu += processCpuSeconds() - c0;
+  }
+  nlohmann::json json() const { return {{"wall", wall}, {"cpu", cpu}}; }
+};
+
+// A bare loop: facets in chunks; each chunk's rays are generated first (not timed), then
+// traced with the call the stage makes (timed).
+template <class Generate, class Trace>
+Cost bareLoop(std::size_t facets, std::size_t chunk, Generate&& generate, Trace&& trace) {
+  Cost cost;
+  for (std::size_t first = 0; first < facets; first += chunk) {
+    const std::size_t last = std::min(facets, first + chunk);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& r) {
+      for (std::size_t f = r.begin(); f != r.end(); ++f) generate(f, f - first);
+    });
+    cost.add([&] { trace(first, last); });
+  }
+  return cost;
+}
+
+// Shadow rays: origins above each facet that faces the sun, in batches of 64 across facets.
+Cost bareDirect(const Scene& scene, const RayTracer& tracer) {
+  const Vec3d s = scene.sun.towardSun();
+  const Vec3f sun(float(s.x), float(s.y), float(s.z));
+  std::vector<Vec3f> origins, directions;
+  for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+    if (!scene.facets.valid[f] || (scene.facets.normal[f] ^ sun) <= 0) continue;
+    origins.push_back(rayOriginAbove(scene.facets, f));
+    directions.push_back(sun);
+  }
+  std::vector<std::uint8_t> occluded(origins.size());
+  Cost cost;
+  cost.add([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, origins.size(), 64), [&](const auto& r) {
+      enableFlushToZeroForThisThread();
+      for (std::size_t first = r.begin(); first < r.end(); first += 64) {
+        const std::size_t n = std::min<std::size_t>(64, r.end() - first);
+        tracer.occluded(&origins[first], &directions[first], n, std::numeric_limits<float>::infinity(), &occluded[first]);
+      }
+    });
+  });
+  return cost;
+}
+
+// Sky rays: each facet's covered quadrature directions from its ray origin, packets of 16.
+Cost bareSky(const Scene& scene, const RayTracer& tracer) {
+  const SkyQuadrature q = SkyQuadrature::make(scene.sky);
+  const SkyRadiance& sky = scene.atmosphere->sky();
+  constexpr std::size_t kChunk = 16384;
+  const std::size_t K = q.size();
+  std::vector<Vec3f> directions(kChunk * K), origins(kChunk);
+  std::vector<std::uint32_t> count(kChunk);
+  std::vector<std::uint8_t> occluded(kChunk * K);
+  tbb::enumerable_thread_specific<FacetSkyRays> scratch([&] { return FacetSkyRays(K); });
+  return bareLoop(
+      scene.facets.size(), kChunk,
+      [&](std::size_t f, std::size_t i) {
+        count[i] = 0;
+        if (!scene.facets.valid[f]) return;
+        FacetSkyRays& rays = scratch.local();
+        count[i] = static_cast<std::uint32_t>(rays.fill(q, sky, scene.facets.normal[f]));
+        std::copy_n(rays.directions.begin(), count[i], &directions[i * K]);
+        origins[i] = rayOriginAbove(scene.facets, f);
+      },
+      [&](std::size_t first, std::size_t last) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
+          enableFlushToZeroForThisThread();
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            tracer.occludedFromPoint(origins[i], &directions[i * K], count[i], std::numeric_limits<float>::infinity(),
+                                     &occluded[i * K]);
+          }
+        });
+      });
+}
+
+// Gathering rays: each facet's K lattice directions, first hits in packets of 16.
+Cost bareGathering(const Scene& scene, const RayTracer& tracer) {
+  const int K = scene.background.raysPerFacet;
+  const CosineWeightedLattice lattice(K);
+  constexpr std::size_t kChunk = 16384;
+  std::vector<Vec3f> directions(kChunk * K), origins(kChunk);
+  std::vector<std::uint8_t> valid(kChunk);
+  std::vector<std::int32_t> hits(kChunk * K);
+  return bareLoop(
+      scene.facets.size(), kChunk,
+      [&](std::size_t f, std::size_t i) {
+        valid[i] = scene.facets.valid[f];
+        if (!valid[i]) return;
+        lattice.directionsFor(scene.facets.normal[f], scene.background.seed, f, &directions[i * K]);
+        origins[i] = rayOriginAbove(scene.facets, f);
+      },
+      [&](std::size_t first, std::size_t last) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
+          enableFlushToZeroForThisThread();
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            if (valid[i]) tracer.firstHitsFromPoint(origins[i], &directions[i * K], K, &hits[i * K]);
+          }
+        });
+      });
+}
+
+struct Options {
+  std::vector<long> sizes{10'000, 100'000, 1'000'000, 5'000'000};
+  std::uint64_t seed = 1;
+  double relief_m = ReliefSettings().amplitude_m;
+  bool bare = true;
+  bool previews = true;
+  std::string plot;
+  std::string keep;
+};
+
+// One size, in this (child) process: generate, simulate, bare loops; the result as JSON.
+nlohmann::json runOneSize(const Options& options, long facets, const fs::path& folder) {
+  nlohmann::json result;
+  TownSceneOptions town;
+  town.town.facets = facets;
+  town.town.seed = options.seed;
+  town.town.relief.amplitude_m = options.relief_m;
+  auto t0 = Clock::now();
+  const TownSceneSummary summary = writeTownScene((folder / "scene").string(), town);
+  result["generate_seconds"] = secondsSince(t0);
+  result["facets"] = summary.facets;
+  resetPeakResidentMemory();
+  SimulateOptions simulate;
+  simulate.showProgress = true;
+  simulate.writePreviews = options.previews;
+  t0 = Clock::now();
+  const nlohmann::json report = runSimulate(summary.scenePath, (folder / "out").string(), simulate);
+  result["simulate_seconds"] = secondsSince(t0);
+  result["peak_MiB"] = peakResidentMemory_MiB();
+  result["stages"] = report["stages"];
+  result["transport_MiB"] = report["background"]["transport_MiB"];
+  result["transport_entries"] = report["background"]["transport_entries"];
+  result["store_voxels"] = report["store"]["active_voxels"];
+  result["vertices"] = report["scene"]["vertices"];
+  if (!options.bare) return result;
+  fmt::print(stderr, "bench_scale: bare loops over the same rays ({} facets)\n", summary.facets);
+  const Scene scene = loadScene(summary.scenePath);
+  const RayTracer tracer(scene.mesh, scene.facets);
+  result["bare"] = {{"direct", bareDirect(scene, tracer).json()},
+                    {"sky", bareSky(scene, tracer).json()},
+                    {"background transport (gathering)", bareGathering(scene, tracer).json()}};
+  return result;
+}
+
+// Runs one size in a child process and reads back what it wrote.
+nlohmann::json runInChild(const Options& options, long facets) {
+  char pattern[] = "/tmp/plenoscene_scale_XXXXXX";
+  if (!mkdtemp(pattern)) throw std::runtime_error("cannot create a temporary folder");
+  const fs::path folder(pattern);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) {
+    int status = 0;
+    try {
+      std::ofstream(folder / "result.json") << runOneSize(options, facets, folder).dump();
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "bench_scale: {} facets: {}\n", facets, e.what());
+      status = 1;
+    }
+    std::_Exit(status);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  nlohmann::json result;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) result = nlohmann::json::parse(std::ifstream(folder / "result.json"));
+  if (!options.keep.empty()) {
+    fs::create_directories(options.keep);
+    fs::rename(folder, fs::path(options.keep) / fmt::format("town-{}", facets));
+  } else {
+    fs::remove_all(folder);
+  }
+  if (result.is_null()) throw std::runtime_error(fmt::format("the run at {} facets failed", facets));
+  return result;
+}
+
+// Least-squares slope of log y against log x: the growth exponent.
+double growthExponent(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+double stageSeconds(const nlohmann::json& run, const std::string& name, const char* key = "seconds") {
+  for (const auto& s : run["stages"]) {
+    if (s["name"] == name) return s.value(key, 0.0);
+  }
+  return 0;
+}
+
+const std::vector<std::string> kStages{"read scene",
+                                       "build Embree scene",
+                                       "direct",
+                                       "sky",
+                                       "background transport (gathering)",
+                                       "background bounces",
+                                       "outgoing radiance",
+                                       "store lobes",
+                                       "store lobe error",
+                                       "write lightfield.vdb",
+                                       "write facets.ply",
+                                       "write previews"};
+const std::vector<std::string> kRayStages{"direct", "sky", "background transport (gathering)"};
+
+void printTables(const std::vector<nlohmann::json>& runs) {
+  fmt::print("\n| stage (wall s, lower is better) |");
+  for (const auto& r : runs) fmt::print(" {} facets |", r["facets"].get<std::size_t>());
+  fmt::print(" exponent |\n|---|");
+  for (std::size_t i = 0; i <= runs.size(); ++i) fmt::print("---|");
+  fmt::print("\n");
+  std::vector<double> n;
+  for (const auto& r : runs) n.push_back(r["facets"].get<double>());
+  const auto row = [&](const std::string& label, auto value) {
+    std::vector<double> y;
+    fmt::print("| {} |", label);
+    for (const auto& r : runs) {
+      y.push_back(value(r));
+      fmt::print(" {:.3g} |", y.back());
+    }
+    const bool positive = std::all_of(y.begin(), y.end(), [](double v) { return v > 0; });
+    fmt::print(" {} |\n", runs.size() > 1 && positive ? fmt::format("{:.2f}", growthExponent(n, y)) : "-");
+  };
+  for (const std::string& s : kStages) row(s, [&](const nlohmann::json& r) { return stageSeconds(r, s); });
+  row("**simulate, whole run**", [](const nlohmann::json& r) { return r["simulate_seconds"].get<double>(); });
+  row("simulate, processor seconds (all threads)", [](const nlohmann::json& r) {
+    double cpu = 0;
+    for (const auto& s : r["stages"]) cpu += s.value("cpu_seconds", 0.0);
+    return cpu;
+  });
+  row("**peak memory (MiB, lower is better)**", [](const nlohmann::json& r) { return r["peak_MiB"].get<double>(); });
+  row("peak memory per facet (bytes)", [](const nlohmann::json& r) {
+    return r["peak_MiB"].get<double>() * 1048576.0 / r["facets"].get<double>();
+  });
+  for (const std::string& s : kRayStages) {
+    row(fmt::format("{}: rays (millions)", s), [&](const nlohmann::json& r) {
+      for (const auto& st : r["stages"]) {
+        if (st["name"] == s) return st.value("rays", 0.0) / 1e6;
+      }
+      return 0.0;
+    });
+  }
+  for (const std::string& s : kStages) {
+    row(fmt::format("{}: processor s", s), [&](const nlohmann::json& r) { return stageSeconds(r, s, "cpu_seconds"); });
+  }
+  if (!runs.front().contains("bare")) return;
+  for (const std::string& s : kRayStages) {
+    row(fmt::format("{}: bare loop, wall s", s), [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>(); });
+    row(fmt::format("{}: bare loop, processor s", s), [&](const nlohmann::json& r) { return r["bare"][s]["cpu"].get<double>(); });
+    row(fmt::format("**{}: throughput ratio, wall (bare / stage; higher is better, target >= 0.7)**", s),
+        [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>() / stageSeconds(r, s); });
+    row(fmt::format("{}: throughput ratio, processor time", s), [&](const nlohmann::json& r) {
+      return r["bare"][s]["cpu"].get<double>() / stageSeconds(r, s, "cpu_seconds");
+    });
+  }
+}
+
+void printMemoryTable(const std::vector<nlohmann::json>& runs) {
+  fmt::print("\nResident memory after each stage (MiB; the last size) and its growth per facet:\n\n");
+  const nlohmann::json& r = runs.back();
+  const double facets = r["facets"].get<double>();
+  fmt::print("| after stage | resident MiB | bytes per facet |\n|---|---|---|\n");
+  for (const auto& s : r["stages"]) {
+    const double mib = s.value("resident_MiB_after", 0.0);
+    fmt::print("| {} | {:.0f} | {:.0f} |\n", s["name"].get<std::string>(), mib, mib * 1048576.0 / facets);
+  }
+  fmt::print("| peak (VmHWM) | {:.0f} | {:.0f} |\n", r["peak_MiB"].get<double>(),
+             r["peak_MiB"].get<double>() * 1048576.0 / facets);
+  fmt::print("\ntransport: {} entries, {:.0f} MiB; store: {} voxels\n", r["transport_entries"].get<std::size_t>(),
+             r["transport_MiB"].get<double>(), r["store_voxels"].get<std::size_t>());
+}
+
+// One log-log panel: points and the least-squares line.
+void drawPanel(cairo_t* cr, double x0, double y0, double w, double h, const std::vector<double>& n,
+               const std::vector<double>& y, const std::string& title, const std::string& unit) {
+  const auto lx = [&](double v) { return std::log10(v); };
+  const double xmin = std::floor(lx(n.front())), xmax = std::ceil(lx(n.back()) + 1e-9);
+  double ymin = std::floor(lx(*std::min_element(y.begin(), y.end())));
+  double ymax = std::ceil(lx(*std::max_element(y.begin(), y.end())) + 1e-9);
+  if (ymax <= ymin) ymax = ymin + 1;
+  const auto px = [&](double v) { return x0 + (lx(v) - xmin) / (xmax - xmin) * w; };
+  const auto py = [&](double v) { return y0 + h - (lx(v) - ymin) / (ymax - ymin) * h; };
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, x0, y0, w, h);
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, 12);
+  for (double e = xmin; e <= xmax; e += 1) {
+    cairo_move_to(cr, x0 + (e - xmin) / (xmax - xmin) * w - 14, y0 + h + 16);
+    cairo_show_text(cr, fmt::format("1e{:g}", e).c_str());
+  }
+  for (double e = ymin; e <= ymax; e += 1) {
+    cairo_move_to(cr, x0 - 46, y0 + h - (e - ymin) / (ymax - ymin) * h + 4);
+    cairo_show_text(cr, fmt::format("1e{:g}", e).c_str());
+  }
+  const double b = growthExponent(n, y);
+  double a = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) a += std::log(y[i]) - b * std::log(n[i]);
+  a /= static_cast<double>(n.size());
+  cairo_set_source_rgb(cr, 0.2, 0.4, 0.8);
+  cairo_move_to(cr, px(n.front()), py(std::exp(a + b * std::log(n.front()))));
+  cairo_line_to(cr, px(n.back()), py(std::exp(a + b * std::log(n.back()))));
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.8, 0.2, 0.1);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    cairo_arc(cr, px(n[i]), py(y[i]), 4, 0, 2 * 3.14159265);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 14);
+  cairo_move_to(cr, x0, y0 - 10);
+  cairo_show_text(cr, fmt::format("{} ({}), growth exponent {:.2f}", title, unit, b).c_str());
+  cairo_set_font_size(cr, 12);
+  cairo_move_to(cr, x0 + w / 2 - 20, y0 + h + 34);
+  cairo_show_text(cr, "facets");
+}
+
+void drawPlot(const std::string& path, const std::vector<nlohmann::json>& runs) {
+  std::vector<double> n, t, m;
+  for (const auto& r : runs) {
+    n.push_back(r["facets"].get<double>());
+    t.push_back(r["simulate_seconds"].get<double>());
+    m.push_back(r["peak_MiB"].get<double>());
+  }
+  const int width = 1000, height = 420;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  drawPanel(cr, 70, 50, 380, 310, n, t, "simulate wall time", "s");
+  drawPanel(cr, 570, 50, 380, 310, n, m, "peak memory", "MiB");
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  writePngRgb24(path, width, height, cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface));
+  cairo_surface_destroy(surface);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"bench_scale: simulate's time and memory against the facet count (issue 9)"};
+  app.add_option("--sizes", options.sizes, "Facet counts")->delimiter(',')->capture_default_str();
+  app.add_option("--seed", options.seed, "Generator seed")->capture_default_str();
+  app.add_option("--relief", options.relief_m, "Terrain relief amplitude, m")->capture_default_str();
+  app.add_flag("!--no-bare", options.bare, "Skip the bare Embree loops");
+  app.add_flag("!--no-previews", options.previews, "Skip the PNG previews");
+  app.add_option("--plot", options.plot, "PNG of time and memory against facets");
+  app.add_option("--keep", options.keep, "Keep each size's scene and results in this folder");
+  CLI11_PARSE(app, argc, argv);
+  std::sort(options.sizes.begin(), options.sizes.end());
+  std::vector<nlohmann::json> runs;
+  try {
+    for (long size : options.sizes) {
+      fmt::print(stderr, "bench_scale: {} facets\n", size);
+      runs.push_back(runInChild(options, size));
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bench_scale: {}\n", e.what());
+    return 1;
+  }
+  fmt::print("bench_scale: town scenes (seed {}), 3 wavelengths, Gauss 6 x 30 sky, gathering K = 64, 1 bounce, "
+             "SH-4 store; {} threads; each size in its own process\n",
+             options.seed, tbb::info::default_concurrency());
+  printTables(runs);
+  printMemoryTable(runs);
+  if (!options.plot.empty() && runs.size() > 1) drawPlot(options.plot, runs);
+  return 0;
+}
