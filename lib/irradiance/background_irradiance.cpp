@@ -58,7 +58,7 @@ std::vector<double> contractionFactors(const Scene& scene, const TransportMatrix
           std::fill(row.begin(), row.end(), 0.0);
           for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
             const std::vector<double>& a = albedoOverPi[scene.facets.material[matrix.source[e]]];
-            for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weight[e] * a[c];
+            for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weightOf(e) * a[c];
           }
           for (std::size_t c = 0; c < channels; ++c) q[c] = std::max(q[c], row[c]);
         }
@@ -177,7 +177,7 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
       std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0);
       for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
         const std::uint32_t s = matrix.source[e];
-        const float w = matrix.weight[e];
+        const float w = matrix.weightOf(e);
         std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
           const float* L = radiance(k, s, t, scratch.data());

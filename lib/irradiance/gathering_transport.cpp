@@ -63,7 +63,7 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
     std::copy(sourcesOfBlock[b].begin(), sourcesOfBlock[b].end(), matrix.source.begin() + matrix.rowStart[b * kBlock]);
     std::vector<std::uint32_t>().swap(sourcesOfBlock[b]);
   });
-  matrix.weight.assign(matrix.source.size(), static_cast<float>(kPi / K));
+  matrix.uniformWeight = static_cast<float>(kPi / K);
   stats.rays = static_cast<std::uint64_t>(n - facets.degenerateCount) * K;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;

@@ -16,13 +16,17 @@ namespace plenoscene {
 struct TransportMatrix {
   std::vector<std::uint64_t> rowStart;  // facets + 1 entries
   std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> source;
-  std::vector<float, HugePageAllocator<float>> weight;  // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1)
+  // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1): one per entry, or none when every
+  // entry weighs `uniformWeight` (gathering: π/K), which saves 4 bytes an entry.
+  std::vector<float, HugePageAllocator<float>> weight;
+  float uniformWeight = 0;
   int samplesPerRow = 0;                // gathering: K, so that each row's standard error can be estimated; 0: exact
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
   std::size_t entries() const { return source.size(); }
+  float weightOf(std::uint64_t entry) const { return weight.empty() ? uniformWeight : weight[entry]; }
   std::size_t bytes() const {
-    return rowStart.size() * sizeof(std::uint64_t) + source.size() * (sizeof(std::uint32_t) + sizeof(float));
+    return rowStart.size() * sizeof(std::uint64_t) + source.size() * sizeof(std::uint32_t) + weight.size() * sizeof(float);
   }
 };
 

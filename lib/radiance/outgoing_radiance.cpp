@@ -143,7 +143,7 @@ void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, std
     const Vec3d in = frame.localFromWorld(toSource_world);
     if (in.z <= 0) continue;
     double* c_k = &incident[quadrature_.nearestNode(in) * channels];
-    for (std::size_t c = 0; c < channels; ++c) c_k[c] += m.weight[e] * (arriving[c] + part[c]);
+    for (std::size_t c = 0; c < channels; ++c) c_k[c] += m.weightOf(e) * (arriving[c] + part[c]);
   }
 }
 
