@@ -143,13 +143,13 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
   }
   for (std::size_t t = 0; t < n; ++t) matrix.rowStart[t + 1] += matrix.rowStart[t];
   matrix.source.resize(total);
-  matrix.weight.resize(total);
+  matrix.entryWeight.resize(total);
   std::vector<std::uint64_t> cursor(matrix.rowStart.begin(), matrix.rowStart.end() - 1);
   for (EntryBlocks& list : entries) {
     list.forEach([&](const Entry& e) {
       const std::uint64_t at = cursor[e.target]++;
       matrix.source[at] = e.source;
-      matrix.weight[at] = e.weight;
+      matrix.entryWeight[at] = e.weight;
     });
     list.clear();
   }

@@ -17,16 +17,17 @@ struct TransportMatrix {
   std::vector<std::uint64_t> rowStart;  // facets + 1 entries
   std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> source;
   // sr (E in W m-2 nm-1 per L in W m-2 sr-1 nm-1): one per entry, or none when every
-  // entry weighs `uniformWeight` (gathering: π/K), which saves 4 bytes an entry.
-  std::vector<float, HugePageAllocator<float>> weight;
+  // entry weighs `uniformWeight` (gathering: π/K), which saves 4 bytes an entry. Read
+  // them through weightOf().
+  std::vector<float, HugePageAllocator<float>> entryWeight;
   float uniformWeight = 0;
   int samplesPerRow = 0;                // gathering: K, so that each row's standard error can be estimated; 0: exact
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
   std::size_t entries() const { return source.size(); }
-  float weightOf(std::uint64_t entry) const { return weight.empty() ? uniformWeight : weight[entry]; }
+  float weightOf(std::uint64_t entry) const { return entryWeight.empty() ? uniformWeight : entryWeight[entry]; }
   std::size_t bytes() const {
-    return rowStart.size() * sizeof(std::uint64_t) + source.size() * sizeof(std::uint32_t) + weight.size() * sizeof(float);
+    return rowStart.size() * sizeof(std::uint64_t) + source.size() * sizeof(std::uint32_t) + entryWeight.size() * sizeof(float);
   }
 };
 

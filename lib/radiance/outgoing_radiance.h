@@ -5,8 +5,8 @@
 // with each background entry carried at the sky node nearest its direction ω_e (node
 // spacing 90°/n_θ × 360°/n_φ), so that both diffuse terms share one BRF table.
 // The incident distribution is kept per facet as the sky-visibility bits of the
-// quadrature (24 bytes for 180 directions), its row of the transport matrix (8 bytes per
-// entry) and the irradiance fields, so Lo toward any direction needs no ray.
+// quadrature (24 bytes for 180 directions), its row of the transport matrix (4 bytes per
+// entry from gathering, 8 from the exact pair sum) and the irradiance fields, so Lo toward any direction needs no ray.
 // Shared read-only; toward() may be called from many threads.
 #pragma once
 

@@ -201,11 +201,6 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   for (const SpectralField& f : L_o) fields.push_back(&f);
 
   std::vector<std::string> outputs{"facets.ply"};
-  nlohmann::json storeReport;
-  if (scene.store.enabled) {
-    storeReport = writeStore(scene, radiance, outputDirectory + "/lightfield.vdb", timed);
-    outputs.push_back("lightfield.vdb");
-  }
   timed("write facets.ply", [&] { writeFacetsPly(outputDirectory + "/facets.ply", scene, fields); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
@@ -217,6 +212,12 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
       const auto written = writePreviews(scene, *tracer, sets, outputDirectory + "/previews");
       outputs.insert(outputs.end(), written.begin(), written.end());
     });
+  }
+  tracer.reset();  // the store traces no ray: its peak memory need not hold the Embree scene too
+  nlohmann::json storeReport;
+  if (scene.store.enabled) {
+    storeReport = writeStore(scene, radiance, outputDirectory + "/lightfield.vdb", timed);
+    outputs.push_back("lightfield.vdb");
   }
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));

@@ -15,6 +15,7 @@
 namespace plenoscene {
 
 struct RayTracer::Impl {
+  BuildQuality quality = BuildQuality::High;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<std::uint32_t> facetOfPrimitive;  // Embree primID → facet id
@@ -73,18 +74,25 @@ void traceOcclusion(RTCScene scene, std::size_t count, std::uint8_t* occluded, O
 
 }  // namespace
 
-RayTracer::RayTracer(const LocalMesh& mesh, const FacetTable& facets) : impl_(std::make_unique<Impl>()) {
+const char* nameOf(BuildQuality quality) { return quality == BuildQuality::High ? "high" : "medium"; }
+
+BuildQuality RayTracer::qualityFor(std::size_t) { return BuildQuality::High; }
+
+RayTracer::RayTracer(const LocalMesh& mesh, const FacetTable& facets, BuildQuality quality)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->quality = quality;
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("Embree could not create a device");
   impl_->scene = rtcNewScene(impl_->device);
-  // Large scenes are traced many times per facet: a high-quality BVH pays for itself.
   // ROBUST makes the triangle test watertight: without it, rays through shared edges
   // of the sphere slipped through (seen as specks in previews, and as leaks of sun or
   // sky through closed meshes).
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  const RTCBuildQuality embreeQuality = quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(impl_->scene, embreeQuality);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
 
   RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(geometry, embreeQuality);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
                                                                RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                                std::max<std::size_t>(mesh.vertices_m.size(), 1)));
@@ -113,6 +121,8 @@ RayTracer::RayTracer(const LocalMesh& mesh, const FacetTable& facets) : impl_(st
 }
 
 RayTracer::~RayTracer() = default;
+
+BuildQuality RayTracer::buildQuality() const { return impl_->quality; }
 
 void RayTracer::occludedFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count, float tfar,
                                   std::uint8_t* occluded) const {

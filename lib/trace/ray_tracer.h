@@ -11,10 +11,19 @@
 
 namespace plenoscene {
 
+// Embree's BVH build: `Medium` is a binned SAH build, `High` adds spatial splits (slower
+// to build, fewer node visits per ray).
+enum class BuildQuality { Medium, High };
+const char* nameOf(BuildQuality quality);
+
 class RayTracer {
  public:
+  // The build for a scene of `triangles` facets (docs/performance.md).
+  static BuildQuality qualityFor(std::size_t triangles);
+
   // Degenerate facets are left out of the Embree scene.
-  RayTracer(const LocalMesh& mesh, const FacetTable& facets);
+  RayTracer(const LocalMesh& mesh, const FacetTable& facets) : RayTracer(mesh, facets, qualityFor(facets.size())) {}
+  RayTracer(const LocalMesh& mesh, const FacetTable& facets, BuildQuality quality);
   ~RayTracer();
   RayTracer(const RayTracer&) = delete;
   RayTracer& operator=(const RayTracer&) = delete;
@@ -42,6 +51,8 @@ class RayTracer {
     float distance_m = 0;
   };
   Hit firstHit(const Vec3f& origin, const Vec3f& direction, float tfar) const;
+
+  BuildQuality buildQuality() const;
 
  private:
   struct Impl;
