@@ -156,6 +156,7 @@ struct Options {
   std::vector<long> sizes{10'000, 100'000, 1'000'000, 5'000'000};
   std::uint64_t seed = 1;
   double relief_m = ReliefSettings().amplitude_m;
+  bool constantDensity = false;  // site side ∝ √facets instead of a fixed 160 m site
   bool bare = true;
   bool previews = true;
   std::string plot;
@@ -169,6 +170,8 @@ nlohmann::json runOneSize(const Options& options, long facets, const fs::path& f
   town.town.facets = facets;
   town.town.seed = options.seed;
   town.town.relief.amplitude_m = options.relief_m;
+  if (options.constantDensity) town.town.siteSize_m = 160 * std::sqrt(static_cast<double>(facets) / 50'000);
+  result["site_size_m"] = town.town.siteSize_m;
   auto t0 = Clock::now();
   const TownSceneSummary summary = writeTownScene((folder / "scene").string(), town);
   result["generate_seconds"] = secondsSince(t0);
@@ -400,6 +403,8 @@ int main(int argc, char** argv) {
   app.add_option("--sizes", options.sizes, "Facet counts")->delimiter(',')->capture_default_str();
   app.add_option("--seed", options.seed, "Generator seed")->capture_default_str();
   app.add_option("--relief", options.relief_m, "Terrain relief amplitude, m")->capture_default_str();
+  app.add_flag("--constant-density", options.constantDensity,
+               "Grow the site with the facet count (160 m at 50 000 facets) instead of refining one site");
   app.add_flag("!--no-bare", options.bare, "Skip the bare Embree loops");
   app.add_flag("!--no-previews", options.previews, "Skip the PNG previews");
   app.add_option("--plot", options.plot, "PNG of time and memory against facets");
@@ -416,9 +421,10 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "bench_scale: {}\n", e.what());
     return 1;
   }
-  fmt::print("bench_scale: town scenes (seed {}), 3 wavelengths, Gauss 6 x 30 sky, gathering K = 64, 1 bounce, "
+  fmt::print("bench_scale: town scenes (seed {}, {}), 3 wavelengths, Gauss 6 x 30 sky, gathering K = 64, 1 bounce, "
              "SH-4 store; {} threads; each size in its own process\n",
-             options.seed, tbb::info::default_concurrency());
+             options.seed, options.constantDensity ? "site growing with the facets" : "one 160 m site refined",
+             tbb::info::default_concurrency());
   printTables(runs);
   printMemoryTable(runs);
   if (!options.plot.empty() && runs.size() > 1) drawPlot(options.plot, runs);

@@ -55,10 +55,10 @@ class GriddedAccumulator final : public SkyAccumulator {
   void addInterpolated(const Vec3d& towardSky_world, double scale, double* L) const {
     const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world);
     const double* nodes = sky_.flatRadiance();
-    for (int k = 0; k < 4; ++k) {
-      if (w.weight[k] == 0) continue;
+    for (int k = 0; k < 4; ++k) {  // zero weights included: the four nodes are always valid
       const double* node = nodes + w.node[k] * channels_;
-      for (std::size_t c = 0; c < channels_; ++c) L[c] += scale * w.weight[k] * node[c];
+      const double wk = scale * w.weight[k];
+      for (std::size_t c = 0; c < channels_; ++c) L[c] += wk * node[c];
     }
   }
 
@@ -75,12 +75,14 @@ class GriddedAccumulator final : public SkyAccumulator {
 };
 
 // Index i with v[i] <= x <= v[i+1] and the fraction t of the way, for increasing v; `bins`
-// (see makeBins) gives a starting index so that the search is O(1) on near-uniform grids.
-std::pair<std::size_t, double> bracket(const std::vector<double>& v, const std::vector<std::uint32_t>& bins, double x) {
+// (see makeBins, `scale` bins per unit of x) gives a starting index so that the search is
+// O(1) on near-uniform grids: one step at most there, taken without a branch.
+std::pair<std::size_t, double> bracket(const std::vector<double>& v, const std::vector<std::uint32_t>& bins, double scale,
+                                       double x) {
   if (v.size() == 1 || x <= v.front()) return {0, 0.0};
   if (x >= v.back()) return {v.size() - 2, 1.0};
-  const double scale = bins.size() / (v.back() - v.front());
   std::size_t i = bins[std::min(bins.size() - 1, static_cast<std::size_t>((x - v.front()) * scale))];
+  i += static_cast<std::size_t>(i + 2 < v.size() && v[i + 1] <= x);
   while (i + 2 < v.size() && v[i + 1] <= x) ++i;
   return {i, (x - v[i]) / (v[i + 1] - v[i])};
 }
@@ -111,6 +113,11 @@ GriddedSky::GriddedSky(std::vector<double> zenith_rad, std::vector<double> azimu
   }
   zenithBins_ = makeBins(zenith_rad_);
   azimuthBins_ = makeBins(azimuth_rad_);
+  const auto binScale = [](const std::vector<double>& v, const std::vector<std::uint32_t>& bins) {
+    return v.size() < 2 ? 0.0 : static_cast<double>(bins.size()) / (v.back() - v.front());
+  };
+  zenithBinScale_ = binScale(zenith_rad_, zenithBins_);
+  azimuthBinScale_ = binScale(azimuth_rad_, azimuthBins_);
   if (zenith_rad_.empty() || std::abs(zenith_rad_.front()) > 1e-12) {
     throw InputError("sky radiance grid: zenith_deg must start at 0");
   }
@@ -134,7 +141,7 @@ GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
   const double zenith = std::acos(std::clamp(d.z, -1.0, 1.0));
   double azimuth = std::atan2(d.y, d.x);
   if (azimuth < 0) azimuth += 2 * kPi;
-  const auto [iz, tz] = bracket(zenith_rad_, zenithBins_, zenith);
+  const auto [iz, tz] = bracket(zenith_rad_, zenithBins_, zenithBinScale_, zenith);
   const std::size_t nz = zenith_rad_.size(), na = azimuth_rad_.size();
   const std::size_t iz1 = std::min(iz + 1, nz - 1);
   // Periodic azimuth: the cell from the last node wraps to the first node + 2π.
@@ -149,7 +156,7 @@ GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
       const double a = azimuth >= start ? azimuth : azimuth + 2 * kPi;
       ta = (a - start) / width;
     } else {
-      const auto [i, t] = bracket(azimuth_rad_, azimuthBins_, azimuth);
+      const auto [i, t] = bracket(azimuth_rad_, azimuthBins_, azimuthBinScale_, azimuth);
       ia0 = i;
       ia1 = i + 1;
       ta = t;

@@ -38,6 +38,7 @@ class GriddedSky final : public SkyRadiance {
   std::vector<std::vector<double>> perChannel_;
   std::vector<double> flat_;
   std::vector<std::uint32_t> zenithBins_, azimuthBins_;  // starting indices for the node search
+  double zenithBinScale_ = 0, azimuthBinScale_ = 0;       // bins per radian
 };
 
 }  // namespace plenoscene
