@@ -5,4 +5,5 @@ target_include_directories(plenoscene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(plenoscene PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(plenoscene
   PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
-  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::CAIRO PNG::PNG PkgConfig::HEALPIX OpenVDB::openvdb)
+  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::CAIRO PNG::PNG PkgConfig::HEALPIX OpenVDB::openvdb
+          OpenEXR::OpenEXR GDAL::GDAL)

@@ -9,6 +9,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libfmt-dev
   libcairo2-dev libpng-dev fonts-dejavu-core
   libhealpix-cxx-dev
+  libgdal-dev
 )
 missing=()
 for p in "${packages[@]}"; do
