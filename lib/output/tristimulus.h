@@ -25,11 +25,8 @@ class TristimulusWeights {
   Xyz operator()(const float* spectrum) const;
   Xyz operator()(const std::vector<double>& spectrum) const;
 
-  // ∂(X, Y, Z)/∂S_c in nm.
-  const Xyz& weights(std::size_t channel) const { return weights_[channel]; }
-
  private:
-  std::vector<Xyz> weights_;
+  std::vector<Xyz> weights_;  // [channel]: ∂(X, Y, Z)/∂S_c, nm
 };
 
 }  // namespace plenoscene
