@@ -2,6 +2,7 @@
 
 #include "core/local_frame.h"
 #include "core/units.h"
+#include "irradiance/bounce_bounds.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
 
@@ -17,12 +18,13 @@ namespace {
 
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
-TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, StageStats& stats, bool showProgress) {
+TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, StageStats& stats, bool showProgress,
+                               const RayFilter* gatheringRays) {
   const BackgroundSettings& b = scene.background;
   if (b.estimator == BackgroundSettings::Estimator::Exact) {
     return buildExactTransport(scene, tracer, b.nearFieldRatio, stats, showProgress);
   }
-  return buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress);
+  return buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, gatheringRays);
 }
 
 // Largest share of a bounce (sun + sky parts) in any facet's total irradiance, over
@@ -37,59 +39,6 @@ double largestShare(const SpectralField& sun, const SpectralField& sky, const Sp
         return share;
       },
       [](double a, double b) { return std::max(a, b); });
-}
-
-// Per channel, q = max over targets of Σ_e w_e·a(source_e)/π, a the source's largest
-// albedo: a bounce never exceeds q times the largest value of the bounce before it
-// (E_t = Σ w·L_s and L_s <= a·max E/π), so q bounds the operator's ∞-norm.
-std::vector<double> contractionFactors(const Scene& scene, const TransportMatrix& matrix) {
-  const std::size_t channels = scene.grid.size();
-  std::vector<std::vector<double>> albedoOverPi(scene.materials.size(), std::vector<double>(channels));
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    for (std::size_t c = 0; c < channels; ++c) albedoOverPi[m][c] = scene.materials[m].reflectance->largestAlbedo(c) / kPi;
-  }
-  using Factors = std::vector<double>;
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, matrix.rows(), 256), Factors(channels, 0.0),
-      [&](const auto& range, Factors q) {
-        Factors row(channels);
-        for (std::size_t t = range.begin(); t != range.end(); ++t) {
-          std::fill(row.begin(), row.end(), 0.0);
-          for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
-            const std::vector<double>& a = albedoOverPi[scene.facets.material[matrix.source[e]]];
-            for (std::size_t c = 0; c < channels; ++c) row[c] += matrix.weight[e] * a[c];
-          }
-          for (std::size_t c = 0; c < channels; ++c) q[c] = std::max(q[c], row[c]);
-        }
-        return q;
-      },
-      [](Factors a, const Factors& b) {
-        for (std::size_t c = 0; c < a.size(); ++c) a[c] = std::max(a[c], b[c]);
-        return a;
-      });
-}
-
-// What all bounces after the latest can add at most: Σ_k B·q^k = B·q/(1 − q), B the
-// latest bounce's largest value (sun + sky parts) in each channel.
-double residualBound(const SpectralField& sun, const SpectralField& sky, const std::vector<double>& q) {
-  using Largest = std::vector<double>;
-  const Largest largest = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, sun.facetCount, 1024), Largest(q.size(), 0.0),
-      [&](const auto& range, Largest m) {
-        for (std::size_t t = range.begin(); t != range.end(); ++t) {
-          for (std::size_t c = 0; c < m.size(); ++c) m[c] = std::max(m[c], double(sun.at(t, c) + sky.at(t, c)));
-        }
-        return m;
-      },
-      [](Largest a, const Largest& b) {
-        for (std::size_t c = 0; c < a.size(); ++c) a[c] = std::max(a[c], b[c]);
-        return a;
-      });
-  double bound = 0;
-  for (std::size_t c = 0; c < q.size(); ++c) {
-    if (largest[c] > 0) bound = std::max(bound, q[c] < 1 ? largest[c] * q[c] / (1 - q[c]) : INFINITY);
-  }
-  return bound;
 }
 
 void addInto(SpectralField& sum, const SpectralField& term) {
@@ -191,8 +140,7 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
   });
 }
 
-BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
-                                             const SpectralField& E_sky, bool showProgress) {
+BackgroundResult noBackground(const Scene& scene) {
   const std::size_t n = scene.facets.size();
   const std::string unit = "W m-2 nm-1";
   BackgroundResult r;
@@ -200,29 +148,46 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   r.E_bkg_sky = SpectralField("E_bkg_sky", unit, scene.grid, n);
   r.E_bkg = SpectralField("E_bkg", unit, scene.grid, n);
   r.E_bkg_stderr = SpectralField("E_bkg_stderr", unit, scene.grid, n);
+  return r;
+}
+
+BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
+                                             const SpectralField& E_sky, bool showProgress,
+                                             const RayFilter* gatheringRays) {
+  const std::size_t n = scene.facets.size();
+  const std::string unit = "W m-2 nm-1";
+  BackgroundResult r = noBackground(scene);
   const BackgroundSettings& settings = scene.background;
   if (settings.estimator == BackgroundSettings::Estimator::None) return r;
 
   r.stages.emplace_back();
-  TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress);
+  TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress, gatheringRays);
   r.matrixEntries = matrix.entries();
   r.matrixBytes = matrix.bytes();
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<double> q = contractionFactors(scene, matrix);
+  const BounceBounds bounds(scene, matrix);
   SpectralField total = E_dir;  // E_dir + E_sky + the bounces so far
   addInto(total, E_sky);
+  // Sky via background: computed unless forced off, or its bound is below the tolerance.
+  const EffectMode skyMode = settings.skyViaBackground ? scene.effects.skyViaBackground : EffectMode::Off;
+  r.skyViaBackgroundBound = bounds.skyViaBackground(E_sky, total);
+  r.skyViaBackground = skyMode == EffectMode::On ||
+                       (skyMode == EffectMode::Auto && !r.skyViaBackgroundBound.below(scene.effects.tolerance));
+  // Further bounces: a fixed count; or until the bound on the rest is below the tolerance
+  // (auto), none (off), or up to max_bounces (on).
+  const EffectMode further = scene.effects.furtherBounces;
+  const int limit = settings.bounces > 0 ? settings.bounces : (further == EffectMode::Off ? 1 : settings.maxBounces);
   // Ping-pong buffers: bounce n reads the irradiance of bounce n − 1 and writes its own.
   SpectralField buffers[4] = {{"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n},
                               {"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n}};
   const SpectralField* previousSun = &E_dir;
   const SpectralField* previousSky = &E_sky;
-  const int limit = settings.bounces > 0 ? settings.bounces : settings.maxBounces;
   for (int bounce = 1; bounce <= limit; ++bounce) {
     SpectralField& sun = buffers[2 * (bounce % 2)];
     SpectralField& sky = buffers[2 * (bounce % 2) + 1];
     std::vector<BounceTerm> terms{{previousSun, bounce == 1, &sun}};
-    if (settings.skyViaBackground) terms.push_back({previousSky, false, &sky});
+    if (r.skyViaBackground) terms.push_back({previousSky, false, &sky});
     gatherBounce(scene, matrix, terms, bounce == 1 ? &r.E_bkg_stderr : nullptr);
     addInto(r.E_bkg_sun, sun);
     addInto(r.E_bkg_sky, sky);
@@ -230,8 +195,10 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
     addInto(total, sky);
     r.bounces = bounce;
     r.lastBounceShare = largestShare(sun, sky, total);
-    r.residualBound = residualBound(sun, sky, q);
-    if (settings.bounces == 0 && r.lastBounceShare < settings.tolerance) break;
+    r.furtherBouncesBound = bounds.furtherBounces(sun, sky, total);
+    r.residualBound = r.furtherBouncesBound.absolute;
+    if (settings.bounces == 0 && further == EffectMode::Auto && r.furtherBouncesBound.below(settings.tolerance)) break;
+    if (settings.bounces == 0 && r.furtherBouncesBound.absolute == 0) break;  // nothing more can arrive
     previousSun = &sun;
     previousSky = &sky;
   }
@@ -241,7 +208,8 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   StageStats bounces;
   bounces.name = "background bounces";
   bounces.method = settings.bounces > 0 ? std::to_string(settings.bounces) + " bounce(s)"
-                                        : "auto, tolerance " + std::to_string(settings.tolerance);
+                                        : "further bounces " + nameOf(further) + ", tolerance " +
+                                              std::to_string(settings.tolerance);
   bounces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.stages.push_back(bounces);
   r.transport = std::move(matrix);

@@ -5,10 +5,12 @@
 // The radiance toward the target comes from the source facet's reflectance model.
 #pragma once
 
+#include "core/effect_bound.h"
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
+#include "trace/ray_filter.h"
 #include "trace/ray_tracer.h"
 
 namespace plenoscene {
@@ -21,15 +23,25 @@ struct BackgroundResult {
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in
   double residualBound = 0;    // the most further bounces could add to any facet, W m-2 nm-1
+  // The effects planner's decisions inside the stage (bounce_bounds.h):
+  bool skyViaBackground = false;      // the sky part of (6) was propagated
+  EffectBound skyViaBackgroundBound;  // what it adds at most, relative to E_dir + E_sky
+  EffectBound furtherBouncesBound;    // what the bounces not done add at most, relative to E_in
   TransportMatrix transport;  // kept: the outgoing radiance (13) weights each entry by the BRF
   std::size_t matrixEntries = 0;
   std::size_t matrixBytes = 0;
   std::vector<StageStats> stages;
 };
 
-// E_dir and E_sky: the first two terms of (1) on every facet.
+// E_dir and E_sky: the first two terms of (1) on every facet. Gathering rays `gatheringRays`
+// leaves out count as escaping. Sky-via-background and the bounce count follow
+// scene.effects (docs/scene-format.md §8c).
 BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
-                                             const SpectralField& E_sky, bool showProgress);
+                                             const SpectralField& E_sky, bool showProgress,
+                                             const RayFilter* gatheringRays = nullptr);
+
+// The result without a background: E_bkg = 0 on every facet, no transport.
+BackgroundResult noBackground(const Scene& scene);
 
 // One term of a bounce: the radiance the sources send from irradiance E_source —
 // directional from the sun when `fromSun`, diffuse otherwise — gathered into E_out.

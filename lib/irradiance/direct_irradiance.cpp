@@ -11,7 +11,8 @@
 
 namespace plenoscene {
 
-SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats) {
+SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
+                                      const RayFilter* filter) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   SpectralField E_dir("E_dir", "W m-2 nm-1", scene.grid, facets.size());
@@ -38,21 +39,27 @@ SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& trace
     std::size_t facetOfRay[kBatch];
     std::uint8_t occluded[kBatch];
     std::size_t n = 0;
+    const auto light = [&](std::size_t f) {  // F = 1
+      const double cosTheta = facets.normal[f] ^ towardSun_f;
+      float* out = E_dir.row(f);
+      for (std::size_t c = 0; c < beam.size(); ++c) out[c] = static_cast<float>(beam[c] * cosTheta);  // (2)
+    };
     const auto traceBatch = [&] {
       tracer.occluded(origins, directions, n, std::numeric_limits<float>::infinity(), occluded);
       rays.local() += n;
       for (std::size_t k = 0; k < n; ++k) {
-        if (occluded[k]) continue;  // F = 0
-        const std::size_t f = facetOfRay[k];
-        const double cosTheta = facets.normal[f] ^ towardSun_f;
-        float* out = E_dir.row(f);
-        for (std::size_t c = 0; c < beam.size(); ++c) out[c] = static_cast<float>(beam[c] * cosTheta);  // (2)
+        if (!occluded[k]) light(facetOfRay[k]);  // else F = 0
       }
       n = 0;
     };
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       if (!facets.valid[f] || (facets.normal[f] ^ towardSun_f) <= 0) continue;  // facing away: cos θs' <= 0
       origins[n] = rayOriginAbove(facets, f);
+      std::uint8_t trace = 1;
+      if (filter && filter->select(f, origins[n], &towardSun_f, 1, &trace) == 0) {
+        light(f);
+        continue;
+      }
       directions[n] = towardSun_f;
       facetOfRay[n++] = f;
       if (n == kBatch) traceBatch();

@@ -7,10 +7,13 @@
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "scene/scene.h"
+#include "trace/ray_filter.h"
 #include "trace/ray_tracer.h"
 
 namespace plenoscene {
 
-SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats);
+// A facet whose shadow ray `filter` leaves out is lit (F = 1) without a ray.
+SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
+                                      const RayFilter* filter = nullptr);
 
 }  // namespace plenoscene

@@ -56,7 +56,8 @@ class CosineWeightedLattice {
 }  // namespace
 
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
-                                        std::uint64_t seed, StageStats& stats, bool showProgress) {
+                                        std::uint64_t seed, StageStats& stats, bool showProgress,
+                                        const RayFilter* filter) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const std::size_t n = facets.size();
@@ -67,6 +68,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   const CosineWeightedLattice lattice(K);
   std::vector<std::int32_t, HugePageAllocator<std::int32_t>> hits(n * static_cast<std::size_t>(K));
   tbb::enumerable_thread_specific<std::vector<Vec3f>> scratch([&] { return std::vector<Vec3f>(K); });
+  tbb::enumerable_thread_specific<FilteredRays> filtered;
+  tbb::enumerable_thread_specific<std::uint64_t> rays(0);
   Progress progress("background rays", n, showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const auto& range) {
     enableFlushToZeroForThisThread();
@@ -86,7 +89,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
         const Vec3d d = frame.worldFromLocal(lattice.direction(k, s1, cosShift, sinShift));
         directions[k] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
       }
-      tracer.firstHitsFromPoint(rayOriginAbove(facets, t), directions.data(), K, row);
+      rays.local() += firstHitsFromFacet(tracer, filter, t, rayOriginAbove(facets, t), directions.data(), K, row,
+                                         filtered.local());
       for (int k = 0; k < K; ++k) {
         // A facet seen from behind sends nothing (facets emit from their front side).
         if (row[k] >= 0 && (facets.normal[row[k]] ^ directions[k]) >= 0) row[k] = -1;
@@ -109,7 +113,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
     if (h >= 0) matrix.source.push_back(static_cast<std::uint32_t>(h));
   }
   matrix.weight.assign(matrix.source.size(), weight);
-  stats.rays = static_cast<std::uint64_t>(n - facets.degenerateCount) * K;
+  stats.rays = rays.combine(std::plus<>());
+  stats.raysSkipped = static_cast<std::uint64_t>(n - facets.degenerateCount) * K - stats.rays;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;
 }

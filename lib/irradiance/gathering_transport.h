@@ -8,13 +8,16 @@
 #include "core/stage_stats.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
+#include "trace/ray_filter.h"
 #include "trace/ray_tracer.h"
 
 #include <cstdint>
 
 namespace plenoscene {
 
+// Rays `filter` leaves out count as escaping (they reach no facet) without tracing.
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
-                                        std::uint64_t seed, StageStats& stats, bool showProgress);
+                                        std::uint64_t seed, StageStats& stats, bool showProgress,
+                                        const RayFilter* filter = nullptr);
 
 }  // namespace plenoscene

@@ -24,12 +24,14 @@ struct FacetScratch {
   std::vector<std::uint32_t> node;  // quadrature node of each covered direction
   std::vector<std::uint8_t> occluded;
   std::unique_ptr<SkyAccumulator> accumulator;
+  FilteredRays filtered;
 };
 
 }  // namespace
 
 SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress, SkyVisibility* visibility) {
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility,
+                                   const RayFilter* filter) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const SkyRadiance& sky = scene.atmosphere->sky();
@@ -67,9 +69,8 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
         s.node[n] = static_cast<std::uint32_t>(k);
         s.weights[n++] = quadrature.weights[k];
       }
-      tracer.occludedFromPoint(rayOriginAbove(facets, f), s.directions.data(), n,
-                               std::numeric_limits<float>::infinity(), s.occluded.data());
-      rays.local() += n;
+      rays.local() += occludedFromFacet(tracer, filter, f, rayOriginAbove(facets, f), s.directions.data(), n,
+                                        std::numeric_limits<float>::infinity(), s.occluded.data(), s.filtered);
       s.accumulator->addVisible(s.directions_d.data(), s.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
       if (visibility) {
         for (std::size_t k = 0; k < n; ++k) {

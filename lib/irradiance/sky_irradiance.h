@@ -8,12 +8,15 @@
 #include "irradiance/sky_quadrature.h"
 #include "irradiance/sky_visibility.h"
 #include "scene/scene.h"
+#include "trace/ray_filter.h"
 #include "trace/ray_tracer.h"
 
 namespace plenoscene {
 
-// When `visibility` is given, it receives V for every facet and quadrature node.
+// When `visibility` is given, it receives V for every facet and quadrature node. Rays
+// `filter` leaves out count as seeing the sky (V = 1) without tracing.
 SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress, SkyVisibility* visibility = nullptr);
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility = nullptr,
+                                   const RayFilter* filter = nullptr);
 
 }  // namespace plenoscene

@@ -7,6 +7,7 @@
 #include "core/quadrature.h"
 #include "core/spectral_grid.h"
 #include "reflectance/material.h"
+#include "scene/effects_settings.h"
 #include "scene/facet_table.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -34,10 +35,10 @@ struct BackgroundSettings {
   Estimator estimator = Estimator::Gathering;
   int raysPerFacet = 256;        // gathering K
   double nearFieldRatio = 30;    // exact: contour form factor for r < ratio · √s (point form error ~ 0.1/ratio²)
-  int bounces = 0;               // 0: auto, until a bounce adds less than `tolerance`
+  int bounces = 0;               // 0: as effects.further_bounces decides (auto: until the bound on the rest < tolerance)
   int maxBounces = 50;           // auto mode stops here at the latest
-  double tolerance = 1e-3;       // relative to each facet's E_in, largest over facets
-  bool skyViaBackground = true;  // propagate the sky part of (6), not only the sun part
+  double tolerance = 1e-3;       // of the bounce decision, relative to each facet's E_in; default: effects tolerance
+  bool skyViaBackground = true;  // false: never propagate the sky part of (6) (= effects sky_via_background off)
   std::uint64_t seed = 1;
 };
 
@@ -66,6 +67,7 @@ struct Scene {
   std::shared_ptr<const Atmosphere> atmosphere;
   SkySampling sky;
   BackgroundSettings background;
+  EffectsSettings effects;
   PreviewSettings previews;
   StoreSettings store;
   // Directions toward which `simulate` writes L_o (formula 13): world zenith and

@@ -91,8 +91,9 @@ SkySampling readSkySampling(const JsonReader& s) {
   return sky;
 }
 
-BackgroundSettings readBackgroundSettings(const JsonReader& b) {
+BackgroundSettings readBackgroundSettings(const JsonReader& b, double defaultTolerance) {
   BackgroundSettings settings;
+  settings.tolerance = defaultTolerance;
   const std::string estimator = b.string("estimator", "gathering");
   if (estimator == "gathering") {
     settings.estimator = BackgroundSettings::Estimator::Gathering;
@@ -281,13 +282,18 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
 
   const nlohmann::json empty = nlohmann::json::object();
+  if (root.has("effects")) scene.effects = readEffectsSettings(root.object("effects"));
+  scene.background.tolerance = scene.effects.tolerance;
   if (root.has("accuracy")) {
     const JsonReader accuracy = root.object("accuracy");
     scene.sky = readSkySampling(accuracy.has("sky") ? accuracy.object("sky")
                                                     : JsonReader(empty, file, "/accuracy/sky"));
-    if (accuracy.has("background")) scene.background = readBackgroundSettings(accuracy.object("background"));
+    if (accuracy.has("background")) {
+      scene.background = readBackgroundSettings(accuracy.object("background"), scene.effects.tolerance);
+    }
     accuracy.finish();
   }
+  checkEffectsAgainstBackground(scene.effects, scene.background, file);
   readOutput(root, scene);
 
   std::map<std::string, std::uint32_t> materialIds;

@@ -35,12 +35,8 @@ nlohmann::json summaryOf(const SpectralField& field, const FacetTable& facets) {
 
 void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background) {
   const BackgroundSettings& b = scene.background;
-  if (b.estimator == BackgroundSettings::Estimator::None) {
-    report["effects"]["E_bkg"] = "off (accuracy.background.estimator = none)";
-    return;
-  }
+  if (b.estimator == BackgroundSettings::Estimator::None) return;
   const bool exact = b.estimator == BackgroundSettings::Estimator::Exact;
-  report["effects"]["E_bkg"] = exact ? "formulas (6)-(12), exact pair sum" : "formulas (6)-(12), hemisphere gathering";
   // Share of sun-via-background in E_bkg over the scene, per channel (the paper's Fig. 7).
   nlohmann::json share = nlohmann::json::object();
   for (std::size_t c = 0; c < scene.grid.size(); ++c) {
@@ -59,7 +55,10 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
                           {"tolerance", b.tolerance},
                           {"last_bounce_largest_share", background.lastBounceShare},
                           {"residual_bound_W_m-2_nm-1", background.residualBound},
-                          {"sky_via_background", b.skyViaBackground},
+                          {"further_bounces_bound_relative", std::isfinite(background.furtherBouncesBound.relative)
+                                                                  ? nlohmann::json(background.furtherBouncesBound.relative)
+                                                                  : nlohmann::json(nullptr)},
+                          {"sky_via_background", background.skyViaBackground},
                           {"sun_share_of_E_bkg_area_weighted", share},
                           {"transport_entries", background.matrixEntries},
                           {"transport_MiB", background.matrixBytes / 1048576.0}};
@@ -108,7 +107,6 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                             {"zenith_samples", scene.sky.zenithSamples},
                             {"azimuth_rule", "periodic (equally spaced)"},
                             {"azimuth_samples", scene.sky.azimuthSamples}}}};
-  r["effects"] = {{"E_dir", "formula (2), shadow rays"}, {"E_sky", "formula (5), sky-view rays"}};
   nlohmann::json stageList = nlohmann::json::array();
   std::uint64_t rays = 0;
   double traceSeconds = 0;

@@ -10,6 +10,7 @@
 #include "store/lightfield_file.h"
 #include "store/lobe_error.h"
 #include "store/voxel_lobes.h"
+#include "simulate/effects_planner.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
@@ -138,15 +139,27 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
   IrradianceResult result;
+  const auto planningStart = Clock::now();
+  const EffectsPlanner planner(scene);
+  StageStats planning;
+  planning.name = "effects planner";
+  planning.method = fmt::format("occluder bounds, {} of {} facets with no geometry above their plane",
+                                planner.openFacets(), scene.facets.size() - scene.facets.degenerateCount);
+  planning.seconds = secondsSince(planningStart);
+  result.stages.push_back(planning);
   result.stages.emplace_back();
-  result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back());
+  result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back(), &planner.shadowRays());
   result.stages.emplace_back();
   result.quadrature = SkyQuadrature::make(scene.sky);
   result.E_sky = computeSkyIrradiance(scene, tracer, result.quadrature, result.stages.back(), showProgress,
-                                      &result.skyVisibility);
-  result.background = computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky, showProgress);
+                                      &result.skyVisibility, &planner.skyRays());
+  const BackgroundDecision background = planner.planBackground(result.E_dir, result.E_sky);
+  result.background = background.compute ? computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky,
+                                                                       showProgress, &planner.gatheringRays())
+                                         : noBackground(scene);
   result.stages.insert(result.stages.end(), result.background.stages.begin(), result.background.stages.end());
   result.E_in = sumOf("E_in", sumOf("E_in", result.E_dir, result.E_sky), result.background.E_bkg);  // (1)
+  result.effects = planner.report(result.E_dir, result.E_in, background, result.background);
   return result;
 }
 
@@ -209,6 +222,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));
   addBackgroundToReport(report, scene, bkg);
+  report["effects"] = irradiance.effects;
   if (!storeReport.is_null()) report["store"] = storeReport;
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},

@@ -26,9 +26,11 @@ struct IrradianceResult {
   BackgroundResult background;
   SpectralField E_in;  // (1) = E_dir + E_sky + E_bkg
   std::vector<StageStats> stages;
+  nlohmann::json effects;  // the effects planner's decisions and bounds (report.json "effects")
 };
 
-// Formulas (1)–(12) on every facet; thread-parallel over facets.
+// Formulas (1)–(12) on every facet, each effect as the effects planner decides
+// (simulate/effects_planner.h); thread-parallel over facets.
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress);
 
 struct SimulateOptions {

@@ -1,0 +1,364 @@
+#include "simulate/effects_planner.h"
+
+#include "core/local_frame.h"
+#include "core/units.h"
+#include "irradiance/bounce_bounds.h"
+#include "irradiance/sky_quadrature.h"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace plenoscene {
+namespace {
+
+constexpr const char* kUnit = "W m-2 nm-1";
+
+Vec3f toFloat(const Vec3d& v) { return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)); }
+Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
+
+nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json boundJson(const EffectBound& b) {
+  return {{"W_m-2_nm-1", finiteOrNull(b.absolute)}, {"relative", finiteOrNull(b.relative)}, {"rigorous", b.rigorous}};
+}
+
+// Per channel, the largest of a + b over facets.
+std::vector<double> largestSum(const SpectralField& a, const SpectralField& b) {
+  using Largest = std::vector<double>;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, a.facetCount, 1024), Largest(a.channels(), 0.0),
+      [&](const auto& range, Largest m) {
+        for (std::size_t f = range.begin(); f != range.end(); ++f) {
+          for (std::size_t c = 0; c < m.size(); ++c) m[c] = std::max(m[c], double(a.at(f, c)) + b.at(f, c));
+        }
+        return m;
+      },
+      [](Largest x, const Largest& y) {
+        for (std::size_t c = 0; c < x.size(); ++c) x[c] = std::max(x[c], y[c]);
+        return x;
+      });
+}
+
+}  // namespace
+
+// Counts, per thread, what a filter let through.
+class CountingFilter : public RayFilter {
+ public:
+  FilterCounts counts() const {
+    FilterCounts total;
+    for (const FilterCounts& c : counts_) {
+      total.facetsTraced += c.facetsTraced, total.facetsSkipped += c.facetsSkipped;
+      total.raysTraced += c.raysTraced, total.raysSkipped += c.raysSkipped;
+    }
+    return total;
+  }
+
+ protected:
+  std::size_t counted(std::size_t selected, std::size_t count) const {
+    FilterCounts& c = counts_.local();
+    (selected > 0 ? c.facetsTraced : c.facetsSkipped) += 1;
+    c.raysTraced += selected;
+    c.raysSkipped += count - selected;
+    return selected;
+  }
+  static std::size_t all(std::uint8_t value, std::size_t count, std::uint8_t* trace) {
+    std::fill_n(trace, count, value);
+    return value ? count : 0;
+  }
+
+ private:
+  mutable tbb::enumerable_thread_specific<FilterCounts> counts_;
+};
+
+// Shadow rays: from the per-facet flags of the planner's scan.
+class EffectsPlanner::ShadowFilter : public CountingFilter {
+ public:
+  ShadowFilter(EffectMode mode, const std::vector<std::uint8_t>& mayBeShadowed) : mode_(mode), mayBeShadowed_(mayBeShadowed) {}
+  std::size_t select(std::size_t f, const Vec3f&, const Vec3f*, std::size_t count, std::uint8_t* trace) const override {
+    const bool needed = mode_ == EffectMode::On || (mode_ == EffectMode::Auto && mayBeShadowed_[f]);
+    return counted(all(needed, count, trace), count);
+  }
+
+ private:
+  EffectMode mode_;
+  const std::vector<std::uint8_t>& mayBeShadowed_;
+};
+
+// Rays into a facet's upper hemisphere (sky view, gathering): none from a facet with an
+// empty upper hemisphere; otherwise those that may meet a box of the geometry above it.
+class EffectsPlanner::HemisphereFilter : public CountingFilter {
+ public:
+  HemisphereFilter(EffectMode mode, const OccluderBounds& bounds, const std::vector<std::uint8_t>& open)
+      : mode_(mode), bounds_(bounds), open_(open) {}
+  std::size_t select(std::size_t f, const Vec3f& origin, const Vec3f* directions, std::size_t count,
+                     std::uint8_t* trace) const override {
+    if (mode_ == EffectMode::On) return counted(all(1, count, trace), count);
+    if (mode_ == EffectMode::Off || open_[f]) return counted(all(0, count, trace), count);
+    const OccluderSet set = bounds_.above(f);
+    std::size_t selected = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      trace[k] = set.mayBlock(origin, directions[k]);
+      selected += trace[k];
+    }
+    return counted(selected, count);
+  }
+
+ private:
+  EffectMode mode_;
+  const OccluderBounds& bounds_;
+  const std::vector<std::uint8_t>& open_;
+};
+
+EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scene.mesh, scene.facets) {
+  const FacetTable& facets = scene.facets;
+  const std::size_t n = facets.size();
+  open_.assign(n, 1);
+  mayBeShadowed_.assign(n, 0);
+  viewBound_.assign(n, 0.f);
+  const bool sunUp = scene.sun.zenith_rad < kPi / 2;
+  const Vec3f towardSun = toFloat(scene.sun.towardSun());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
+    for (std::size_t f = range.begin(); f != range.end(); ++f) {
+      if (!facets.valid[f]) continue;
+      const OccluderSet set = bounds_.above(f);
+      if (set.empty()) continue;
+      open_[f] = 0;
+      mayBeShadowed_[f] = sunUp && (facets.normal[f] ^ towardSun) > 0 && set.mayBlock(rayOriginAbove(facets, f), towardSun);
+      const double bound = set.projectedSolidAngleBound(toDouble(facets.centroid_m[f]), toDouble(facets.normal[f]));
+      viewBound_[f] = std::nextafter(static_cast<float>(bound), std::numeric_limits<float>::infinity());
+    }
+  });
+  for (std::size_t f = 0; f < n; ++f) openCount_ += facets.valid[f] && open_[f];
+  const EffectsSettings& e = scene.effects;
+  shadowFilter_ = std::make_unique<ShadowFilter>(e.shadows, mayBeShadowed_);
+  skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_);
+  // Forcing the background off skips the stage; "on" traces every gathering ray.
+  gatheringFilter_ = std::make_unique<HemisphereFilter>(e.background == EffectMode::On ? EffectMode::On : EffectMode::Auto,
+                                                        bounds_, open_);
+}
+
+EffectsPlanner::~EffectsPlanner() = default;
+
+const RayFilter& EffectsPlanner::shadowRays() const { return *shadowFilter_; }
+const RayFilter& EffectsPlanner::skyRays() const { return *skyFilter_; }
+const RayFilter& EffectsPlanner::gatheringRays() const { return *gatheringFilter_; }
+
+BackgroundDecision EffectsPlanner::planBackground(const SpectralField& E_dir, const SpectralField& E_sky) const {
+  const FacetTable& facets = scene_.facets;
+  const std::size_t channels = scene_.grid.size();
+  const std::size_t validFacets = facets.size() - facets.degenerateCount;
+  BackgroundDecision d;
+  if (openCount_ < validFacets) {
+    // E_bkg(t) ≤ W_t · L_max: W_t bounds ∫cos θ dω toward the geometry above t, and every
+    // source sends at most R·E_in/π with E_in ≤ max(E_dir + E_sky) + max E_bkg, so
+    // max E_bkg ≤ W·R·E1/(π − W·R) for W = max W_t.
+    const double W = *std::max_element(viewBound_.begin(), viewBound_.end());
+    const std::vector<double> E1 = largestSum(E_dir, E_sky);
+    std::vector<double> largestRadiance(channels);
+    for (std::size_t c = 0; c < channels; ++c) {
+      double R = 0;
+      for (const Material& m : scene_.materials) R = std::max(R, largestRadianceFactor(*m.reflectance, c, d.bound.rigorous));
+      const double g = W * R / kPi;
+      const double largestBkg = g < 1 ? g * E1[c] / (1 - g) : std::numeric_limits<double>::infinity();
+      largestRadiance[c] = R / kPi * (E1[c] + largestBkg);
+    }
+    tbb::combinable<EffectBound> bound;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 1024), [&](const auto& range) {
+      EffectBound& b = bound.local();
+      for (std::size_t f = range.begin(); f != range.end(); ++f) {
+        if (viewBound_[f] == 0) continue;
+        for (std::size_t c = 0; c < channels; ++c) {
+          b.include(viewBound_[f] * largestRadiance[c], double(E_dir.at(f, c)) + E_sky.at(f, c));
+        }
+      }
+    });
+    bound.combine_each([&](const EffectBound& b) { d.bound.include(b); });
+  }
+  const bool allOpen = openCount_ == validFacets;
+  const EffectMode mode = scene_.background.estimator == BackgroundSettings::Estimator::None ? EffectMode::Off
+                                                                                              : scene_.effects.background;
+  if (mode == EffectMode::On) {
+    d.reason = "forced on";
+  } else if (mode == EffectMode::Off) {
+    d.compute = false;
+    d.reason = scene_.background.estimator == BackgroundSettings::Estimator::None ? "accuracy.background.estimator = none"
+                                                                                  : "forced off";
+  } else if (allOpen) {
+    d.compute = false;
+    d.reason = "no facet has geometry above its plane: no facet sees another, E_bkg = 0 exactly";
+  } else {
+    d.compute = !d.bound.below(scene_.effects.tolerance);
+    d.reason = fmt::format("bound on E_bkg from the form-factor sums (projected solid angle of the geometry above each "
+                           "facet) {} the tolerance",
+                           d.compute ? "reaches" : "is below");
+  }
+  return d;
+}
+
+SpectralField EffectsPlanner::skyAtRisk() const {
+  const FacetTable& facets = scene_.facets;
+  const SkyQuadrature quadrature = SkyQuadrature::make(scene_.sky);
+  const SkyRadiance& sky = scene_.atmosphere->sky();
+  SpectralField atRisk("sky_at_risk", kUnit, scene_.grid, facets.size());
+  struct Scratch {
+    std::vector<Vec3d> directions;
+    std::vector<double> weights;
+    std::vector<std::uint8_t> excluded;
+    std::unique_ptr<SkyAccumulator> accumulator;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch([&] {
+    return Scratch{std::vector<Vec3d>(quadrature.size()), std::vector<double>(quadrature.size()),
+                   std::vector<std::uint8_t>(quadrature.size()), sky.makeAccumulator()};
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 16), [&](const auto& range) {
+    Scratch& s = scratch.local();
+    for (std::size_t f = range.begin(); f != range.end(); ++f) {
+      if (!facets.valid[f] || open_[f]) continue;
+      const OccluderSet set = bounds_.above(f);
+      const Vec3f origin = rayOriginAbove(facets, f);
+      const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[f]));
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < quadrature.size(); ++k) {
+        const Vec3d d = frame.worldFromLocal(quadrature.localDirections[k]);
+        if (!sky.covers(d)) continue;
+        s.directions[n] = d;
+        s.weights[n] = quadrature.weights[k];
+        s.excluded[n++] = !set.mayBlock(origin, toFloat(d));
+      }
+      s.accumulator->addVisible(s.directions.data(), s.weights.data(), s.excluded.data(), n);
+      s.accumulator->finish(atRisk.row(f));
+    }
+  });
+  return atRisk;
+}
+
+nlohmann::json EffectsPlanner::report(const SpectralField& E_dir, const SpectralField& E_in,
+                                      const BackgroundDecision& decision, const BackgroundResult& background) const {
+  const EffectsSettings& e = scene_.effects;
+  const FacetTable& facets = scene_.facets;
+  const std::size_t channels = scene_.grid.size();
+  const double tolerance = e.tolerance;
+  // The cost of taking `atRisk` (zero where nothing is at risk) as received when it may
+  // not be, through every bounce, against E_in.
+  const auto costOf = [&](const SpectralField& atRisk, bool fromSun) {
+    if (background.transport.rows() > 0) {
+      return BounceBounds(scene_, background.transport).throughBounces(atRisk, fromSun, true, E_in);
+    }
+    EffectBound b;
+    for (std::size_t i = 0; i < atRisk.values.size(); ++i) b.include(atRisk.values[i], E_in.values[i]);
+    return b;
+  };
+  const auto entry = [&](const std::string& effect, const std::string& term, const std::string& mode,
+                         const std::string& decisionText, const std::string& reason, const EffectBound& cost) {
+    return nlohmann::json{{"effect", effect}, {"term", term},     {"mode", mode},
+                          {"decision", decisionText}, {"reason", reason}, {"cost_bound", boundJson(cost)}};
+  };
+  const auto withCounts = [](nlohmann::json j, const FilterCounts& c) {
+    j["facets_traced"] = c.facetsTraced;
+    j["facets_skipped"] = c.facetsSkipped;
+    j["rays_traced"] = c.raysTraced;
+    j["rays_skipped"] = c.raysSkipped;
+    return j;
+  };
+  const auto decided = [](const FilterCounts& c) {
+    return c.facetsSkipped == 0 ? "computed" : (c.facetsTraced == 0 ? "skipped" : "computed where needed");
+  };
+  nlohmann::json list = nlohmann::json::array();
+
+  // Shadows, F of (2).
+  const FilterCounts shadow = shadowFilter_->counts();
+  std::string reason = "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
+                       "without a ray (bit-identical to tracing it)";
+  EffectBound cost;
+  if (scene_.sun.zenith_rad >= kPi / 2) {
+    reason = "sun at or below the horizon: E_dir = 0, no ray";
+  } else if (e.shadows == EffectMode::Off) {
+    reason = "forced off: F = 1 on every facet facing the sun";
+    SpectralField atRisk = E_dir;
+    for (std::size_t f = 0; f < facets.size(); ++f) {
+      if (!mayBeShadowed_[f]) std::fill_n(atRisk.row(f), channels, 0.f);
+    }
+    cost = costOf(atRisk, true);
+  } else if (e.shadows == EffectMode::On) {
+    reason = "forced on: a shadow ray from every facet facing the sun";
+  }
+  list.push_back(withCounts(entry("shadows", "F in E_dir (2)", nameOf(e.shadows), decided(shadow), reason, cost), shadow));
+
+  // Sky view, V of (4)-(5).
+  const FilterCounts skyCounts = skyFilter_->counts();
+  reason = fmt::format("{} facets have no geometry above their plane and trace no sky-view ray; a ray that meets no "
+                       "box of the geometry above the facet is not traced: V = 1 (bit-identical to tracing it)",
+                       openCount_);
+  cost = {};
+  if (e.skyView == EffectMode::Off) {
+    reason = "forced off: V = 1 for every sky direction";
+    cost = costOf(skyAtRisk(), false);
+  } else if (e.skyView == EffectMode::On) {
+    reason = "forced on: a ray for every sky direction of every facet";
+  }
+  list.push_back(withCounts(entry("sky_view", "V in E_sky (4)-(5)", nameOf(e.skyView), decided(skyCounts), reason, cost),
+                            skyCounts));
+
+  // Background, (6)-(12).
+  cost = decision.compute ? EffectBound{} : decision.bound;
+  nlohmann::json bkg = entry("background", "E_bkg (6)-(12)", nameOf(e.background),
+                             decision.compute ? "computed" : "skipped", decision.reason, cost);
+  bkg["bound_if_skipped"] = boundJson(decision.bound);
+  bkg["tolerance"] = tolerance;
+  if (decision.compute && scene_.background.estimator == BackgroundSettings::Estimator::Gathering) {
+    const FilterCounts g = gatheringFilter_->counts();
+    bkg = withCounts(bkg, g);
+    bkg["reason"] = decision.reason + fmt::format("; {} facets have no geometry above their plane and cast no gathering "
+                                                  "ray; gathering rays that meet no box are not traced (bit-identical)",
+                                                  openCount_);
+    if (g.facetsSkipped > 0) bkg["decision"] = "computed where needed";
+  }
+  list.push_back(bkg);
+
+  // Sky via background and further bounces: decided in the background stage.
+  if (decision.compute) {
+    const EffectMode skyMode = scene_.background.skyViaBackground ? e.skyViaBackground : EffectMode::Off;
+    reason = skyMode == EffectMode::Auto
+                 ? fmt::format("bound on the sky part of (6) through every bounce {} the tolerance",
+                               background.skyViaBackground ? "reaches" : "is below")
+                 : (scene_.background.skyViaBackground ? "forced " + nameOf(skyMode)
+                                                       : "accuracy.background.sky_via_background = false");
+    nlohmann::json j = entry("sky_via_background", "E_bkg_sky (6)", nameOf(skyMode),
+                             background.skyViaBackground ? "computed" : "skipped", reason,
+                             background.skyViaBackground ? EffectBound{} : background.skyViaBackgroundBound);
+    j["bound_if_skipped"] = boundJson(background.skyViaBackgroundBound);
+    j["tolerance"] = tolerance;
+    list.push_back(j);
+
+    const BackgroundSettings& b = scene_.background;
+    reason = b.bounces > 0 ? fmt::format("accuracy.background.bounces = {}", b.bounces)
+             : e.furtherBounces == EffectMode::Auto
+                 ? fmt::format("bounced until the bound on what further bounces add fell below the tolerance {}", b.tolerance)
+                 : (e.furtherBounces == EffectMode::Off ? "forced off: one bounce"
+                                                        : fmt::format("forced on: up to max_bounces = {}", b.maxBounces));
+    j = entry("further_bounces", "bounces 2, 3, ... of E_bkg", b.bounces > 0 ? "fixed" : nameOf(e.furtherBounces),
+              background.bounces > 1 ? "computed where needed" : "skipped", reason, background.furtherBouncesBound);
+    j["bounces_done"] = background.bounces;
+    j["tolerance"] = b.tolerance;
+    list.push_back(j);
+  }
+
+  // Path terms and wavelengths: nothing to decide in simulate.
+  list.push_back(entry("path_terms", "tau_u, L_path (14)", "auto", "skipped",
+                       "simulate evaluates L_o at the surface, a zero-distance query: tau_u = 1, L_path = 0 without "
+                       "calling the atmosphere (Atmosphere::path also returns exactly these for coincident points)",
+                       EffectBound{}));
+  list.push_back(entry("wavelengths", "every term", "auto", "computed",
+                       fmt::format("only the {} channels the scene's wavelengths key asks for", channels), EffectBound{}));
+  return list;
+}
+
+}  // namespace plenoscene

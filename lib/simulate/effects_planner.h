@@ -1,0 +1,80 @@
+// The effects planner: before tracing, `simulate` decides for each effect of formula (1)
+// whether it is needed, per facet where that pays, from cheap conservative bounds against
+// the scene's tolerance (docs/scene-format.md §8c, docs/design.md):
+//   shadows      a facet's sun ray that meets no box of the geometry above its plane
+//                (trace/occluder_bounds.h) cannot be blocked: F = 1 without a ray;
+//   sky_view     likewise for each sky-view ray; a facet whose upper hemisphere holds no
+//                geometry traces none (V = 1, the unoccluded sum, bit-identical);
+//   background   none when no facet can see another, or when a bound on E_bkg from the
+//                form-factor sums (projected solid angle of those boxes) is below the
+//                tolerance; facets with an empty upper hemisphere cast no gathering ray
+//                and gathering rays that meet no box are not traced;
+//   sky_via_background, further_bounces: decided in the background stage from the
+//                transport matrix (irradiance/bounce_bounds.h).
+// "on" and "off" force an effect; the report states what forcing it off may cost.
+#pragma once
+
+#include "core/effect_bound.h"
+#include "core/spectral_field.h"
+#include "irradiance/background_irradiance.h"
+#include "scene/scene.h"
+#include "trace/occluder_bounds.h"
+#include "trace/ray_filter.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+// Facets and rays a filter let through or left out, over all threads.
+struct FilterCounts {
+  std::uint64_t facetsTraced = 0, facetsSkipped = 0, raysTraced = 0, raysSkipped = 0;
+};
+
+struct BackgroundDecision {
+  bool compute = true;
+  std::string reason;
+  EffectBound bound;  // on the exact E_bkg, relative to E_dir + E_sky
+};
+
+class EffectsPlanner {
+ public:
+  // Builds the occluder bounds and scans every facet (thread-parallel).
+  explicit EffectsPlanner(const Scene& scene);
+  ~EffectsPlanner();
+
+  const RayFilter& shadowRays() const;
+  const RayFilter& skyRays() const;
+  const RayFilter& gatheringRays() const;
+
+  // After the direct and sky stages.
+  BackgroundDecision planBackground(const SpectralField& E_dir, const SpectralField& E_sky) const;
+
+  // The "effects" list of report.json, once E_in is known.
+  nlohmann::json report(const SpectralField& E_dir, const SpectralField& E_in, const BackgroundDecision& decision,
+                        const BackgroundResult& background) const;
+
+  std::size_t openFacets() const { return openCount_; }  // facets whose upper hemisphere holds no geometry
+
+ private:
+  class ShadowFilter;
+  class HemisphereFilter;
+
+  // Σ w·Ls over the sky nodes whose ray may be blocked, per facet (for sky_view = off).
+  SpectralField skyAtRisk() const;
+
+  const Scene& scene_;
+  OccluderBounds bounds_;
+  std::vector<std::uint8_t> open_;          // per facet: nothing above its plane
+  std::vector<std::uint8_t> mayBeShadowed_;  // per facet: faces the sun and its sun ray may be blocked
+  std::vector<float> viewBound_;            // per facet: projected solid angle bound of the geometry above (sr)
+  std::size_t openCount_ = 0;
+  std::unique_ptr<ShadowFilter> shadowFilter_;
+  std::unique_ptr<HemisphereFilter> skyFilter_, gatheringFilter_;
+};
+
+}  // namespace plenoscene

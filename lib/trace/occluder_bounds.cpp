@@ -1,0 +1,201 @@
+#include "trace/occluder_bounds.h"
+
+#include "core/units.h"
+#include "trace/ray_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace plenoscene {
+namespace {
+
+constexpr std::uint32_t kLeafSize = 4;
+constexpr int kVisitBudget = 256;  // node visits per query before straddling subtrees count whole
+constexpr int kStackDepth = 128;
+
+Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
+
+double largestMagnitude(const Vec3f& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// Does the ray o + t·d, t > 0, meet the box? Slab test in double; the box is padded by
+// a millionth of the coordinates' magnitude, well above what float rounding in Embree's
+// watertight triangle test can move a hit.
+bool rayMeetsBox(const Vec3f& o, const Vec3f& d, const Box3f& box) {
+  const double pad = 1e-6 * (largestMagnitude(o) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) + 1e-12;
+  double tNear = 0, tFar = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = double(box.lo[a]) - pad, hi = double(box.hi[a]) + pad, origin = o[a];
+    if (d[a] == 0) {
+      if (origin < lo || origin > hi) return false;
+      continue;
+    }
+    const double inverse = 1.0 / d[a];
+    double t1 = (lo - origin) * inverse, t2 = (hi - origin) * inverse;
+    if (t1 > t2) std::swap(t1, t2);
+    tNear = std::max(tNear, t1);
+    tFar = std::min(tFar, t2);
+    if (tNear > tFar) return false;
+  }
+  return true;
+}
+
+// ∫ max(0, cos θ) dω over a spherical cap of half-angle α whose axis makes angle β with the
+// normal: exactly π sin²α cos β when the cap lies above the horizon; otherwise at most the
+// cap's solid angle times the largest cosine in it.
+double capProjectedSolidAngleBound(double sinAlpha, double cosBeta) {
+  const double alpha = std::asin(std::min(1.0, sinAlpha));
+  const double beta = std::acos(std::clamp(cosBeta, -1.0, 1.0));
+  if (beta + alpha <= kPi / 2) return kPi * sinAlpha * sinAlpha * cosBeta;
+  if (beta - alpha >= kPi / 2) return 0;
+  return 2 * kPi * (1 - std::cos(alpha)) * std::cos(std::max(0.0, beta - alpha));
+}
+
+}  // namespace
+
+void Box3f::extend(const Vec3f& p) {
+  lo = Vec3f(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+  hi = Vec3f(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
+}
+
+void Box3f::extend(const Box3f& b) {
+  if (b.empty()) return;
+  extend(b.lo);
+  extend(b.hi);
+}
+
+double Box3f::halfArea() const {
+  if (empty()) return 0;
+  const Vec3d e = toDouble(hi - lo);
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+void OccluderSet::add(const Box3f& box) {
+  if (count_ < kMaxBoxes) {
+    boxes_[count_++] = box;
+    return;
+  }
+  int best = 0;
+  double bestGrowth = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count_; ++i) {
+    Box3f merged = boxes_[i];
+    merged.extend(box);
+    const double growth = merged.halfArea() - boxes_[i].halfArea();
+    if (growth < bestGrowth) bestGrowth = growth, best = i;
+  }
+  boxes_[best].extend(box);
+}
+
+bool OccluderSet::mayBlock(const Vec3f& origin, const Vec3f& direction) const {
+  for (int i = 0; i < count_; ++i) {
+    if (rayMeetsBox(origin, direction, boxes_[i])) return true;
+  }
+  return false;
+}
+
+double OccluderSet::projectedSolidAngleBound(const Vec3d& point, const Vec3d& normal) const {
+  double bound = 0;
+  for (int i = 0; i < count_; ++i) {
+    const Vec3d lo = toDouble(boxes_[i].lo), hi = toDouble(boxes_[i].hi);
+    const double radius = 0.5 * (hi - lo).length() * (1 + 1e-6) + 1e-12;  // the box's bounding sphere
+    const Vec3d towardCentre = 0.5 * (lo + hi) - point;
+    const double distance = towardCentre.length();
+    if (distance <= radius) return kPi;  // the point may lie inside: anything is possible
+    bound += capProjectedSolidAngleBound(radius / distance, (towardCentre ^ normal) / distance);
+  }
+  return std::min(bound, kPi);
+}
+
+OccluderBounds::OccluderBounds(const LocalMesh& mesh, const FacetTable& facets) : mesh_(mesh), facets_(facets) {
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    if (facets.valid[f]) facetOrder_.push_back(static_cast<std::uint32_t>(f));
+  }
+  if (facetOrder_.empty()) return;
+  struct Task {
+    std::uint32_t node, begin, end;
+  };
+  std::vector<Task> tasks{{0, 0, static_cast<std::uint32_t>(facetOrder_.size())}};
+  nodes_.push_back({});
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    Box3f box, centroids;
+    for (std::uint32_t i = task.begin; i < task.end; ++i) {
+      const std::uint32_t f = facetOrder_[i];
+      for (std::uint32_t v : mesh.triangles[f]) box.extend(mesh.vertices_m[v]);
+      centroids.extend(facets.centroid_m[f]);
+    }
+    nodes_[task.node].box = box;
+    if (task.end - task.begin <= kLeafSize) {
+      nodes_[task.node].first = task.begin;
+      nodes_[task.node].count = task.end - task.begin;
+      continue;
+    }
+    // Split at the middle of the centroids' longest axis; at the median when that leaves a side empty.
+    const Vec3f extent = centroids.hi - centroids.lo;
+    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const float middle = 0.5f * (centroids.lo[axis] + centroids.hi[axis]);
+    const auto begin = facetOrder_.begin() + task.begin, end = facetOrder_.begin() + task.end;
+    auto split = std::partition(begin, end, [&](std::uint32_t f) { return facets.centroid_m[f][axis] < middle; });
+    if (split == begin || split == end) {
+      split = begin + (end - begin) / 2;
+      std::nth_element(begin, split, end, [&](std::uint32_t a, std::uint32_t b) {
+        return facets.centroid_m[a][axis] < facets.centroid_m[b][axis];
+      });
+    }
+    const auto left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_[task.node].first = left;
+    nodes_[task.node].count = 0;
+    const auto at = static_cast<std::uint32_t>(split - facetOrder_.begin());
+    tasks.push_back({left, task.begin, at});
+    tasks.push_back({left + 1, at, task.end});
+  }
+}
+
+std::size_t OccluderBounds::bytes() const {
+  return nodes_.size() * sizeof(Node) + facetOrder_.size() * sizeof(std::uint32_t);
+}
+
+OccluderSet OccluderBounds::above(std::size_t f) const {
+  OccluderSet set;
+  if (!facets_.valid[f] || nodes_.empty()) return set;
+  const Vec3d c = toDouble(facets_.centroid_m[f]), n = toDouble(facets_.normal[f]);
+  // δ: the height of the facet's ray origin above its plane; a quarter of it is the margin.
+  const double margin = 0.25 * ((toDouble(rayOriginAbove(facets_, f)) - c) ^ n);
+  const auto height = [&](const Vec3f& p) { return (toDouble(p) - c) ^ n; };
+  std::uint32_t stack[kStackDepth];
+  int depth = 0, visits = 0;
+  stack[depth++] = 0;
+  while (depth > 0) {
+    const Node& node = nodes_[stack[--depth]];
+    const Vec3d lo = toDouble(node.box.lo), hi = toDouble(node.box.hi);
+    const Vec3d half = 0.5 * (hi - lo);
+    const double centre = (0.5 * (lo + hi) - c) ^ n;
+    const double reach = std::abs(n.x) * half.x + std::abs(n.y) * half.y + std::abs(n.z) * half.z;
+    if (centre + reach <= margin) continue;  // wholly on or below the plane
+    if (centre - reach > margin || ++visits > kVisitBudget || (node.count == 0 && depth + 2 > kStackDepth)) {
+      set.add(node.box);  // wholly above, or opened no further: the whole box counts
+      continue;
+    }
+    if (node.count == 0) {
+      stack[depth++] = node.first;
+      stack[depth++] = node.first + 1;
+      continue;
+    }
+    Box3f part;
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const auto& triangle = mesh_.triangles[facetOrder_[i]];
+      const Vec3f& a = mesh_.vertices_m[triangle[0]];
+      const Vec3f& b = mesh_.vertices_m[triangle[1]];
+      const Vec3f& d = mesh_.vertices_m[triangle[2]];
+      if (std::max({height(a), height(b), height(d)}) <= margin) continue;
+      part.extend(a), part.extend(b), part.extend(d);
+    }
+    if (!part.empty()) set.add(part);
+  }
+  return set;
+}
+
+}  // namespace plenoscene

@@ -1,0 +1,84 @@
+// Where geometry can block a ray that leaves a facet: the effects planner's geometric test
+// (docs/design.md, "The effects planner").
+//
+// A ray leaves facet f from rayOriginAbove(f), a height δ above f's plane, into f's upper
+// hemisphere, so it stays at least δ above that plane: it can meet only facets with a
+// vertex above the plane. `OccluderBounds` finds, for any facet, a few axis-aligned boxes
+// that hold every such facet (a vertex counts as above when it lies more than δ/4 above
+// the plane, so coplanar neighbours, within float rounding, do not). A ray that meets none
+// of the boxes meets no geometry: tracing it would find it unoccluded, and skipping it
+// changes nothing. A facet with no box has an empty upper hemisphere: it casts no ray that
+// can hit anything, sees no other facet and is seen by none from its front.
+//
+// The boxes come from a bounding-volume hierarchy over the facets (midpoint splits, four
+// facets a leaf): subtrees wholly above the plane count as one box, subtrees wholly on or
+// below it are skipped, straddling ones are opened down to their facets, within a budget
+// of node visits past which a straddling subtree counts whole. At most kMaxBoxes are kept;
+// a further box merges into the one it enlarges least. Everything errs on the side of
+// "may block": boxes are padded for float rounding.
+#pragma once
+
+#include "core/direction.h"
+#include "scene/facet_table.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plenoscene {
+
+struct Box3f {
+  Vec3f lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+
+  bool empty() const { return lo.x > hi.x; }
+  void extend(const Vec3f& p);
+  void extend(const Box3f& b);
+  double halfArea() const;  // half the surface area, for merging
+};
+
+// The boxes that hold every facet lying above one facet's plane.
+class OccluderSet {
+ public:
+  static constexpr int kMaxBoxes = 4;
+
+  bool empty() const { return count_ == 0; }
+  int size() const { return count_; }
+  const Box3f& box(int i) const { return boxes_[i]; }
+  void add(const Box3f& box);
+
+  // False only when the ray from `origin` along `direction` (t > 0) meets none of the boxes.
+  bool mayBlock(const Vec3f& origin, const Vec3f& direction) const;
+
+  // An upper bound (sr) of ∫ cos θ dω over the directions from `point` of the upper
+  // hemisphere of `normal` that meet a box (each box by its bounding sphere), at most π:
+  // π times the largest form-factor sum from `point` to the facets above its plane.
+  double projectedSolidAngleBound(const Vec3d& point, const Vec3d& normal) const;
+
+ private:
+  int count_ = 0;
+  Box3f boxes_[kMaxBoxes];
+};
+
+// Shared read-only: `above` may be called from many threads at once.
+class OccluderBounds {
+ public:
+  OccluderBounds(const LocalMesh& mesh, const FacetTable& facets);
+
+  // The boxes of the facets above facet f's plane; empty for a degenerate facet.
+  OccluderSet above(std::size_t f) const;
+
+  std::size_t nodes() const { return nodes_.size(); }
+  std::size_t bytes() const;
+
+ private:
+  struct Node {
+    Box3f box;
+    std::uint32_t first;  // inner node: index of the left child (the right one follows); leaf: first facet
+    std::uint32_t count;  // leaf: number of facets (> 0); inner node: 0
+  };
+  const LocalMesh& mesh_;
+  const FacetTable& facets_;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> facetOrder_;  // facet ids, leaf by leaf
+};
+
+}  // namespace plenoscene
