@@ -284,3 +284,31 @@ TEST_CASE("Scene file: a bad primitive count names its own key", "[scene_file]")
   d["geometry"] = json::array({sphere(1, 2 * 601, {0, 0, 5})});  // 601 is prime: no UV split
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/0/triangles") && Contains("1202"));
 }
+
+TEST_CASE("Scene file: the effects key sets the planner's tolerance and modes", "[scene_file]") {
+  json document = withGround(baseScene());
+  // Reference: the defaults of docs/scene-format.md §8c.
+  Scene scene = makeScene(document);
+  CHECK(scene.effects.tolerance == 1e-3);
+  CHECK(scene.effects.shadows == EffectMode::Auto);
+  CHECK(scene.background.tolerance == 1e-3);
+  document["effects"] = {{"tolerance", 1e-2}, {"shadows", "off"}, {"sky_view", "on"}, {"further_bounces", "off"}};
+  scene = makeScene(document);
+  CHECK(scene.effects.tolerance == 1e-2);
+  CHECK(scene.background.tolerance == 1e-2);  // the bounce decision's default
+  CHECK(scene.effects.shadows == EffectMode::Off);
+  CHECK(scene.effects.skyView == EffectMode::On);
+  CHECK(scene.effects.background == EffectMode::Auto);
+  CHECK(scene.effects.furtherBounces == EffectMode::Off);
+
+  document["effects"] = {{"sky_view", "sometimes"}};
+  CHECK_THROWS_WITH(makeScene(document), Contains("test.json: /effects/sky_view: expected \"auto\", \"on\" or \"off\""));
+  document["effects"] = {{"shadow", "off"}};
+  CHECK_THROWS_WITH(makeScene(document), Contains("/effects/shadow: unknown key"));
+  document["effects"] = {{"background", "on"}};
+  document["accuracy"]["background"] = {{"estimator", "none"}};
+  CHECK_THROWS_WITH(makeScene(document), Contains("/effects/background: contradicts /accuracy/background/estimator"));
+  document["effects"] = {{"further_bounces", "on"}};
+  document["accuracy"]["background"] = {{"bounces", 2}};
+  CHECK_THROWS_WITH(makeScene(document), Contains("/effects/further_bounces: contradicts /accuracy/background/bounces"));
+}

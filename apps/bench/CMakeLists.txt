@@ -9,3 +9,7 @@ target_link_libraries(bench_sky_quadrature PRIVATE plenoscene)
 
 add_executable(bench_store bench_store.cpp)
 target_link_libraries(bench_store PRIVATE plenoscene)
+
+add_executable(bench_effects_planner bench_effects_planner.cpp)
+target_link_libraries(bench_effects_planner PRIVATE plenoscene)
+target_compile_definitions(bench_effects_planner PRIVATE PLENOSCENE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

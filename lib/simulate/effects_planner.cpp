@@ -102,13 +102,7 @@ class EffectsPlanner::HemisphereFilter : public CountingFilter {
                      std::uint8_t* trace) const override {
     if (mode_ == EffectMode::On) return counted(all(1, count, trace), count);
     if (mode_ == EffectMode::Off || open_[f]) return counted(all(0, count, trace), count);
-    const OccluderSet set = bounds_.above(f);
-    std::size_t selected = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-      trace[k] = set.mayBlock(origin, directions[k]);
-      selected += trace[k];
-    }
-    return counted(selected, count);
+    return counted(bounds_.above(f).mayBlock(origin, directions, count, trace), count);
   }
 
  private:

@@ -16,28 +16,37 @@ constexpr int kStackDepth = 128;
 
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
-double largestMagnitude(const Vec3f& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+float largestMagnitude(const Vec3f& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
-// Does the ray o + t·d, t > 0, meet the box? Slab test in double; the box is padded by
-// a millionth of the coordinates' magnitude, well above what float rounding in Embree's
-// watertight triangle test can move a hit.
-bool rayMeetsBox(const Vec3f& o, const Vec3f& d, const Box3f& box) {
-  const double pad = 1e-6 * (largestMagnitude(o) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) + 1e-12;
-  double tNear = 0, tFar = std::numeric_limits<double>::infinity();
+// A box relative to a ray origin, padded by a millionth of the coordinates' magnitude: far
+// more than float rounding moves a hit in Embree's watertight test or a distance in the
+// slab test below (both relative errors of about 1e-7 over the scene's extent).
+struct RelativeBox {
+  float lo[3], hi[3];
+};
+
+RelativeBox relativeTo(const Vec3f& origin, const Box3f& box) {
+  const float pad = 1e-6f * (largestMagnitude(origin) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) +
+                    1e-12f;
+  RelativeBox r;
   for (int a = 0; a < 3; ++a) {
-    const double lo = double(box.lo[a]) - pad, hi = double(box.hi[a]) + pad, origin = o[a];
-    if (d[a] == 0) {
-      if (origin < lo || origin > hi) return false;
-      continue;
-    }
-    const double inverse = 1.0 / d[a];
-    double t1 = (lo - origin) * inverse, t2 = (hi - origin) * inverse;
-    if (t1 > t2) std::swap(t1, t2);
-    tNear = std::max(tNear, t1);
-    tFar = std::min(tFar, t2);
-    if (tNear > tFar) return false;
+    r.lo[a] = box.lo[a] - origin[a] - pad;
+    r.hi[a] = box.hi[a] - origin[a] + pad;
   }
-  return true;
+  return r;
+}
+
+// Slab test of the ray t·d, t > 0, against a box relative to its origin, with the inverse
+// direction. A zero component was replaced by 1e-30 before inverting: finite products, no
+// NaN, and the slab then holds the ray for all t or none, as it should.
+bool meets(const RelativeBox& b, const float inverse[3]) {
+  float tNear = 0, tFar = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const float t1 = b.lo[a] * inverse[a], t2 = b.hi[a] * inverse[a];
+    tNear = std::max(tNear, std::min(t1, t2));
+    tFar = std::min(tFar, std::max(t1, t2));
+  }
+  return tNear <= tFar;
 }
 
 // ∫ max(0, cos θ) dω over a spherical cap of half-angle α whose axis makes angle β with the
@@ -86,11 +95,20 @@ void OccluderSet::add(const Box3f& box) {
   boxes_[best].extend(box);
 }
 
-bool OccluderSet::mayBlock(const Vec3f& origin, const Vec3f& direction) const {
-  for (int i = 0; i < count_; ++i) {
-    if (rayMeetsBox(origin, direction, boxes_[i])) return true;
+std::size_t OccluderSet::mayBlock(const Vec3f& origin, const Vec3f* directions, std::size_t count,
+                                  std::uint8_t* blocked) const {
+  RelativeBox boxes[kMaxBoxes];
+  for (int i = 0; i < count_; ++i) boxes[i] = relativeTo(origin, boxes_[i]);
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    float inverse[3];
+    for (int a = 0; a < 3; ++a) inverse[a] = 1.f / (directions[k][a] != 0 ? directions[k][a] : 1e-30f);
+    bool any = false;
+    for (int i = 0; i < count_ && !any; ++i) any = meets(boxes[i], inverse);
+    blocked[k] = any;
+    total += any;
   }
-  return false;
+  return total;
 }
 
 double OccluderSet::projectedSolidAngleBound(const Vec3d& point, const Vec3d& normal) const {

@@ -46,7 +46,14 @@ class OccluderSet {
   void add(const Box3f& box);
 
   // False only when the ray from `origin` along `direction` (t > 0) meets none of the boxes.
-  bool mayBlock(const Vec3f& origin, const Vec3f& direction) const;
+  bool mayBlock(const Vec3f& origin, const Vec3f& direction) const {
+    std::uint8_t blocked = 0;
+    mayBlock(origin, &direction, 1, &blocked);
+    return blocked;
+  }
+  // The same for many rays from one origin: blocked[k] = 0 only when ray k meets no box.
+  // Returns the number of rays that may be blocked.
+  std::size_t mayBlock(const Vec3f& origin, const Vec3f* directions, std::size_t count, std::uint8_t* blocked) const;
 
   // An upper bound (sr) of ∫ cos θ dω over the directions from `point` of the upper
   // hemisphere of `normal` that meet a box (each box by its bounding sphere), at most π:
