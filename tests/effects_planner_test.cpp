@@ -4,7 +4,9 @@
 // than the bound it reported.
 #include "core/units.h"
 #include "scene_fixtures.h"
+#include "simulate/effects_planner.h"
 #include "simulate/simulation.h"
+#include "trace/occluder_bounds.h"
 
 #include <catch2/catch.hpp>
 
@@ -161,17 +163,22 @@ TEST_CASE("Planner: facets with nothing above their plane are found as a brute-f
   // (O(N²)); a facet is open when no vertex lies more than 1e-4 m above. The planner's own
   // margin (a quarter of the ray-origin offset, about 1e-6 m here) is smaller, and no vertex
   // of this scene lies between the two margins (the sphere is convex, the ground flat).
-  const Run automatic = run(occluderScene());
-  const Scene& s = automatic.scene;
+  const Scene s = makeScene(occluderScene());
+  const OccluderBounds bounds(s.mesh, s.facets);
   std::size_t open = 0;
   for (std::size_t f = 0; f < s.facets.size(); ++f) {
     const Vec3f c = s.facets.centroid_m[f], n = s.facets.normal[f];
     bool above = false;
     for (const Vec3f& v : s.mesh.vertices_m) above = above || ((v - c) ^ n) > 1e-4;
     open += !above;
+    CAPTURE(f);
+    CHECK(bounds.above(f).empty() == !above);
   }
   CHECK(open > 0);
-  CHECK(automatic.effect("sky_view")["reason"].get<std::string>().rfind(std::to_string(open) + " facets", 0) == 0);
+  CHECK(EffectsPlanner(s).openFacets() == open);
+  // Those facets trace no sky-view ray: the sky stage skips at least them.
+  const Run automatic = run(occluderScene());
+  CHECK(automatic.effect("sky_view")["facets_skipped"].get<std::size_t>() >= open);
 }
 
 TEST_CASE("Planner: forcing shadows or sky view off costs less than the bound it reports", "[effects_planner]") {

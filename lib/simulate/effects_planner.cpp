@@ -141,6 +141,10 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
 
 EffectsPlanner::~EffectsPlanner() = default;
 
+std::size_t EffectsPlanner::bytes() const {
+  return bounds_.bytes() + open_.size() + mayBeShadowed_.size() + viewBound_.size() * sizeof(float);
+}
+
 const RayFilter& EffectsPlanner::shadowRays() const { return *shadowFilter_; }
 const RayFilter& EffectsPlanner::skyRays() const { return *skyFilter_; }
 const RayFilter& EffectsPlanner::gatheringRays() const { return *gatheringFilter_; }

@@ -59,6 +59,7 @@ class EffectsPlanner {
                         const BackgroundResult& background) const;
 
   std::size_t openFacets() const { return openCount_; }  // facets whose upper hemisphere holds no geometry
+  std::size_t bytes() const;                              // the bounds and the per-facet flags
 
  private:
   class ShadowFilter;

@@ -143,8 +143,9 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
   const EffectsPlanner planner(scene);
   StageStats planning;
   planning.name = "effects planner";
-  planning.method = fmt::format("occluder bounds, {} of {} facets with no geometry above their plane",
-                                planner.openFacets(), scene.facets.size() - scene.facets.degenerateCount);
+  planning.method = fmt::format("occluder bounds ({:.1f} MiB), {} of {} facets with no geometry above their plane",
+                                planner.bytes() / 1048576.0, planner.openFacets(),
+                                scene.facets.size() - scene.facets.degenerateCount);
   planning.seconds = secondsSince(planningStart);
   result.stages.push_back(planning);
   result.stages.emplace_back();
