@@ -47,8 +47,6 @@ std::vector<double> largestSum(const SpectralField& a, const SpectralField& b) {
       });
 }
 
-}  // namespace
-
 // Counts, per thread, what a filter let through.
 class CountingFilter : public RayFilter {
  public:
@@ -77,6 +75,8 @@ class CountingFilter : public RayFilter {
  private:
   mutable tbb::enumerable_thread_specific<FilterCounts> counts_;
 };
+
+}  // namespace
 
 // Shadow rays: from the per-facet flags of the planner's scan.
 class EffectsPlanner::ShadowFilter : public CountingFilter {
@@ -238,124 +238,147 @@ SpectralField EffectsPlanner::skyAtRisk() const {
   return atRisk;
 }
 
-nlohmann::json EffectsPlanner::report(const SpectralField& E_dir, const SpectralField& E_in,
-                                      const BackgroundDecision& decision, const BackgroundResult& background) const {
-  const EffectsSettings& e = scene_.effects;
-  const FacetTable& facets = scene_.facets;
-  const std::size_t channels = scene_.grid.size();
-  const double tolerance = e.tolerance;
-  // The cost of taking `atRisk` (zero where nothing is at risk) as received when it may
-  // not be, through every bounce, against E_in.
-  const auto costOf = [&](const SpectralField& atRisk, bool fromSun) {
-    if (background.transport.rows() > 0) {
-      return BounceBounds(scene_, background.transport).throughBounces(atRisk, fromSun, true, E_in);
-    }
-    EffectBound b;
-    for (std::size_t i = 0; i < atRisk.values.size(); ++i) b.include(atRisk.values[i], E_in.values[i]);
-    return b;
-  };
-  const auto entry = [&](const std::string& effect, const std::string& term, const std::string& mode,
-                         const std::string& decisionText, const std::string& reason, const EffectBound& cost) {
-    return nlohmann::json{{"effect", effect}, {"term", term},     {"mode", mode},
-                          {"decision", decisionText}, {"reason", reason}, {"cost_bound", boundJson(cost)}};
-  };
-  const auto withCounts = [](nlohmann::json j, const FilterCounts& c) {
-    j["facets_traced"] = c.facetsTraced;
-    j["facets_skipped"] = c.facetsSkipped;
-    j["rays_traced"] = c.raysTraced;
-    j["rays_skipped"] = c.raysSkipped;
-    return j;
-  };
-  const auto decided = [](const FilterCounts& c) {
-    return c.facetsSkipped == 0 ? "computed" : (c.facetsTraced == 0 ? "skipped" : "computed where needed");
-  };
-  nlohmann::json list = nlohmann::json::array();
+namespace {
 
-  // Shadows, F of (2).
-  const FilterCounts shadow = shadowFilter_->counts();
+nlohmann::json entry(const std::string& effect, const std::string& term, const std::string& mode,
+                     const std::string& decision, const std::string& reason, const EffectBound& cost) {
+  return {{"effect", effect},     {"term", term},     {"mode", mode},
+          {"decision", decision}, {"reason", reason}, {"cost_bound", boundJson(cost)}};
+}
+
+nlohmann::json withCounts(nlohmann::json j, const FilterCounts& c) {
+  j["facets_traced"] = c.facetsTraced;
+  j["facets_skipped"] = c.facetsSkipped;
+  j["rays_traced"] = c.raysTraced;
+  j["rays_skipped"] = c.raysSkipped;
+  return j;
+}
+
+const char* decisionOf(const FilterCounts& c) {
+  return c.facetsSkipped == 0 ? "computed" : (c.facetsTraced == 0 ? "skipped" : "computed where needed");
+}
+
+// The cost of taking `atRisk` as received where it may not be, through every bounce of the
+// run's transport, against E_in.
+EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, bool fromSun,
+                               const SpectralField& E_in, const BackgroundResult& background) {
+  if (background.transport.rows() > 0) {
+    return BounceBounds(scene, background.transport).throughBounces(atRisk, fromSun, true, E_in);
+  }
+  EffectBound b;
+  for (std::size_t i = 0; i < atRisk.values.size(); ++i) b.include(atRisk.values[i], E_in.values[i]);
+  return b;
+}
+
+}  // namespace
+
+nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
+                                            const BackgroundResult& background) const {
+  const EffectMode mode = scene_.effects.shadows;
   std::string reason = "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
                        "without a ray (bit-identical to tracing it)";
   EffectBound cost;
   if (scene_.sun.zenith_rad >= kPi / 2) {
     reason = "sun at or below the horizon: E_dir = 0, no ray";
-  } else if (e.shadows == EffectMode::Off) {
+  } else if (mode == EffectMode::Off) {
     reason = "forced off: F = 1 on every facet facing the sun";
-    SpectralField atRisk = E_dir;
-    for (std::size_t f = 0; f < facets.size(); ++f) {
-      if (!mayBeShadowed_[f]) std::fill_n(atRisk.row(f), channels, 0.f);
+    SpectralField atRisk = E_dir;  // the sunlight of the facets whose sun ray may be blocked
+    for (std::size_t f = 0; f < scene_.facets.size(); ++f) {
+      if (!mayBeShadowed_[f]) std::fill_n(atRisk.row(f), atRisk.channels(), 0.f);
     }
-    cost = costOf(atRisk, true);
-  } else if (e.shadows == EffectMode::On) {
+    cost = costThroughBounces(scene_, atRisk, true, E_in, background);
+  } else if (mode == EffectMode::On) {
     reason = "forced on: a shadow ray from every facet facing the sun";
   }
-  list.push_back(withCounts(entry("shadows", "F in E_dir (2)", nameOf(e.shadows), decided(shadow), reason, cost), shadow));
+  const FilterCounts counts = shadowFilter_->counts();
+  return withCounts(entry("shadows", "F in E_dir (2)", nameOf(mode), decisionOf(counts), reason, cost), counts);
+}
 
-  // Sky view, V of (4)-(5).
-  const FilterCounts skyCounts = skyFilter_->counts();
-  reason = fmt::format("{} facets have no geometry above their plane and trace no sky-view ray; a ray that meets no "
-                       "box of the geometry above the facet is not traced: V = 1 (bit-identical to tracing it)",
-                       openCount_);
-  cost = {};
-  if (e.skyView == EffectMode::Off) {
+nlohmann::json EffectsPlanner::skyViewEntry(const SpectralField& E_in, const BackgroundResult& background) const {
+  const EffectMode mode = scene_.effects.skyView;
+  std::string reason = fmt::format("{} facets have no geometry above their plane and trace no sky-view ray; a ray that "
+                                   "meets no box of the geometry above the facet is not traced: V = 1 (bit-identical "
+                                   "to tracing it)",
+                                   openCount_);
+  EffectBound cost;
+  if (mode == EffectMode::Off) {
     reason = "forced off: V = 1 for every sky direction";
-    cost = costOf(skyAtRisk(), false);
-  } else if (e.skyView == EffectMode::On) {
+    cost = costThroughBounces(scene_, skyAtRisk(), false, E_in, background);
+  } else if (mode == EffectMode::On) {
     reason = "forced on: a ray for every sky direction of every facet";
   }
-  list.push_back(withCounts(entry("sky_view", "V in E_sky (4)-(5)", nameOf(e.skyView), decided(skyCounts), reason, cost),
-                            skyCounts));
+  const FilterCounts counts = skyFilter_->counts();
+  return withCounts(entry("sky_view", "V in E_sky (4)-(5)", nameOf(mode), decisionOf(counts), reason, cost), counts);
+}
 
-  // Background, (6)-(12).
-  cost = decision.compute ? EffectBound{} : decision.bound;
-  nlohmann::json bkg = entry("background", "E_bkg (6)-(12)", nameOf(e.background),
-                             decision.compute ? "computed" : "skipped", decision.reason, cost);
-  bkg["bound_if_skipped"] = boundJson(decision.bound);
-  bkg["tolerance"] = tolerance;
+nlohmann::json EffectsPlanner::backgroundEntry(const BackgroundDecision& decision) const {
+  nlohmann::json j = entry("background", "E_bkg (6)-(12)", nameOf(scene_.effects.background),
+                           decision.compute ? "computed" : "skipped", decision.reason,
+                           decision.compute ? EffectBound{} : decision.bound);
+  j["bound_if_skipped"] = boundJson(decision.bound);
+  j["tolerance"] = scene_.effects.tolerance;
   if (decision.compute && scene_.background.estimator == BackgroundSettings::Estimator::Gathering) {
-    const FilterCounts g = gatheringFilter_->counts();
-    bkg = withCounts(bkg, g);
-    bkg["reason"] = decision.reason + fmt::format("; {} facets have no geometry above their plane and cast no gathering "
-                                                  "ray; gathering rays that meet no box are not traced (bit-identical)",
-                                                  openCount_);
-    if (g.facetsSkipped > 0) bkg["decision"] = "computed where needed";
+    const FilterCounts counts = gatheringFilter_->counts();
+    j = withCounts(j, counts);
+    j["reason"] = decision.reason + fmt::format("; {} facets have no geometry above their plane and cast no gathering "
+                                                "ray; gathering rays that meet no box are not traced (bit-identical)",
+                                                openCount_);
+    if (counts.facetsSkipped > 0) j["decision"] = "computed where needed";
   }
-  list.push_back(bkg);
+  return j;
+}
 
-  // Sky via background and further bounces: decided in the background stage.
-  if (decision.compute) {
-    const EffectMode skyMode = scene_.background.skyViaBackground ? e.skyViaBackground : EffectMode::Off;
-    reason = skyMode == EffectMode::Auto
-                 ? fmt::format("bound on the sky part of (6) through every bounce {} the tolerance",
-                               background.skyViaBackground ? "reaches" : "is below")
-                 : (scene_.background.skyViaBackground ? "forced " + nameOf(skyMode)
-                                                       : "accuracy.background.sky_via_background = false");
-    nlohmann::json j = entry("sky_via_background", "E_bkg_sky (6)", nameOf(skyMode),
-                             background.skyViaBackground ? "computed" : "skipped", reason,
-                             background.skyViaBackground ? EffectBound{} : background.skyViaBackgroundBound);
-    j["bound_if_skipped"] = boundJson(background.skyViaBackgroundBound);
-    j["tolerance"] = tolerance;
-    list.push_back(j);
+nlohmann::json EffectsPlanner::skyViaBackgroundEntry(const BackgroundResult& background) const {
+  const bool allowed = scene_.background.skyViaBackground;
+  const EffectMode mode = allowed ? scene_.effects.skyViaBackground : EffectMode::Off;
+  const std::string reason =
+      mode == EffectMode::Auto ? fmt::format("bound on the sky part of (6) through every bounce {} the tolerance",
+                                             background.skyViaBackground ? "reaches" : "is below")
+      : allowed                ? "forced " + nameOf(mode)
+                               : "accuracy.background.sky_via_background = false";
+  nlohmann::json j = entry("sky_via_background", "E_bkg_sky (6)", nameOf(mode),
+                           background.skyViaBackground ? "computed" : "skipped", reason,
+                           background.skyViaBackground ? EffectBound{} : background.skyViaBackgroundBound);
+  j["bound_if_skipped"] = boundJson(background.skyViaBackgroundBound);
+  j["tolerance"] = scene_.effects.tolerance;
+  return j;
+}
 
-    const BackgroundSettings& b = scene_.background;
-    reason = b.bounces > 0 ? fmt::format("accuracy.background.bounces = {}", b.bounces)
-             : e.furtherBounces == EffectMode::Auto
-                 ? fmt::format("bounced until the bound on what further bounces add fell below the tolerance {}", b.tolerance)
-                 : (e.furtherBounces == EffectMode::Off ? "forced off: one bounce"
-                                                        : fmt::format("forced on: up to max_bounces = {}", b.maxBounces));
-    j = entry("further_bounces", "bounces 2, 3, ... of E_bkg", b.bounces > 0 ? "fixed" : nameOf(e.furtherBounces),
-              background.bounces > 1 ? "computed where needed" : "skipped", reason, background.furtherBouncesBound);
-    j["bounces_done"] = background.bounces;
-    j["tolerance"] = b.tolerance;
-    list.push_back(j);
+nlohmann::json EffectsPlanner::furtherBouncesEntry(const BackgroundResult& background) const {
+  const BackgroundSettings& b = scene_.background;
+  const EffectMode mode = scene_.effects.furtherBounces;
+  const std::string reason =
+      b.bounces > 0 ? fmt::format("accuracy.background.bounces = {}", b.bounces)
+      : mode == EffectMode::Auto
+          ? fmt::format("bounced until the bound on what further bounces add fell below the tolerance {}", b.tolerance)
+      : mode == EffectMode::Off ? "forced off: one bounce"
+                                : fmt::format("forced on: up to max_bounces = {}", b.maxBounces);
+  nlohmann::json j = entry("further_bounces", "bounces 2, 3, ... of E_bkg", b.bounces > 0 ? "fixed" : nameOf(mode),
+                           background.bounces > 1 ? "computed where needed" : "skipped", reason,
+                           background.furtherBouncesBound);
+  j["bounces_done"] = background.bounces;
+  j["tolerance"] = b.tolerance;
+  return j;
+}
+
+nlohmann::json EffectsPlanner::report(const SpectralField& E_dir, const SpectralField& E_in,
+                                      const BackgroundDecision& decision, const BackgroundResult& background) const {
+  nlohmann::json list = nlohmann::json::array();
+  list.push_back(shadowsEntry(E_dir, E_in, background));
+  list.push_back(skyViewEntry(E_in, background));
+  list.push_back(backgroundEntry(decision));
+  if (decision.compute) {  // decided in the background stage
+    list.push_back(skyViaBackgroundEntry(background));
+    list.push_back(furtherBouncesEntry(background));
   }
-
-  // Path terms and wavelengths: nothing to decide in simulate.
+  // Nothing to decide in simulate.
   list.push_back(entry("path_terms", "tau_u, L_path (14)", "auto", "skipped",
                        "simulate evaluates L_o at the surface, a zero-distance query: tau_u = 1, L_path = 0 without "
                        "calling the atmosphere (Atmosphere::path also returns exactly these for coincident points)",
                        EffectBound{}));
   list.push_back(entry("wavelengths", "every term", "auto", "computed",
-                       fmt::format("only the {} channels the scene's wavelengths key asks for", channels), EffectBound{}));
+                       fmt::format("only the {} channels the scene's wavelengths key asks for", scene_.grid.size()),
+                       EffectBound{}));
   return list;
 }
 

@@ -67,6 +67,13 @@ class EffectsPlanner {
 
   // Σ w·Ls over the sky nodes whose ray may be blocked, per facet (for sky_view = off).
   SpectralField skyAtRisk() const;
+  // The report's entries.
+  nlohmann::json shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
+                              const BackgroundResult& background) const;
+  nlohmann::json skyViewEntry(const SpectralField& E_in, const BackgroundResult& background) const;
+  nlohmann::json backgroundEntry(const BackgroundDecision& decision) const;
+  nlohmann::json skyViaBackgroundEntry(const BackgroundResult& background) const;
+  nlohmann::json furtherBouncesEntry(const BackgroundResult& background) const;
 
   const Scene& scene_;
   OccluderBounds bounds_;
