@@ -74,7 +74,8 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds) {
   nlohmann::json r;
-  r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 1}};
+  // Format 2: "effects" is the effects planner's list (docs/scene-format.md §8c), no longer an object.
+  r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 2}};
   r["libraries"] = {{"embree", RTC_VERSION_STRING},
                     {"tbb", TBB_VERSION_STRING},
                     {"cairo", cairo_version_string()},
