@@ -176,7 +176,10 @@ TEST_CASE("lightfield store: round trip: coefficients and metadata read back bit
         CHECK(!L);
       } else {
         REQUIRE(L);
-        CHECK(*L == std::max(0.0, basis->evaluate(written.lobe(v, 1), written.areaLobe(v), toViewer)));
+        // The accessor sums through the basis's LobeForm: the same terms in another order.
+        CHECK(*L == Approx(std::max(0.0, basis->evaluate(written.lobe(v, 1), written.areaLobe(v), toViewer)))
+                        .epsilon(1e-12)
+                        .margin(1e-15));
       }
     }
   }

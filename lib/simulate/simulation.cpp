@@ -1,5 +1,7 @@
 #include "simulate/simulation.h"
 
+#include "atmosphere/embedded_atmosphere.h"
+#include "core/json_reader.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "output/atomic_file.h"
@@ -93,6 +95,9 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
 // Lobes per voxel, their reconstruction error, and lightfield.vdb.
 template <class Timed>
 nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, const std::string& path, Timed& timed) {
+  // What rebuilds the sun and the atmosphere from the store alone (a query needs them).
+  const nlohmann::json document = JsonReader::parseFile(scene.file);
+  const nlohmann::json atmosphereModel = embedAtmosphere(document.at("sun"), document.at("atmosphere"), scene.file);
   const std::unique_ptr<LobeBasis> basis = makeLobeBasis(scene.store.basis, scene.store.order);
   const double voxelSize = scene.store.voxelSize_m > 0 ? scene.store.voxelSize_m : defaultVoxelSize(scene.facets);
   VoxelLobes lobes;
@@ -110,6 +115,7 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
   d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
   d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
   d.atmosphere = scene.atmosphere->description();
+  d.atmosphereModel = atmosphereModel;
   d.settings = {{"scene", scene.file},
                 {"sky", {{"rule", nameOf(scene.sky.zenithRule)}, {"zenith_samples", scene.sky.zenithSamples},
                          {"azimuth_samples", scene.sky.azimuthSamples}}},

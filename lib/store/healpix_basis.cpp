@@ -49,3 +49,19 @@ double HealpixBasis::evaluate(const float* coefficients, const float* areaCoeffi
 }
 
 }  // namespace plenoscene
+
+namespace plenoscene {
+
+void HealpixBasis::formToward(const Vec3d& d, LobeForm& form) const {
+  fix_arr<int, 4> pixel;
+  fix_arr<double, 4> weight;
+  impl_->base.get_interpol(pointing(vec3(d.x, d.y, d.z)), pixel, weight);
+  form.index.resize(4);
+  form.weight.resize(4);
+  for (int k = 0; k < 4; ++k) {
+    form.index[k] = static_cast<std::uint32_t>(pixel[k]);
+    form.weight[k] = weight[k];
+  }
+}
+
+}  // namespace plenoscene

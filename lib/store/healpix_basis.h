@@ -22,6 +22,8 @@ class HealpixBasis final : public LobeBasis {
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
   void fit(const float* values, const float* weights, float* coefficients) const override;
   double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  void formToward(const Vec3d& direction, LobeForm& form) const override;  // the four bilinear weights
+  bool weightsByArea() const override { return true; }
 
   // The HEALPix pixel centres, unit vectors (z = world Up), in RING order.
   static std::vector<Vec3d> pixelCentres(int nside);

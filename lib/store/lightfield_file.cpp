@@ -87,6 +87,7 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
   meta.insertMeta("sun_zenith_deg", openvdb::DoubleMetadata(d.sunZenith_deg));
   meta.insertMeta("sun_azimuth_deg", openvdb::DoubleMetadata(d.sunAzimuth_deg));
   meta.insertMeta("atmosphere", openvdb::StringMetadata(d.atmosphere));
+  meta.insertMeta("atmosphere_model", openvdb::StringMetadata(d.atmosphereModel.dump()));
   meta.insertMeta("settings", openvdb::StringMetadata(d.settings.dump()));
 
   AtomicFile file(path);

@@ -16,7 +16,8 @@
 
 namespace plenoscene {
 
-inline constexpr int kStoreFormatVersion = 1;
+// 2: adds `atmosphere_model`, what rebuilds the scene's sun and atmosphere (a query needs it).
+inline constexpr int kStoreFormatVersion = 2;
 
 struct StoreDescription {
   SpectralGrid grid;
@@ -27,6 +28,9 @@ struct StoreDescription {
   double sunZenith_deg = 0;
   double sunAzimuth_deg = 0;
   std::string atmosphere;
+  // {"sun": …, "atmosphere": …, "files": {name: text}}: the scene's objects with the files
+  // they name carried along (atmosphere/embedded_atmosphere.h); null in format-1 stores.
+  nlohmann::json atmosphereModel;
   nlohmann::json settings;  // what produced it (scene file, accuracy settings), as JSON text in the file
   bool halfFloats = false;
 };

@@ -1,12 +1,17 @@
 // A light-field store opened from lightfield.vdb: radiance at a position toward a
-// direction for a stored wavelength, without the mesh. The store is shared read-only;
-// lookups go through an Accessor, one per thread (it caches the tree path of the last
-// voxel, as OpenVDB's ValueAccessor does, and is not thread-safe itself).
+// direction for a stored wavelength, and the first surface voxel along a ray, without the
+// mesh. On open the lobes are packed in memory: an Int32 grid over the store's topology
+// holds each voxel's index into contiguous coefficient arrays (one tree lookup per voxel
+// instead of one per coefficient grid). The store is shared read-only; lookups go through
+// an Accessor, one per thread (it caches the tree path of the last voxel, as OpenVDB's
+// ValueAccessor does, and scratch space: it is not thread-safe itself).
 #pragma once
 
 #include "store/lightfield_file.h"
 #include "store/lobe_basis.h"
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -39,6 +44,22 @@ class LightFieldStore {
   // The channel of a stored wavelength (nm, within 1e-6), or an InputError listing them.
   std::size_t channelOf(double wavelength_nm) const;
 
+  using VoxelCoord = std::array<std::int32_t, 3>;
+  // The voxel holding a local point: floor(p/h + ½) per axis (docs/store-format.md).
+  VoxelCoord voxelOf(const Vec3d& position_local_m) const;
+  // The local box that holds every active voxel (voxel faces, not centres); empty store: lo > hi.
+  Vec3d lowerCorner_m() const { return lower_m_; }
+  Vec3d upperCorner_m() const { return upper_m_; }
+
+  // The first surface voxel along a ray: the first active voxel whose cell the ray
+  // enters (or starts in), found by an exact voxel DDA.
+  struct SurfaceHit {
+    std::size_t voxel = 0;  // index into lobes()
+    VoxelCoord ijk{};
+    double distance_m = 0;  // from the ray's origin to where it enters the voxel (0 if it starts inside)
+    Vec3d point_local_m;    // that entry point
+  };
+
   class Accessor {
    public:
     ~Accessor();
@@ -49,6 +70,20 @@ class LightFieldStore {
     double projectedArea(const Vec3d& position_local_m, const Vec3d& toViewer) const;  // m², 0 for empty voxels
     bool occupied(const Vec3d& position_local_m) const;
 
+    // The index of a voxel into lobes(), if it is active.
+    std::optional<std::size_t> voxelIndex(const VoxelCoord& ijk) const;
+
+    // Radiance of voxel `voxel` toward the unit world direction for `count` channels into
+    // L[0..count); false (L untouched) where the voxel cannot be seen from there: a
+    // projected area at most 1 % of its facet area (edge-on or from behind).
+    bool radianceOfVoxel(std::size_t voxel, const Vec3d& toViewer, const std::size_t* channels, std::size_t count,
+                         double* L) const;
+
+    // First surface voxel along origin + t·direction (local frame, unit direction) for
+    // t in [0, maxDistance_m]; nothing if the ray meets none.
+    std::optional<SurfaceHit> firstSurface(const Vec3d& origin_local_m, const Vec3d& direction,
+                                           double maxDistance_m = 1e300) const;
+
    private:
     friend class LightFieldStore;
     struct Impl;
@@ -57,18 +92,22 @@ class LightFieldStore {
   };
   Accessor accessor() const;
 
-  // Every stored voxel's lobes, in the in-memory layout of the writer (for tests, tools).
-  VoxelLobes lobes() const;
+  // Every stored voxel's lobes, in the in-memory layout of the writer (the packed
+  // arrays the accessors read, in the file's voxel order).
+  const VoxelLobes& lobes() const { return lobes_; }
 
  private:
-  struct Grids;
+  struct Index;
   LightFieldStore();
   StoreDescription description_;
   std::unique_ptr<LobeBasis> basis_;
   double voxelSize_m_ = 0;
   int formatVersion_ = 0;
   std::string writtenBy_;
-  std::unique_ptr<Grids> grids_;
+  VoxelLobes lobes_;
+  std::vector<GridSummary> grids_;
+  Vec3d lower_m_, upper_m_;
+  std::unique_ptr<Index> index_;
 };
 
 }  // namespace plenoscene

@@ -6,11 +6,20 @@
 
 #include "core/direction.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace plenoscene {
+
+// A lobe toward one direction as a sparse linear form of its coefficients,
+// value = Σ_j weight[j]·coefficients[index[j]]: one basis evaluation serves every lobe of
+// a voxel (all channels and the area lobe), where evaluate() pays it per lobe.
+struct LobeForm {
+  std::vector<std::uint32_t> index;
+  std::vector<double> weight;
+};
 
 class LobeBasis {
  public:
@@ -31,6 +40,12 @@ class LobeBasis {
   // area fitted with the same basis, lets a basis weight its interpolation by what can be
   // seen (the HEALPix basis does; SH ignores it).
   virtual double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const = 0;
+
+  // The form of the area lobe toward a unit direction: A(ω) = Σ weight·A_coefficients.
+  virtual void formToward(const Vec3d& direction, LobeForm& form) const = 0;
+  // True when a radiance lobe is interpolated with the form's weights times the area
+  // coefficients, normalised (HEALPix); false when radiance uses the area form as it is (SH).
+  virtual bool weightsByArea() const = 0;
 };
 
 // "sh" with degree ℓ_max ≥ 0, or "healpix" with N_side a power of two. Throws InputError.

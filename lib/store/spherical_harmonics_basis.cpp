@@ -128,3 +128,62 @@ std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {
 }
 
 }  // namespace plenoscene
+
+namespace plenoscene {
+namespace {
+
+// K_ℓm·(√2 for m > 0) for every ℓ, m ≤ 16, computed once.
+const std::vector<double>& harmonicNorms() {
+  static const std::vector<double> norms = [] {
+    std::vector<double> n(17 * 17, 0.0);
+    for (int l = 0; l <= 16; ++l) {
+      for (int m = 0; m <= l; ++m) {
+        double ratio = 1;  // (ℓ − m)! / (ℓ + m)!
+        for (int k = l - m + 1; k <= l + m; ++k) ratio /= k;
+        n[l * 17 + m] = std::sqrt((2 * l + 1) / (4 * kPi) * ratio) * (m > 0 ? std::sqrt(2.0) : 1.0);
+      }
+    }
+    return n;
+  }();
+  return norms;
+}
+
+}  // namespace
+
+// The same harmonics as evaluateBasis, without allocation: cos mφ and sin mφ by the
+// angle-addition recurrence from cos φ = x/s, sin φ = y/s (φ = 0 at the poles, as atan2).
+void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
+  const int L = degree_;
+  const std::vector<double>& norm = harmonicNorms();
+  const double x = std::clamp(d.z, -1.0, 1.0);
+  const double s = std::sqrt(std::max(0.0, 1 - x * x));
+  const double cosPhi = s > 0 ? d.x / s : 1.0, sinPhi = s > 0 ? d.y / s : 0.0;
+  double P[17 * 17];
+  const auto p = [&](int l, int m) -> double& { return P[l * 17 + m]; };
+  p(0, 0) = 1;
+  for (int m = 1; m <= L; ++m) p(m, m) = -(2 * m - 1) * s * p(m - 1, m - 1);
+  for (int m = 0; m < L; ++m) p(m + 1, m) = x * (2 * m + 1) * p(m, m);
+  for (int m = 0; m <= L; ++m) {
+    for (int l = m + 2; l <= L; ++l) p(l, m) = ((2 * l - 1) * x * p(l - 1, m) - (l + m - 1) * p(l - 2, m)) / (l - m);
+  }
+  form.index.resize(size());
+  form.weight.resize(size());
+  double cosM = 1, sinM = 0;
+  for (int m = 0; m <= L; ++m) {
+    for (int l = m; l <= L; ++l) {
+      const double base = norm[l * 17 + m] * p(l, m);
+      if (m == 0) {
+        form.weight[l * (l + 1)] = base;
+      } else {
+        form.weight[l * (l + 1) + m] = base * cosM;
+        form.weight[l * (l + 1) - m] = base * sinM;
+      }
+    }
+    const double nextCos = cosM * cosPhi - sinM * sinPhi;
+    sinM = sinM * cosPhi + cosM * sinPhi;
+    cosM = nextCos;
+  }
+  for (std::size_t k = 0; k < size(); ++k) form.index[k] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace plenoscene

@@ -18,6 +18,8 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
   void fit(const float* values, const float* weights, float* coefficients) const override;
   double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  void formToward(const Vec3d& direction, LobeForm& form) const override;  // Y_k for every k
+  bool weightsByArea() const override { return false; }
 
   // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m.
   void evaluateBasis(const Vec3d& direction, double* y) const;
