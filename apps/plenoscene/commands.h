@@ -19,4 +19,7 @@ std::function<void()> addAtmosphereCommand(CLI::App& app);
 // Adds `inspect` (summary of a light-field store; docs/store-format.md).
 std::function<void()> addInspectCommand(CLI::App& app);
 
+// Adds `query` (at-sensor radiance from a light-field store; docs/query.md).
+std::function<void()> addQueryCommand(CLI::App& app);
+
 }  // namespace plenoscene::cli

@@ -1,0 +1,96 @@
+// `plenoscene query STORE.vdb`: at-sensor radiance (formula 14) from a light-field store
+// alone (docs/query.md) — for a CSV of sensor points (--points in.csv -o out.csv) or for
+// a camera (--camera camera.json) written as spectral OpenEXR, ENVI, GeoTIFF and a PNG
+// preview.
+#include "commands.h"
+
+#include "core/error.h"
+#include "output/image_preview.h"
+#include "output/raster_writer.h"
+#include "output/spectral_exr_writer.h"
+#include "sensor/camera_reader.h"
+#include "sensor/image_query.h"
+#include "sensor/point_query.h"
+#include "sensor/store_atmosphere.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+
+namespace plenoscene::cli {
+namespace {
+
+void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
+  const PathTableQuality& q = t.pathTable;
+  fmt::print(stderr,
+             "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls, "
+             "path terms {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error {:.2g} (tau_u), "
+             "{:.2g} (L_path) relative\n",
+             what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, t.pathTerms_s, t.rays,
+             t.surfaceRays, t.skyRays, q.largestTauError, q.largestPathRadianceError);
+}
+
+}  // namespace
+
+std::function<void()> addQueryCommand(CLI::App& app) {
+  struct Arguments {
+    std::string store, points, output, camera, exr, envi, geotiff, png;
+    std::vector<double> wavelengths;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "query", "At-sensor radiance (formula 14) from a light-field store, for sensor points or a camera");
+  command->add_option("store", args->store, "Light-field store written by `plenoscene simulate` (lightfield.vdb)")
+      ->required();
+  auto* points = command->add_option("--points", args->points,
+                                     "CSV of sensor positions with targets or view directions (docs/query.md)");
+  command->add_option("-o,--output", args->output, "CSV of results for --points")->needs(points);
+  auto* camera = command->add_option("--camera", args->camera, "Camera file (JSON, docs/query.md)")->excludes(points);
+  command->add_option("--exr", args->exr, "Spectral OpenEXR of the camera's image")->needs(camera);
+  command->add_option("--envi", args->envi, "ENVI image (.img, with .hdr beside it)")->needs(camera);
+  command->add_option("--geotiff", args->geotiff, "GeoTIFF image")->needs(camera);
+  command->add_option("--png", args->png, "PNG preview (true colour where the wavelengths span the visible)")
+      ->needs(camera);
+  command->add_option("--wavelengths", args->wavelengths, "Stored wavelengths to query, nm (default: all)")
+      ->delimiter(',');
+  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  return [command, args] {
+    if (!command->parsed()) return;
+    const auto start = std::chrono::steady_clock::now();
+    if (args->points.empty() && args->camera.empty()) throw InputError("query: give --points or --camera");
+    if (!args->points.empty() && args->output.empty()) throw InputError("query: --points needs -o OUT.csv");
+    if (!args->camera.empty() && args->exr.empty() && args->envi.empty() && args->geotiff.empty() && args->png.empty()) {
+      throw InputError("query: --camera needs at least one of --exr, --envi, --geotiff, --png");
+    }
+    const LightFieldStore store = LightFieldStore::open(args->store);
+    const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, args->store);
+    SensorQuery query;
+    query.store = &store;
+    query.atmosphere = rebuilt.atmosphere.get();
+    query.showProgress = !args->quiet;
+    if (args->wavelengths.empty()) {
+      for (std::size_t c = 0; c < store.description().grid.size(); ++c) query.channels.push_back(c);
+    } else {
+      for (double w : args->wavelengths) query.channels.push_back(store.channelOf(w));
+    }
+    const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    if (!args->points.empty()) {
+      const QueryTimes times = runPointQuery(query, args->points, args->output);
+      if (!args->quiet) printTimes(fmt::format("{} points → {}", times.rays, args->output), times, seconds());
+      return;
+    }
+    const CameraFile camera = readCameraFile(args->camera, store);
+    QueryTimes times;
+    SpectralImage image = renderSensorImage(query, *camera.camera, camera.geo, &times);
+    image.metadata["store"] = args->store;
+    if (!args->exr.empty()) writeSpectralExr(args->exr, image);
+    if (!args->envi.empty()) writeRaster(args->envi, image, RasterFormat::Envi);
+    if (!args->geotiff.empty()) writeRaster(args->geotiff, image, RasterFormat::GeoTiff);
+    if (!args->png.empty()) writeImagePreviewPng(args->png, image);
+    if (!args->quiet) printTimes(fmt::format("{} × {} image", image.width, image.height), times, seconds());
+  };
+}
+
+}  // namespace plenoscene::cli
