@@ -95,6 +95,9 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   }
   if (keepParts) {
     out.Lo = out.L_sensor;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (out.seen[i] == Seen::Sky) std::fill_n(&out.Lo[i * C], C, 0.f);
+    }
     out.tau_u.assign(n * C, 0.f);
     out.L_path.assign(n * C, 0.f);
   }

@@ -90,20 +90,23 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     : localToWorld_m_(localToWorld_m), channels_(std::move(channels)) {
   const auto start = std::chrono::steady_clock::now();
   quality_.tolerance = tolerance;
-  // The mean direction picks the projection's pole; then the ranges of the coordinates.
-  const double meanUp = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, count, 4096), 0.0,
-      [&](const tbb::blocked_range<std::size_t>& r, double sum) {
+  // The mean direction is the projection's centre (its pole is the opposite direction).
+  const Vec3d mean = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, count, 4096), Vec3d(0, 0, 0),
+      [&](const tbb::blocked_range<std::size_t>& r, Vec3d sum) {
         for (std::size_t i = r.begin(); i < r.end(); ++i) {
           const PathGeometry p = pathOf(i);
           const Vec3d d = p.sensor_m - p.surface_m;
           const double t = d.length();
-          if (t > 0) sum += d.z / t;
+          if (t > 0) sum += d / t;
         }
         return sum;
       },
-      std::plus<double>());
-  pole_ = meanUp >= 0 ? 1.0 : -1.0;
+      [](const Vec3d& a, const Vec3d& b) { return a + b; });
+  centre_ = mean.length() > 1e-3 * static_cast<double>(count) ? mean.normalized() : Vec3d(0, 0, 1);
+  const Vec3d helper = std::abs(centre_.z) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(1, 0, 0);
+  across1_ = (helper % centre_).normalized();
+  across2_ = centre_ % across1_;
   const Ranges ranges = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, count, 4096), Ranges(),
       [&](const tbb::blocked_range<std::size_t>& r, Ranges acc) {
@@ -130,11 +133,25 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
   centreX_m_ = 0.5 * (ranges.x0 + ranges.x1);
   centreY_m_ = 0.5 * (ranges.y0 + ranges.y1);
   const std::array<double, 4> scale{1.0, 1.0, 1.0, 1.0 + std::abs(ranges.hi[3])};
-  const std::array<int, 4> firstNodes{5, 5, 3, 2};
   for (int k = 0; k < 4; ++k) {
     axes_[k].lo = ranges.lo[k];
     axes_[k].hi = ranges.hi[k];
-    axes_[k].nodes = ranges.hi[k] - ranges.lo[k] > 1e-9 * scale[k] ? firstNodes[k] : 1;
+    axes_[k].nodes = ranges.hi[k] - ranges.lo[k] > 1e-9 * scale[k] ? 2 : 1;
+  }
+  // Resolution per axis first (a quarter of the tolerance each), then the tensor grid.
+  std::array<int, 4> resolved{};
+  for (int k = 0; k < 4; ++k) resolved[k] = resolveAxis(atmosphere, k, tolerance / 4);
+  for (int k = 0; k < 4; ++k) axes_[k].nodes = resolved[k];
+  const auto tensorCalls = [&] {
+    std::size_t calls = 1;
+    for (const Axis& a : axes_) calls *= static_cast<std::size_t>(a.nodes);
+    return calls;
+  };
+  while (quality_.atmosphereCalls + tensorCalls() > callBudget) {  // over budget: coarsen the finest axis
+    int finest = 0;
+    for (int k = 1; k < 4; ++k) finest = axes_[k].nodes > axes_[finest].nodes ? k : finest;
+    if (axes_[finest].nodes <= 2) break;
+    axes_[finest].nodes = (axes_[finest].nodes + 1) / 2;
   }
 
   // Check paths: evenly spread over the query's paths of non-zero length.
@@ -178,7 +195,7 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     std::size_t calls = 1;
     for (int k = 0; k < 4; ++k) {
       const int n = axes_[k].nodes;
-      next[k] = n == 1 ? 1 : std::min(kMaxNodes, k < 2 ? 2 * n - 1 : n + 2);
+      next[k] = n == 1 ? 1 : std::min(kMaxNodes, 2 * n - 1);
       calls *= static_cast<std::size_t>(next[k]);
     }
     bool refines = false;
@@ -190,21 +207,85 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
   quality_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// (a, b): stereographic projection of u from the pole −pole_·z; then ln t and z.
+// (a, b): stereographic projection of u from the pole −centre_; then ln t and z.
 std::array<double, 4> PathTermTable::coordinates(const PathGeometry& p, double& length) const {
   const Vec3d d = p.sensor_m - p.surface_m;
   length = d.length();
   if (!(length > 0)) return {0, 0, 0, p.surface_m.z};
   const Vec3d u = d / length;
-  const double denominator = 1 + pole_ * u.z;
+  const double denominator = 1 + (u ^ centre_);
   const double k = denominator > 1e-12 ? 1 / denominator : 1e12;
-  return {u.x * k, u.y * k, std::log(length), p.surface_m.z};
+  return {(u ^ across1_) * k, (u ^ across2_) * k, std::log(length), p.surface_m.z};
 }
 
 double PathTermTable::nodeOf(const Axis& axis, int j) const {
   if (axis.nodes == 1) return 0.5 * (axis.lo + axis.hi);
   const double s = std::cos(kPi * j / (axis.nodes - 1));
   return 0.5 * (axis.lo + axis.hi) + 0.5 * (axis.hi - axis.lo) * s;
+}
+
+// The tabulated quantities at one point of the coordinates: −ln τu / t and L_path / t.
+void PathTermTable::valuesAt(const Atmosphere& atmosphere, const std::array<double, 4>& x, double* q) const {
+  const std::size_t C = channels_.size();
+  const double a = x[0], b = x[1], t = std::exp(x[2]), r2 = a * a + b * b;
+  const Vec3d u = (across1_ * (2 * a) + across2_ * (2 * b) + centre_ * (1 - r2)) / (1 + r2);
+  const Vec3d surface(centreX_m_, centreY_m_, x[3]);
+  const PathTerms terms = atmosphere.path(surface + localToWorld_m_, surface + u * t + localToWorld_m_);
+  for (std::size_t c = 0; c < C; ++c) {
+    q[c] = -std::log(std::max(terms.transmittance[channels_[c]], kSmallestTau)) / t;
+    q[C + c] = terms.radiance[channels_[c]] / t;
+  }
+}
+
+// Nodes along one axis: the Lobatto interpolant on n nodes is compared, on three lines
+// through the box (the other coordinates at their middle, lowest and highest), with the
+// values at the n − 1 nodes that 2n − 1 nodes add (Lobatto sets nest); n doubles until
+// the relative error of τu and L_path there is below `tolerance`.
+int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double tolerance) {
+  const Axis axis = axes_[k];
+  if (axis.nodes == 1) return 1;
+  const std::size_t C = channels_.size(), Q = 2 * C;
+  int n = 2;
+  for (int line = 0; line < 3; ++line) {
+    std::array<double, 4> at{};
+    for (int o = 0; o < 4; ++o) {
+      const Axis& other = axes_[o];
+      at[o] = line == 0 ? 0.5 * (other.lo + other.hi) : (line == 1 ? other.lo : other.hi);
+    }
+    const auto lobatto = [&](int count) {  // values at count Lobatto nodes along the axis
+      std::vector<double> v(static_cast<std::size_t>(count) * Q);
+      tbb::parallel_for(0, count, [&](int j) {
+        std::array<double, 4> x = at;
+        Axis a = axis;
+        a.nodes = count;
+        x[k] = nodeOf(a, j);
+        valuesAt(atmosphere, x, &v[static_cast<std::size_t>(j) * Q]);
+      });
+      quality_.atmosphereCalls += static_cast<std::size_t>(count);
+      return v;
+    };
+    for (;;) {
+      const int m = 2 * n - 1;
+      if (m > kMaxNodes) break;
+      const std::vector<double> values = lobatto(m);
+      double error = 0;
+      for (int j = 1; j < m; j += 2) {  // the new nodes
+        double w[kMaxNodes];
+        chebyshevWeights(n, std::cos(kPi * j / (m - 1)), w);
+        const double t = std::exp(k == 2 ? nodeOf(Axis{axis.lo, axis.hi, m, m}, j) : at[2]);
+        for (std::size_t q = 0; q < Q; ++q) {
+          double interpolated = 0;
+          for (int i = 0; i < n; ++i) interpolated += w[i] * values[static_cast<std::size_t>(2 * i) * Q + q];
+          const double truth = values[static_cast<std::size_t>(j) * Q + q];
+          error = std::max(error, q < C ? std::abs(std::expm1(-(interpolated - truth) * t))
+                                        : (truth > 0 ? std::abs(interpolated / truth - 1) : 0.0));
+        }
+      }
+      if (error <= tolerance) break;
+      n = m;
+    }
+  }
+  return n;
 }
 
 void PathTermTable::build(const Atmosphere& atmosphere) {
@@ -224,16 +305,8 @@ void PathTermTable::build(const Atmosphere& atmosphere) {
       j[k] = static_cast<int>(rest % static_cast<std::size_t>(axes_[k].nodes));
       rest /= static_cast<std::size_t>(axes_[k].nodes);
     }
-    const double a = nodeOf(axes_[0], j[0]), b = nodeOf(axes_[1], j[1]);
-    const double t = std::exp(nodeOf(axes_[2], j[2])), z = nodeOf(axes_[3], j[3]);
-    const double r2 = a * a + b * b;
-    const Vec3d u = Vec3d(2 * a, 2 * b, pole_ * (1 - r2)) / (1 + r2);
-    const Vec3d surface(centreX_m_, centreY_m_, z);
-    const PathTerms terms = atmosphere.path(surface + localToWorld_m_, surface + u * t + localToWorld_m_);
-    for (std::size_t c = 0; c < C; ++c) {
-      coarse[n * Q + c] = -std::log(std::max(terms.transmittance[channels_[c]], kSmallestTau)) / t;
-      coarse[n * Q + C + c] = terms.radiance[channels_[c]] / t;
-    }
+    valuesAt(atmosphere, {nodeOf(axes_[0], j[0]), nodeOf(axes_[1], j[1]), nodeOf(axes_[2], j[2]), nodeOf(axes_[3], j[3])},
+             &coarse[n * Q]);
   });
   quality_.atmosphereCalls += nodes;
   // The Chebyshev interpolant on a grid 8 times finer in the direction (a, b).

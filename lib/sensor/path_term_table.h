@@ -3,17 +3,19 @@
 //
 // A path from surface point P to sensor S is described by four coordinates: the
 // direction u = (S − P)/t toward the sensor, as its stereographic projection (a, b) from
-// the pole opposite the paths' mean direction (smooth everywhere the query looks, no
-// trigonometry), the logarithm of the length t, and the height z of P. The horizontal
+// the direction opposite the paths' mean direction (least distorted where the query
+// looks, smooth everywhere but at that pole, no trigonometry), the logarithm of the length t, and the height z of P. The horizontal
 // position of P is taken at the centre of the query's surface points: the atmospheres are
 // horizontally uniform (the clear sky's spherical Earth moves the altitude by x²/2R,
 // 0.8 mm at 100 m). Tabulated are −ln(τu)/t and L_path/t, which vary slowly with t.
 //
 // Direct calls are made on a tensor grid of Chebyshev–Lobatto nodes over the ranges the
-// query's paths span; the Chebyshev interpolant fills a grid 8 times finer per axis,
-// read multilinearly per path. The table then checks itself against direct calls on
-// paths of the query and refines the nodes until the largest relative error is below the
-// tolerance or the call budget is spent; quality() states what it reached.
+// query's paths span, as many per axis as a one-dimensional convergence test along that
+// axis asks for; the Chebyshev interpolant fills a grid 8 times finer in (a, b), read
+// bilinearly there and by the interpolant itself in ln t and z. The table then checks
+// itself against direct calls on 24 paths of the query and doubles the nodes while the
+// largest relative error exceeds the tolerance and the call budget allows; quality()
+// states what it reached.
 // Shared read-only once built; at() is thread-safe.
 #pragma once
 
@@ -61,11 +63,13 @@ class PathTermTable {
   };
   std::array<double, 4> coordinates(const PathGeometry& path, double& length) const;
   void build(const Atmosphere& atmosphere);
+  void valuesAt(const Atmosphere& atmosphere, const std::array<double, 4>& x, double* q) const;
+  int resolveAxis(const Atmosphere& atmosphere, int k, double tolerance);
   double nodeOf(const Axis& axis, int j) const;
 
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
-  double pole_ = 1;  // +1: project from the nadir (paths looking up); −1 from the zenith
+  Vec3d centre_ = Vec3d(0, 0, 1), across1_ = Vec3d(1, 0, 0), across2_ = Vec3d(0, 1, 0);  // projection frame
   double centreX_m_ = 0, centreY_m_ = 0;
   std::array<Axis, 4> axes_;
   std::vector<double> fine_;  // [((a·B + b)·T + t)·Z + z][quantity], quantity = 2·channels
