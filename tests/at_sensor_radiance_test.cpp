@@ -137,9 +137,6 @@ TEST_CASE("at-sensor radiance: a sensor moved away follows Lo·τu + L_path of t
       sensorError = std::max(sensorError, std::abs(out.L_sensor[k] / expected - 1));
     }
   }
-  WARN("moved away: table " << times.pathTable_s << " s, calls " << times.pathTable.atmosphereCalls << " nodes "
-       << times.pathTable.nodes[0] << " " << times.pathTable.nodes[1] << " " << times.pathTable.nodes[2] << " "
-       << times.pathTable.nodes[3] << " errors " << tauError << " " << pathError);
   CAPTURE(tauError, pathError, sensorError, times.pathTable.atmosphereCalls, times.pathTable.largestTauError,
           times.pathTable.largestPathRadianceError);
   CHECK(times.pathTable.largestPathRadianceError <= 1e-4);

@@ -23,7 +23,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <random>
 
 using namespace plenoscene;
 using namespace plenoscene::test;
@@ -294,4 +296,52 @@ TEST_CASE("lightfield store: a geo-referenced scene stores the same lobes as the
   CAPTURE(worst, scale, areaWorst);
   CHECK(worst <= 1e-5 * scale);
   CHECK(areaWorst <= 1e-6);
+}
+
+TEST_CASE("lightfield store: the first surface voxel along a ray is the one a brute-force search finds", "[lightfield]") {
+  // Reference: every active voxel's cell [c − h/2, c + h/2]³ intersected with the ray by
+  // the slab method; the first is the one entered first (distance 0 if the ray starts in it).
+  const auto s = simulate(plateAndSphere());
+  const TempDirectory dir;
+  const LightFieldStore store = LightFieldStore::open(writeStore(dir.path() / "dda.vdb", *s, "sh", 1));
+  const VoxelLobes& lobes = store.lobes();
+  const double h = store.voxelSize_m();
+  const auto access = store.accessor();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::size_t hits = 0, starts = 0;
+  for (int r = 0; r < 2000; ++r) {
+    const Vec3d origin(4 * uniform(random), 4 * uniform(random), 2 + 3 * uniform(random));
+    const Vec3d direction = Vec3d(uniform(random), uniform(random), uniform(random)).normalized();
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t first = 0;
+    for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        const double lo = (lobes.voxels[v][a] - 0.5) * h, hi = (lobes.voxels[v][a] + 0.5) * h;
+        double ta = (lo - origin[a]) / direction[a], tb = (hi - origin[a]) / direction[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+      }
+      if (t0 <= t1 && t0 < best) best = t0, first = v;
+    }
+    const auto hit = access.firstSurface(origin, direction);
+    CAPTURE(r, origin.x, origin.y, origin.z, direction.x, direction.y, direction.z);
+    REQUIRE(hit.has_value() == std::isfinite(best));
+    if (!hit) continue;
+    ++hits;
+    starts += best == 0;
+    CHECK(hit->distance_m == Approx(best).margin(1e-9));
+    CHECK(hit->voxel == first);
+    CHECK(hit->ijk == lobes.voxels[first]);
+    CHECK((hit->point_local_m - (origin + direction * hit->distance_m)).length() < 1e-12);
+  }
+  CAPTURE(hits, starts);
+  CHECK(hits > 300);
+  // Limited range: a hit beyond maxDistance is none.
+  const Vec3d down(0, 0, -1);
+  const auto full = access.firstSurface(Vec3d(0.1, 0.1, 10), down);
+  REQUIRE(full);
+  CHECK_FALSE(access.firstSurface(Vec3d(0.1, 0.1, 10), down, full->distance_m - 1e-6));
 }

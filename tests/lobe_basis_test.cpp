@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include <cmath>
 
 using namespace plenoscene;
@@ -196,3 +198,34 @@ TEST_CASE("lobe basis: the SH reconstruction error falls as the order rises for 
   CHECK(rms.back() < 0.045);
 }
 
+
+TEST_CASE("lobe bases: the lobe form toward a direction evaluates every lobe as evaluate() does", "[lobe]") {
+  // Reference: LobeBasis::evaluate, the direct evaluation (SH: the harmonics by
+  // evaluateBasis; HEALPix: get_interpol weights, area-weighted for radiance lobes).
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (const auto& [name, order] : std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 11}, {"healpix", 2}, {"healpix", 8}}) {
+    CAPTURE(name, order);
+    const auto basis = makeLobeBasis(name, order);
+    std::vector<float> lobe(basis->size()), area(basis->size());
+    for (std::size_t k = 0; k < basis->size(); ++k) {
+      lobe[k] = static_cast<float>(uniform(random));
+      area[k] = static_cast<float>(1 + uniform(random));  // positive: every node seen
+    }
+    LobeForm form;
+    double worst = 0;
+    for (int i = 0; i < 200; ++i) {
+      const Vec3d d = i == 0 ? Vec3d(0, 0, 1) : (i == 1 ? Vec3d(0, 0, -1) : Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
+      basis->formToward(d, form);
+      double A = 0;
+      for (std::size_t j = 0; j < form.index.size(); ++j) A += form.weight[j] * area[form.index[j]];
+      double L = 0;
+      for (std::size_t j = 0; j < form.index.size(); ++j) {
+        L += form.weight[j] * (basis->weightsByArea() ? area[form.index[j]] / A : 1.0) * lobe[form.index[j]];
+      }
+      worst = std::max(worst, std::abs(A - basis->evaluate(area.data(), nullptr, d)));
+      worst = std::max(worst, std::abs(L - basis->evaluate(lobe.data(), area.data(), d)));
+    }
+    CHECK(worst <= 1e-12 * std::max<std::size_t>(1, basis->size()));
+  }
+}

@@ -24,10 +24,12 @@ namespace {
 void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
   const PathTableQuality& q = t.pathTable;
   fmt::print(stderr,
-             "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls, "
+             "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls on "
+             "{}×{}×{}×{} nodes, "
              "path terms {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error {:.2g} (tau_u), "
              "{:.2g} (L_path) relative\n",
-             what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, t.pathTerms_s, t.rays,
+             what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
+             q.nodes[3], t.pathTerms_s, t.rays,
              t.surfaceRays, t.skyRays, q.largestTauError, q.largestPathRadianceError);
 }
 
@@ -81,9 +83,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
       if (!args->quiet) printTimes(fmt::format("{} points → {}", times.rays, args->output), times, seconds());
       return;
     }
-    const CameraFile camera = readCameraFile(args->camera, store);
+    const CameraFile view = readCameraFile(args->camera, store);
     QueryTimes times;
-    SpectralImage image = renderSensorImage(query, *camera.camera, camera.geo, &times);
+    SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times);
     image.metadata["store"] = args->store;
     if (!args->exr.empty()) writeSpectralExr(args->exr, image);
     if (!args->envi.empty()) writeRaster(args->envi, image, RasterFormat::Envi);

@@ -64,12 +64,14 @@ CsvTable readCsvTable(const std::string& path) {
                                    fields.size()));
     }
     std::vector<double> row;
-    for (const std::string& f : fields) {
+    for (std::size_t column = 0; column < fields.size(); ++column) {
+      const std::string& f = fields[column];
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
       if (f.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-        throw InputError(fmt::format("{}:{}: expected a number, got \"{}\"", path, number, f));
+        throw InputError(fmt::format("{}:{}: column {} ({}): expected a number, got \"{}\"", path, number, column + 1,
+                                     t.header[column], f));
       }
       row.push_back(v);
     }

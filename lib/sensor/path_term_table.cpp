@@ -20,8 +20,10 @@ constexpr std::size_t kCheckPaths = 24;
 constexpr double kSmallestTau = 1e-300;
 
 struct Ranges {
-  std::array<double, 4> lo, hi;
-  double sumZ = 0, x0 = std::numeric_limits<double>::max(), x1 = std::numeric_limits<double>::lowest();
+  std::array<double, 4> lo, hi;  // a, b, ln t; [3] unused (the heights below)
+  double surfaceZ0 = std::numeric_limits<double>::max(), surfaceZ1 = std::numeric_limits<double>::lowest();
+  double sensorZ0 = std::numeric_limits<double>::max(), sensorZ1 = std::numeric_limits<double>::lowest();
+  double x0 = std::numeric_limits<double>::max(), x1 = std::numeric_limits<double>::lowest();
   double y0 = std::numeric_limits<double>::max(), y1 = std::numeric_limits<double>::lowest();
   std::size_t paths = 0;
   Ranges() {
@@ -31,7 +33,8 @@ struct Ranges {
   void join(const Ranges& o) {
     for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
     x0 = std::min(x0, o.x0), x1 = std::max(x1, o.x1), y0 = std::min(y0, o.y0), y1 = std::max(y1, o.y1);
-    sumZ += o.sumZ;
+    surfaceZ0 = std::min(surfaceZ0, o.surfaceZ0), surfaceZ1 = std::max(surfaceZ1, o.surfaceZ1);
+    sensorZ0 = std::min(sensorZ0, o.sensorZ0), sensorZ1 = std::max(sensorZ1, o.sensorZ1);
     paths += o.paths;
   }
 };
@@ -118,6 +121,8 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
           for (int k = 0; k < 4; ++k) acc.lo[k] = std::min(acc.lo[k], c[k]), acc.hi[k] = std::max(acc.hi[k], c[k]);
           acc.x0 = std::min(acc.x0, p.surface_m.x), acc.x1 = std::max(acc.x1, p.surface_m.x);
           acc.y0 = std::min(acc.y0, p.surface_m.y), acc.y1 = std::max(acc.y1, p.surface_m.y);
+          acc.surfaceZ0 = std::min(acc.surfaceZ0, p.surface_m.z), acc.surfaceZ1 = std::max(acc.surfaceZ1, p.surface_m.z);
+          acc.sensorZ0 = std::min(acc.sensorZ0, p.sensor_m.z), acc.sensorZ1 = std::max(acc.sensorZ1, p.sensor_m.z);
           ++acc.paths;
         }
         return acc;
@@ -132,13 +137,20 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
   }
   centreX_m_ = 0.5 * (ranges.x0 + ranges.x1);
   centreY_m_ = 0.5 * (ranges.y0 + ranges.y1);
-  const std::array<double, 4> scale{1.0, 1.0, 1.0, 1.0 + std::abs(ranges.hi[3])};
+  // The height axis: the sensor's when it varies less than the surface's (one value for a
+  // pinhole), else the surface point's.
+  sensorHeight_ = ranges.sensorZ1 - ranges.sensorZ0 <= ranges.surfaceZ1 - ranges.surfaceZ0;
+  std::array<double, 4> lo = ranges.lo, hi = ranges.hi;
+  lo[3] = sensorHeight_ ? ranges.sensorZ0 : ranges.surfaceZ0;
+  hi[3] = sensorHeight_ ? ranges.sensorZ1 : ranges.surfaceZ1;
+  const std::array<double, 4> scale{1.0, 1.0, 1.0, 1.0 + std::abs(hi[3])};
   for (int k = 0; k < 4; ++k) {
-    axes_[k].lo = ranges.lo[k];
-    axes_[k].hi = ranges.hi[k];
-    axes_[k].nodes = ranges.hi[k] - ranges.lo[k] > 1e-9 * scale[k] ? 2 : 1;
+    axes_[k].lo = lo[k];
+    axes_[k].hi = hi[k];
+    axes_[k].nodes = hi[k] - lo[k] > 1e-9 * scale[k] ? 2 : 1;
   }
-  // Resolution per axis first (a quarter of the tolerance each), then the tensor grid.
+  // Resolution per axis first (a quarter of the tolerance each: the four axes' errors
+  // add up), then the tensor grid.
   std::array<int, 4> resolved{};
   for (int k = 0; k < 4; ++k) resolved[k] = resolveAxis(atmosphere, k, tolerance / 4);
   for (int k = 0; k < 4; ++k) axes_[k].nodes = resolved[k];
@@ -207,15 +219,16 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
   quality_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// (a, b): stereographic projection of u from the pole −centre_; then ln t and z.
+// (a, b): stereographic projection of u from the pole −centre_; then ln t and a height.
 std::array<double, 4> PathTermTable::coordinates(const PathGeometry& p, double& length) const {
   const Vec3d d = p.sensor_m - p.surface_m;
   length = d.length();
-  if (!(length > 0)) return {0, 0, 0, p.surface_m.z};
+  const double z = sensorHeight_ ? p.sensor_m.z : p.surface_m.z;
+  if (!(length > 0)) return {0, 0, 0, z};
   const Vec3d u = d / length;
   const double denominator = 1 + (u ^ centre_);
   const double k = denominator > 1e-12 ? 1 / denominator : 1e12;
-  return {(u ^ across1_) * k, (u ^ across2_) * k, std::log(length), p.surface_m.z};
+  return {(u ^ across1_) * k, (u ^ across2_) * k, std::log(length), z};
 }
 
 double PathTermTable::nodeOf(const Axis& axis, int j) const {
@@ -229,7 +242,8 @@ void PathTermTable::valuesAt(const Atmosphere& atmosphere, const std::array<doub
   const std::size_t C = channels_.size();
   const double a = x[0], b = x[1], t = std::exp(x[2]), r2 = a * a + b * b;
   const Vec3d u = (across1_ * (2 * a) + across2_ * (2 * b) + centre_ * (1 - r2)) / (1 + r2);
-  const Vec3d surface(centreX_m_, centreY_m_, x[3]);
+  const Vec3d at(centreX_m_, centreY_m_, x[3]);
+  const Vec3d surface = sensorHeight_ ? at - u * t : at;
   const PathTerms terms = atmosphere.path(surface + localToWorld_m_, surface + u * t + localToWorld_m_);
   for (std::size_t c = 0; c < C; ++c) {
     q[c] = -std::log(std::max(terms.transmittance[channels_[c]], kSmallestTau)) / t;
@@ -239,51 +253,71 @@ void PathTermTable::valuesAt(const Atmosphere& atmosphere, const std::array<doub
 
 // Nodes along one axis: the Lobatto interpolant on n nodes is compared, on three lines
 // through the box (the other coordinates at their middle, lowest and highest), with the
-// values at the n − 1 nodes that 2n − 1 nodes add (Lobatto sets nest); n doubles until
-// the relative error of τu and L_path there is below `tolerance`.
+// values at the n − 1 nodes that 2n − 1 nodes add (Lobatto sets nest, so each level only
+// computes those); n doubles until the relative error of τu and L_path there is below
+// `tolerance` on every line.
 int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double tolerance) {
   const Axis axis = axes_[k];
   if (axis.nodes == 1) return 1;
   const std::size_t C = channels_.size(), Q = 2 * C;
-  int n = 2;
-  for (int line = 0; line < 3; ++line) {
-    std::array<double, 4> at{};
+  constexpr int kLines = 3;
+  std::array<std::array<double, 4>, kLines> lines{};
+  for (int line = 0; line < kLines; ++line) {
     for (int o = 0; o < 4; ++o) {
       const Axis& other = axes_[o];
-      at[o] = line == 0 ? 0.5 * (other.lo + other.hi) : (line == 1 ? other.lo : other.hi);
+      lines[line][o] = line == 0 ? 0.5 * (other.lo + other.hi) : (line == 1 ? other.lo : other.hi);
     }
-    const auto lobatto = [&](int count) {  // values at count Lobatto nodes along the axis
-      std::vector<double> v(static_cast<std::size_t>(count) * Q);
-      tbb::parallel_for(0, count, [&](int j) {
-        std::array<double, 4> x = at;
-        Axis a = axis;
-        a.nodes = count;
-        x[k] = nodeOf(a, j);
-        valuesAt(atmosphere, x, &v[static_cast<std::size_t>(j) * Q]);
-      });
-      quality_.atmosphereCalls += static_cast<std::size_t>(count);
-      return v;
-    };
-    for (;;) {
-      const int m = 2 * n - 1;
-      if (m > kMaxNodes) break;
-      const std::vector<double> values = lobatto(m);
-      double error = 0;
-      for (int j = 1; j < m; j += 2) {  // the new nodes
+  }
+  const auto position = [&](int count, int j) {
+    Axis a = axis;
+    a.nodes = count;
+    return nodeOf(a, j);
+  };
+  // values[line][j · Q + q] at the n current nodes.
+  int n = 2;
+  std::vector<std::vector<double>> values(kLines, std::vector<double>(2 * Q));
+  tbb::parallel_for(0, kLines * 2, [&](int task) {
+    std::array<double, 4> x = lines[task / 2];
+    x[k] = position(2, task % 2);
+    valuesAt(atmosphere, x, &values[task / 2][static_cast<std::size_t>(task % 2) * Q]);
+  });
+  quality_.atmosphereCalls += kLines * 2;
+  while (2 * n - 1 <= kMaxNodes) {
+    const int m = 2 * n - 1;
+    std::vector<std::vector<double>> added(kLines, std::vector<double>(static_cast<std::size_t>(n - 1) * Q));
+    tbb::parallel_for(0, kLines * (n - 1), [&](int task) {
+      const int line = task / (n - 1), j = 2 * (task % (n - 1)) + 1;  // the odd nodes of the finer set
+      std::array<double, 4> x = lines[line];
+      x[k] = position(m, j);
+      valuesAt(atmosphere, x, &added[line][static_cast<std::size_t>(task % (n - 1)) * Q]);
+    });
+    quality_.atmosphereCalls += static_cast<std::size_t>(kLines * (n - 1));
+    double error = 0;
+    for (int line = 0; line < kLines; ++line) {
+      for (int i = 0; i + 1 < m; i += 2) {
+        const int j = i + 1;
         double w[kMaxNodes];
         chebyshevWeights(n, std::cos(kPi * j / (m - 1)), w);
-        const double t = std::exp(k == 2 ? nodeOf(Axis{axis.lo, axis.hi, m, m}, j) : at[2]);
+        const double t = std::exp(k == 2 ? position(m, j) : lines[line][2]);
         for (std::size_t q = 0; q < Q; ++q) {
           double interpolated = 0;
-          for (int i = 0; i < n; ++i) interpolated += w[i] * values[static_cast<std::size_t>(2 * i) * Q + q];
-          const double truth = values[static_cast<std::size_t>(j) * Q + q];
+          for (int a = 0; a < n; ++a) interpolated += w[a] * values[line][static_cast<std::size_t>(a) * Q + q];
+          const double truth = added[line][static_cast<std::size_t>(i / 2) * Q + q];
           error = std::max(error, q < C ? std::abs(std::expm1(-(interpolated - truth) * t))
                                         : (truth > 0 ? std::abs(interpolated / truth - 1) : 0.0));
         }
       }
-      if (error <= tolerance) break;
-      n = m;
     }
+    if (error <= tolerance) break;
+    for (int line = 0; line < kLines; ++line) {  // interleave: node j of m is node j/2 of n for even j
+      std::vector<double> merged(static_cast<std::size_t>(m) * Q);
+      for (int j = 0; j < m; ++j) {
+        const double* source = j % 2 ? &added[line][static_cast<std::size_t>(j / 2) * Q] : &values[line][static_cast<std::size_t>(j / 2) * Q];
+        std::copy(source, source + Q, &merged[static_cast<std::size_t>(j) * Q]);
+      }
+      values[line] = std::move(merged);
+    }
+    n = m;
   }
   return n;
 }

@@ -4,15 +4,19 @@
 // A path from surface point P to sensor S is described by four coordinates: the
 // direction u = (S − P)/t toward the sensor, as its stereographic projection (a, b) from
 // the direction opposite the paths' mean direction (least distorted where the query
-// looks, smooth everywhere but at that pole, no trigonometry), the logarithm of the length t, and the height z of P. The horizontal
-// position of P is taken at the centre of the query's surface points: the atmospheres are
-// horizontally uniform (the clear sky's spherical Earth moves the altitude by x²/2R,
-// 0.8 mm at 100 m). Tabulated are −ln(τu)/t and L_path/t, which vary slowly with t.
+// looks, smooth everywhere but at that pole, no trigonometry), the logarithm of the
+// length t, and a height: that of S when the sensors' heights vary less than the
+// surface points' (a pinhole, a pushbroom or an orthographic view at a fixed altitude
+// have one, and that axis needs a single node), else that of P. The horizontal position
+// of P is taken at the centre of the query's surface points: the
+// atmospheres are horizontally uniform (the clear sky's spherical Earth moves the
+// altitude by x²/2R, 0.8 mm at 100 m). Tabulated are −ln(τu)/t and L_path/t, which vary
+// slowly with t.
 //
 // Direct calls are made on a tensor grid of Chebyshev–Lobatto nodes over the ranges the
 // query's paths span, as many per axis as a one-dimensional convergence test along that
 // axis asks for; the Chebyshev interpolant fills a grid 8 times finer in (a, b), read
-// bilinearly there and by the interpolant itself in ln t and z. The table then checks
+// bilinearly there and by the interpolant itself in ln t and the sensor's z. The table then checks
 // itself against direct calls on 24 paths of the query and doubles the nodes while the
 // largest relative error exceeds the tolerance and the call budget allows; quality()
 // states what it reached.
@@ -33,7 +37,7 @@ struct PathGeometry {
 };
 
 struct PathTableQuality {
-  std::array<int, 4> nodes{};           // Chebyshev nodes in a, b, ln t, z
+  std::array<int, 4> nodes{};           // Chebyshev nodes in a, b, ln t, height
   std::size_t atmosphereCalls = 0;      // building and checking
   std::size_t checkedPaths = 0;
   double largestTauError = 0;           // |Δτu| / τu over the check paths and channels
@@ -70,7 +74,8 @@ class PathTermTable {
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
   Vec3d centre_ = Vec3d(0, 0, 1), across1_ = Vec3d(1, 0, 0), across2_ = Vec3d(0, 1, 0);  // projection frame
-  double centreX_m_ = 0, centreY_m_ = 0;
+  double centreX_m_ = 0, centreY_m_ = 0;  // of the surface points
+  bool sensorHeight_ = false;             // the height axis is the sensor's (else the surface point's)
   std::array<Axis, 4> axes_;
   std::vector<double> fine_;  // [((a·B + b)·T + t)·Z + z][quantity], quantity = 2·channels
   PathTableQuality quality_;
