@@ -56,7 +56,7 @@ CameraFile pinhole(const JsonReader& r, const LightFieldStore& store, const Vec3
 
 CameraFile orthographic(const JsonReader& r, const LightFieldStore& store, const Vec3d& origin) {
   OrthographicSettings s;
-  s.viewZenith_rad = radiansFromDegrees(r.numberInRange("view_zenith_deg", 0, 88.999));
+  s.viewZenith_rad = radiansFromDegrees(r.numberInRange("view_zenith_deg", 0, 88.999, 0));
   s.viewAzimuth_rad = radiansFromDegrees(r.numberInRange("view_azimuth_deg", -360, 360, 0));
   const std::vector<double> f = r.numbers("footprint_m", 4);  // west, south, east, north (world)
   s.west_m = f[0] - origin.x, s.south_m = f[1] - origin.y, s.east_m = f[2] - origin.x, s.north_m = f[3] - origin.y;

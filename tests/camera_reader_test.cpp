@@ -1,0 +1,98 @@
+// Camera files (sensor/camera_reader.h): the three models from JSON, the orthographic
+// pixel grid's geo-reference, and errors that name the file and key. References: the
+// footprint and sample distance written in the file, and the store's origin and bounds.
+#include "core/error.h"
+#include "query_fixture.h"
+#include "sensor/camera_reader.h"
+
+#include <catch2/catch.hpp>
+
+using namespace plenoscene;
+using namespace plenoscene::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const QueryFixture& sharedFixture() {
+  static const QueryFixture fixture;
+  return fixture;
+}
+
+std::string errorOf(const json& camera) {
+  try {
+    cameraFromJson(camera, "camera.json", *sharedFixture().store);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint, geo-referenced", "[sensor]") {
+  const QueryFixture& f = sharedFixture();
+  const CameraFile c = cameraFromJson({{"model", "orthographic"}, {"view_zenith_deg", 20}, {"view_azimuth_deg", 90},
+                                       {"footprint_m", {-2, -1, 2, 1}}, {"ground_sample_distance_m", 0.5},
+                                       {"sensor_altitude_m", 800}},
+                                      "camera.json", *f.store);
+  REQUIRE(c.camera);
+  CHECK(c.camera->width() == 8);
+  CHECK(c.camera->height() == 4);
+  REQUIRE(c.geo);
+  CHECK(c.geo->left_m == -2);
+  CHECK(c.geo->top_m == 1);
+  CHECK(c.geo->pixelWidth_m == 0.5);
+  CHECK(c.geo->pixelHeight_m == 0.5);
+  // Pixel (0, 0)'s ray crosses z = 0 at its centre (−1.75, 0.75), going away from the sensor.
+  const SensorRay ray = c.camera->ray(0);
+  const Vec3d ground = ray.origin_m + ray.direction * (ray.origin_m.z / -ray.direction.z);
+  CHECK(ground.x == Approx(-1.75));
+  CHECK(ground.y == Approx(0.75));
+  CHECK(ray.direction.y == Approx(-std::sin(0.349066)).margin(1e-6));  // toward the sensor: North (azimuth 90°)
+  // The sensor is at 800 m up the view direction from a surface point.
+  const Vec3d surface(0.3, 0.1, 0);
+  CHECK(c.camera->sensorFor(ray, surface).z == Approx(800));
+}
+
+TEST_CASE("camera file: pinhole and pushbroom rays", "[sensor]") {
+  const QueryFixture& f = sharedFixture();
+  const CameraFile pinhole = cameraFromJson({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}},
+                                             {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}},
+                                            "camera.json", *f.store);
+  CHECK(!pinhole.geo);
+  const SensorRay centre = pinhole.camera->ray(4);  // the middle pixel looks at the look-at point
+  CHECK((centre.direction - Vec3d(0, 20, -10).normalized()).length() < 1e-12);
+  CHECK(centre.origin_m == Vec3d(0, -20, 10));
+  const CameraFile broom = cameraFromJson({{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}},
+                                           {"altitude_m", 100}, {"swath_m", 4}, {"pixels", 4}, {"lines", 6}},
+                                          "camera.json", *f.store);
+  CHECK(broom.camera->width() == 4);
+  CHECK(broom.camera->height() == 6);
+  const SensorRay first = broom.camera->ray(0);  // line 0, leftmost pixel: West of a track flown North
+  CHECK(first.origin_m.y == Approx(-2.5));
+  CHECK(first.origin_m.z == 100);
+  const Vec3d ground = first.origin_m + first.direction * (100 / -first.direction.z);
+  CHECK(ground.x == Approx(-1.5));
+  CHECK(ground.y == Approx(-2.5));
+}
+
+TEST_CASE("camera file: errors name the file and key", "[sensor]") {
+  CHECK_THAT(errorOf({{"model", "fisheye"}}), Contains("camera.json: /model"));
+  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, -5}}, {"look_at_m", {0, 0, 0}},
+                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+             Contains("/position_m") && Contains("lowest surface"));
+  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, 5}}, {"look_at_m", {0, 0, 5}},
+                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+             Contains("camera.json") && Contains("look_at_m"));
+  CHECK_THAT(errorOf({{"model", "orthographic"}, {"footprint_m", {0, 0, 1, 1}}, {"ground_sample_distance_m", 0.1}}),
+             Contains("sensor_distance_m"));
+  CHECK_THAT(errorOf({{"model", "orthographic"}, {"footprint_m", {0, 0, 1, 1}}, {"ground_sample_distance_m", 0.1},
+                      {"sensor_altitude_m", 1}}),
+             Contains("/sensor_altitude_m") && Contains("highest surface"));
+  CHECK_THAT(errorOf({{"model", "pushbroom"}, {"track_start_m", {0, 0}}, {"track_end_m", {0, 0}}, {"altitude_m", 100},
+                      {"swath_m", 4}, {"pixels", 4}, {"lines", 6}}),
+             Contains("camera.json") && Contains("coincide"));
+  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}}, {"fov", 3},
+                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+             Contains("fov"));
+}
