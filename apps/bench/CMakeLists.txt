@@ -9,3 +9,6 @@ target_link_libraries(bench_sky_quadrature PRIVATE plenoscene)
 
 add_executable(bench_store bench_store.cpp)
 target_link_libraries(bench_store PRIVATE plenoscene)
+
+add_executable(bench_query bench_query.cpp)
+target_link_libraries(bench_query PRIVATE plenoscene)

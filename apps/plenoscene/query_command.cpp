@@ -39,6 +39,7 @@ std::function<void()> addQueryCommand(CLI::App& app) {
   struct Arguments {
     std::string store, points, output, camera, exr, envi, geotiff, png;
     std::vector<double> wavelengths;
+    double pathTolerance = 1e-4;
     bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
@@ -57,6 +58,10 @@ std::function<void()> addQueryCommand(CLI::App& app) {
       ->needs(camera);
   command->add_option("--wavelengths", args->wavelengths, "Stored wavelengths to query, nm (default: all)")
       ->delimiter(',');
+  command->add_option("--path-tolerance", args->pathTolerance,
+                      "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
+      ->check(CLI::Range(1e-7, 0.1))
+      ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return [command, args] {
     if (!command->parsed()) return;
@@ -72,6 +77,7 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     query.store = &store;
     query.atmosphere = rebuilt.atmosphere.get();
     query.showProgress = !args->quiet;
+    query.pathTolerance = args->pathTolerance;
     if (args->wavelengths.empty()) {
       for (std::size_t c = 0; c < store.description().grid.size(); ++c) query.channels.push_back(c);
     } else {

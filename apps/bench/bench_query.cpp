@@ -1,0 +1,140 @@
+// What `plenoscene query` costs (issue 7) on the default scene's store: a 1024 × 1024
+// pinhole image at 3 wavelengths (target < 1 s) and 10 000-point CSV queries (target
+// < 0.2 s) — a flight line (sensors 300 m up along 200 m, looking at ground and sphere
+// points) and a hemisphere of view directions (sensors 30–60 m away, view zenith 0–60°,
+// every azimuth) — each split into marching, lobe evaluation, path-term tabulation and
+// application; plus the cost of one direct Atmosphere::path call and the first-surface
+// rate; the points again with the path tolerance at 1e-3 instead of 1e-4. Median of 3 runs, side by side in one process. Not a test: times depend on the
+// machine. Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
+#include "core/units.h"
+#include "sensor/image_query.h"
+#include "sensor/pinhole_camera.h"
+#include "sensor/point_query.h"
+#include "sensor/store_atmosphere.h"
+#include "simulate/simulation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace plenoscene;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Run {
+  double total_s;
+  QueryTimes times;
+};
+
+Run medianOf(std::vector<Run> runs) {
+  std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.total_s < b.total_s; });
+  return runs[runs.size() / 2];
+}
+
+void printRow(const std::string& name, const Run& r, double target_s) {
+  const QueryTimes& t = r.times;
+  const PathTableQuality& q = t.pathTable;
+  fmt::print("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} ({} calls, {}×{}×{}×{}) | {:.3f} | {:.1e} / {:.1e} | {} |\n", name,
+             r.total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
+             q.nodes[3], t.pathTerms_s, q.largestTauError, q.largestPathRadianceError,
+             r.total_s < target_s ? fmt::format("< {} s: met", target_s) : fmt::format("< {} s: not met", target_s));
+}
+
+std::string writePoints(const std::filesystem::path& file, bool flightLine) {
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::ofstream out(file);
+  out << "x_m,y_m,z_m,tx_m,ty_m,tz_m\n";
+  for (int i = 0; i < 10000; ++i) {
+    // Targets: ground points, and every fifth a point on the sphere (centre (0, 0, 12), r 2).
+    Vec3d target(10 * unit(random) - 5, 10 * unit(random) - 5, 0);
+    if (i % 5 == 0) target = Vec3d(0, 0, 12) + directionFromAngles(0.5 * kPi * unit(random), 2 * kPi * unit(random)) * 2.0;
+    Vec3d sensor;
+    if (flightLine) {
+      sensor = Vec3d(-100 + 200 * unit(random), 30, 300);
+    } else {
+      const double zenith = radiansFromDegrees(60 * std::sqrt(unit(random)));
+      sensor = target + directionFromAngles(zenith, 2 * kPi * unit(random)) * (30 + 30 * unit(random));
+    }
+    out << fmt::format("{},{},{},{},{},{}\n", sensor.x, sensor.y, sensor.z, target.x, target.y, target.z);
+  }
+  return file.string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "plenoscene_bench_query";
+  std::filesystem::create_directories(folder);
+  std::string storePath = argc > 1 ? argv[1] : "";
+  if (storePath.empty()) {
+    runSimulate("assets/scenes/sphere-over-ground/scene.json", (folder / "default").string(), SimulateOptions{false, false});
+    storePath = (folder / "default" / "lightfield.vdb").string();
+  }
+  auto t = Clock::now();
+  const LightFieldStore store = LightFieldStore::open(storePath);
+  const double open_s = secondsSince(t);
+  t = Clock::now();
+  const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, storePath);
+  const double atmosphere_s = secondsSince(t);
+  SensorQuery query;
+  query.store = &store;
+  query.atmosphere = rebuilt.atmosphere.get();
+  for (std::size_t c = 0; c < std::min<std::size_t>(3, store.description().grid.size()); ++c) query.channels.push_back(c);
+
+  // One direct call, as the path table makes them (a 40 m path).
+  t = Clock::now();
+  for (int i = 0; i < 20; ++i) rebuilt.atmosphere->path(Vec3d(0, 0, 0), Vec3d(25, -25, 20 + 0.01 * i));
+  const double call_ms = secondsSince(t) / 20 * 1e3;
+
+  PinholeSettings s;
+  s.position_m = Vec3d(18, -18, 16);
+  s.lookAt_m = Vec3d(0, 0, 4);
+  s.verticalFov_rad = radiansFromDegrees(45);
+  s.width = s.height = 1024;
+  const PinholeCamera camera(s);
+  const std::string flight = writePoints(folder / "flight_line.csv", true);
+  const std::string hemisphere = writePoints(folder / "hemisphere.csv", false);
+  SensorQuery loose = query;
+  loose.pathTolerance = 1e-3;
+  std::vector<Run> image, line, wide, lineLoose, wideLoose;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    t = Clock::now();
+    QueryTimes times;
+    const SpectralImage picture = renderSensorImage(query, camera, std::nullopt, &times);
+    image.push_back({secondsSince(t), times});
+    t = Clock::now();
+    times = runPointQuery(query, flight, (folder / "flight_line_out.csv").string());
+    line.push_back({secondsSince(t), times});
+    t = Clock::now();
+    times = runPointQuery(query, hemisphere, (folder / "hemisphere_out.csv").string());
+    wide.push_back({secondsSince(t), times});
+    t = Clock::now();
+    times = runPointQuery(loose, flight, (folder / "flight_line_out.csv").string());
+    lineLoose.push_back({secondsSince(t), times});
+    t = Clock::now();
+    times = runPointQuery(loose, hemisphere, (folder / "hemisphere_out.csv").string());
+    wideLoose.push_back({secondsSince(t), times});
+  }
+  const Run img = medianOf(image);
+  fmt::print("Query on {} ({} voxels of {} m, {} {} lobes, {} channels queried); open {:.3f} s, atmosphere rebuilt "
+             "in {:.3f} s; one Atmosphere::path call {:.2f} ms; first surface voxel {:.2f} Mrays/s (2 threads, "
+             "pinhole rays). Median of 3 runs.\n\n",
+             storePath, store.activeVoxels(), store.voxelSize_m(), store.basis().name(), store.basis().order(),
+             query.channels.size(), open_s, atmosphere_s, call_ms, 1e-6 * img.times.rays / img.times.marching_s);
+  fmt::print("| query | total (s, lower is better) | marching (s) | lobes (s) | path table (s) | path terms (s) | "
+             "table error τu / L_path (relative, at its check paths) | target |\n|---|---|---|---|---|---|---|---|\n");
+  printRow("pinhole 1024 × 1024, 3 wavelengths", img, 1.0);
+  printRow("10 000 points, flight line 300 m up (CSV in and out)", medianOf(line), 0.2);
+  printRow("10 000 points, hemisphere 30–60 m (CSV in and out)", medianOf(wide), 0.2);
+  printRow("the flight line, path tolerance 1e-3", medianOf(lineLoose), 0.2);
+  printRow("the hemisphere, path tolerance 1e-3", medianOf(wideLoose), 0.2);
+  return 0;
+}
