@@ -93,6 +93,7 @@ TEST_CASE("at-sensor radiance: a nadir view at zero distance returns each voxel'
   CHECK(surface == 25 * 25);  // every pixel sees the plate or the sphere
   CHECK(exact == surface * C);
   CHECK(worst <= f.lobeError.largest);
+  CHECK(worst <= f.lobeError.rms);  // measured 2.6 % of the peak, against a stated RMS of 4.9 % (RPV lobes, SH 4)
 }
 
 TEST_CASE("at-sensor radiance: a sensor moved away follows Lo·τu + L_path of the atmosphere", "[sensor]") {
