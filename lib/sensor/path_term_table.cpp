@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -149,11 +150,40 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     axes_[k].hi = hi[k];
     axes_[k].nodes = hi[k] - lo[k] > 1e-9 * scale[k] ? 2 : 1;
   }
-  // Resolution per axis first (a quarter of the tolerance each: the four axes' errors
-  // add up), then the tensor grid.
+  // Check paths: evenly spread over the query's paths of non-zero length.
+  std::vector<PathGeometry> checks;
+  std::vector<std::size_t> candidates;
+  const std::size_t stride = std::max<std::size_t>(1, count / (kCheckPaths * 4));
+  for (std::size_t i = stride / 2; i < count; i += stride) {
+    const PathGeometry p = pathOf(i);
+    if ((p.sensor_m - p.surface_m).length() > 0) candidates.push_back(i);
+  }
+  for (std::size_t k = 0; k < kCheckPaths && !candidates.empty(); ++k) {
+    checks.push_back(pathOf(candidates[(k * candidates.size()) / kCheckPaths]));
+  }
+  // The direct calls on the check paths and the resolution of each axis (a quarter of the
+  // tolerance each: the four axes' errors add up) run side by side: each is a handful of
+  // calls, too few to keep both cores busy alone.
+  const std::size_t C = channels_.size();
+  std::vector<double> directTau(checks.size() * C), directL(checks.size() * C);
   std::array<int, 4> resolved{};
-  for (int k = 0; k < 4; ++k) resolved[k] = resolveAxis(atmosphere, k, tolerance / 4);
-  for (int k = 0; k < 4; ++k) axes_[k].nodes = resolved[k];
+  std::array<std::size_t, 4> resolveCalls{};
+  tbb::task_group work;
+  for (int k = 0; k < 4; ++k) {
+    work.run([&, k] { resolved[k] = resolveAxis(atmosphere, k, tolerance / 4, resolveCalls[k]); });
+  }
+  tbb::parallel_for(std::size_t{0}, checks.size(), [&](std::size_t i) {
+    const PathTerms terms = atmosphere.path(checks[i].surface_m + localToWorld_m_, checks[i].sensor_m + localToWorld_m_);
+    for (std::size_t c = 0; c < C; ++c) {
+      directTau[i * C + c] = terms.transmittance[channels_[c]];
+      directL[i * C + c] = terms.radiance[channels_[c]];
+    }
+  });
+  work.wait();
+  for (int k = 0; k < 4; ++k) {
+    axes_[k].nodes = resolved[k];
+    quality_.atmosphereCalls += resolveCalls[k];
+  }
   const auto tensorCalls = [&] {
     std::size_t calls = 1;
     for (const Axis& a : axes_) calls *= static_cast<std::size_t>(a.nodes);
@@ -166,26 +196,6 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     axes_[finest].nodes = (axes_[finest].nodes + 1) / 2;
   }
 
-  // Check paths: evenly spread over the query's paths of non-zero length.
-  std::vector<PathGeometry> checks;
-  std::vector<std::size_t> candidates;
-  const std::size_t stride = std::max<std::size_t>(1, count / (kCheckPaths * 4));
-  for (std::size_t i = stride / 2; i < count; i += stride) {
-    const PathGeometry p = pathOf(i);
-    if ((p.sensor_m - p.surface_m).length() > 0) candidates.push_back(i);
-  }
-  for (std::size_t k = 0; k < kCheckPaths && !candidates.empty(); ++k) {
-    checks.push_back(pathOf(candidates[(k * candidates.size()) / kCheckPaths]));
-  }
-  const std::size_t C = channels_.size();
-  std::vector<double> directTau(checks.size() * C), directL(checks.size() * C);
-  tbb::parallel_for(std::size_t{0}, checks.size(), [&](std::size_t i) {
-    const PathTerms terms = atmosphere.path(checks[i].surface_m + localToWorld_m_, checks[i].sensor_m + localToWorld_m_);
-    for (std::size_t c = 0; c < C; ++c) {
-      directTau[i * C + c] = terms.transmittance[channels_[c]];
-      directL[i * C + c] = terms.radiance[channels_[c]];
-    }
-  });
   quality_.checkedPaths = checks.size();
   quality_.atmosphereCalls += checks.size();
 
@@ -256,7 +266,7 @@ void PathTermTable::valuesAt(const Atmosphere& atmosphere, const std::array<doub
 // values at the n − 1 nodes that 2n − 1 nodes add (Lobatto sets nest, so each level only
 // computes those); n doubles until the relative error of τu and L_path there is below
 // `tolerance` on every line.
-int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double tolerance) {
+int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double tolerance, std::size_t& calls) const {
   const Axis axis = axes_[k];
   if (axis.nodes == 1) return 1;
   const std::size_t C = channels_.size(), Q = 2 * C;
@@ -281,7 +291,7 @@ int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double toler
     x[k] = position(2, task % 2);
     valuesAt(atmosphere, x, &values[task / 2][static_cast<std::size_t>(task % 2) * Q]);
   });
-  quality_.atmosphereCalls += kLines * 2;
+  calls += kLines * 2;
   while (2 * n - 1 <= kMaxNodes) {
     const int m = 2 * n - 1;
     std::vector<std::vector<double>> added(kLines, std::vector<double>(static_cast<std::size_t>(n - 1) * Q));
@@ -291,7 +301,7 @@ int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double toler
       x[k] = position(m, j);
       valuesAt(atmosphere, x, &added[line][static_cast<std::size_t>(task % (n - 1)) * Q]);
     });
-    quality_.atmosphereCalls += static_cast<std::size_t>(kLines * (n - 1));
+    calls += static_cast<std::size_t>(kLines * (n - 1));
     double error = 0;
     for (int line = 0; line < kLines; ++line) {
       for (int i = 0; i + 1 < m; i += 2) {

@@ -68,7 +68,7 @@ class PathTermTable {
   std::array<double, 4> coordinates(const PathGeometry& path, double& length) const;
   void build(const Atmosphere& atmosphere);
   void valuesAt(const Atmosphere& atmosphere, const std::array<double, 4>& x, double* q) const;
-  int resolveAxis(const Atmosphere& atmosphere, int k, double tolerance);
+  int resolveAxis(const Atmosphere& atmosphere, int k, double tolerance, std::size_t& calls) const;
   double nodeOf(const Axis& axis, int j) const;
 
   Vec3d localToWorld_m_;
