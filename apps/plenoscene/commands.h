@@ -19,4 +19,7 @@ std::function<void()> addAtmosphereCommand(CLI::App& app);
 // Adds `inspect` (summary of a light-field store; docs/store-format.md).
 std::function<void()> addInspectCommand(CLI::App& app);
 
+// Adds `study` (accuracy against time: sweeps, CSV, plots, study.md; docs/accuracy.md).
+std::function<void()> addStudyCommand(CLI::App& app);
+
 }  // namespace plenoscene::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       plenoscene::cli::addBrfCommand(app),
       plenoscene::cli::addAtmosphereCommand(app),
       plenoscene::cli::addInspectCommand(app),
+      plenoscene::cli::addStudyCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 #include "core/local_frame.h"
 #include "core/progress.h"
 #include "core/units.h"
+#include "irradiance/cosine_weighted_lattice.h"
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -24,34 +25,6 @@ std::uint64_t splitMix64(std::uint64_t x) {
 }
 
 double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
-// The Fibonacci lattice ((k + ½)/K, k/φ mod 1), shifted per facet by (s1, s2) mod 1 and
-// mapped to the cosine-weighted hemisphere: r = √u1, azimuth 2π·u2 (Malley's method).
-// The shift s2 in u2 is a rotation in azimuth, so the cosine and sine of the unshifted
-// azimuths are computed once and rotated per facet.
-class CosineWeightedLattice {
- public:
-  explicit CosineWeightedLattice(int K) : K_(K) {
-    constexpr double kInverseGoldenRatio = 0.6180339887498949;
-    for (int k = 0; k < K; ++k) {
-      const double u2 = k * kInverseGoldenRatio - std::floor(k * kInverseGoldenRatio);
-      cos_.push_back(std::cos(2 * kPi * u2));
-      sin_.push_back(std::sin(2 * kPi * u2));
-    }
-  }
-
-  Vec3d direction(int k, double s1, double cosShift, double sinShift) const {
-    double u1 = (k + 0.5) / K_ + s1;
-    u1 -= std::floor(u1);
-    const double r = std::sqrt(u1);
-    const double c = cos_[k] * cosShift - sin_[k] * sinShift, s = sin_[k] * cosShift + cos_[k] * sinShift;
-    return {r * c, r * s, std::sqrt(std::max(0.0, 1 - u1))};
-  }
-
- private:
-  int K_;
-  std::vector<double> cos_, sin_;
-};
 
 }  // namespace
 

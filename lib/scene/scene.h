@@ -50,6 +50,12 @@ struct StoreSettings {
   bool halfFloats = false;
 };
 
+// Probe facets of `plenoscene study` named in the scene (study.probes): the facet whose
+// centroid is nearest each world point. Probes not named are chosen from the geometry.
+struct StudySettings {
+  std::vector<std::pair<std::string, Vec3d>> probePoints_m;  // probe key, world point (m)
+};
+
 struct PreviewSettings {
   bool enabled = true;
   int size_px = 640;
@@ -68,6 +74,7 @@ struct Scene {
   BackgroundSettings background;
   PreviewSettings previews;
   StoreSettings store;
+  StudySettings study;
   // Directions toward which `simulate` writes L_o (formula 13): world zenith and
   // azimuth of the direction toward the viewer, radians.
   std::vector<std::pair<double, double>> viewDirections_rad;

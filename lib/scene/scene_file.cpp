@@ -264,6 +264,23 @@ void readOutput(const JsonReader& root, Scene& scene) {
   o.finish();
 }
 
+// study.probes: a world point per probe key (lib/study/probes.h names the keys).
+StudySettings readStudy(const JsonReader& s) {
+  StudySettings study;
+  if (s.has("probes")) {
+    const JsonReader p = s.object("probes");
+    for (const char* key : {"open_ground_m", "below_occluder_m", "occluder_bottom_m", "occluder_top_m"}) {
+      if (!p.has(key)) continue;
+      const std::vector<double> point = p.numbers(key, 3);
+      const std::string name(key);
+      study.probePoints_m.emplace_back(name.substr(0, name.size() - 2), Vec3d(point[0], point[1], point[2]));
+    }
+    p.finish();
+  }
+  s.finish();
+  return study;
+}
+
 }  // namespace
 
 Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory) {
@@ -289,6 +306,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
     accuracy.finish();
   }
   readOutput(root, scene);
+  if (root.has("study")) scene.study = readStudy(root.object("study"));
 
   std::map<std::string, std::uint32_t> materialIds;
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {

@@ -1,0 +1,37 @@
+#include "commands.h"
+
+#include "study/study.h"
+
+#include <fmt/format.h>
+
+#include <memory>
+
+namespace plenoscene::cli {
+
+std::function<void()> addStudyCommand(CLI::App& app) {
+  struct Arguments {
+    std::string scene;
+    std::string output = "study";
+    bool quick = false;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Arguments>();
+  CLI::App* command = app.add_subcommand(
+      "study", "What each accuracy setting costs in time and buys in error: sweeps, CSV, plots, study.md "
+               "(docs/accuracy.md)");
+  command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+  command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
+  command->add_flag("--quick", args->quick, "Fewer and smaller settings (seconds, for tests)");
+  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  return [command, args] {
+    if (!command->parsed()) return;
+    StudyOptions options;
+    options.quick = args->quick;
+    options.showProgress = !args->quiet;
+    const StudyResult result = runStudy(args->scene, args->output, options);
+    fmt::print(stderr, "study: {} files in {}/ ({:.1f} s); report {}/study.md\n", result.files.size(), args->output,
+               result.seconds, args->output);
+  };
+}
+
+}  // namespace plenoscene::cli

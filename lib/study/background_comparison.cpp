@@ -1,0 +1,88 @@
+#include "study/background_comparison.h"
+
+#include "irradiance/exact_transport.h"
+#include "irradiance/gathering_transport.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace plenoscene {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+BackgroundReference buildBackgroundReference(const StudyContext& context) {
+  const Scene& scene = context.scene;
+  BackgroundReference r;
+  StageStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  if (scene.facets.size() <= kExactReferenceFacets) {
+    r.method = "exact pair sum";
+    r.matrix = buildExactTransport(scene, context.tracer, scene.background.nearFieldRatio, stats,
+                                   context.options.showProgress);
+  } else {
+    const int K = 4096;
+    r.method = "gathering, K = " + std::to_string(K);
+    r.matrix = buildGatheringTransport(scene, context.tracer, K, scene.background.seed + 1, stats,
+                                       context.options.showProgress);
+  }
+  r.buildSeconds = secondsSince(start);
+  r.rays = stats.rays;
+  return r;
+}
+
+BackgroundReference buildSceneGathering(const StudyContext& context) {
+  const Scene& scene = context.scene;
+  BackgroundReference r;
+  StageStats stats;
+  const int K = scene.background.raysPerFacet;
+  r.method = fmt::format("gathering, K = {} (the scene's)", K);
+  const auto start = std::chrono::steady_clock::now();
+  r.matrix = buildGatheringTransport(scene, context.tracer, K, scene.background.seed, stats, false);
+  r.buildSeconds = secondsSince(start);
+  r.rays = stats.rays;
+  return r;
+}
+
+OneBounce bounceOnce(const Scene& scene, const TransportMatrix& matrix, const SpectralField& E_dir,
+                     const SpectralField* E_sky) {
+  const std::size_t n = scene.facets.size();
+  const std::string unit = "W m-2 nm-1";
+  OneBounce b{{"E_bkg_sun", unit, scene.grid, n}, {"E_bkg_sky", unit, scene.grid, n},
+              {"E_bkg", unit, scene.grid, n},     {"E_bkg_stderr", unit, scene.grid, n}, 0};
+  std::vector<BounceTerm> terms{{&E_dir, true, &b.sun}};
+  if (E_sky) terms.push_back({E_sky, false, &b.sky});
+  const auto start = std::chrono::steady_clock::now();
+  gatherBounce(scene, matrix, terms, &b.stderr_);  // (6)–(12)
+  b.seconds = secondsSince(start);
+  for (std::size_t i = 0; i < b.total.values.size(); ++i) b.total.values[i] = b.sun.values[i] + b.sky.values[i];
+  return b;
+}
+
+FieldError errorAgainst(const Scene& scene, const SpectralField& E, const SpectralField& reference,
+                        const SpectralField* stderr_, std::size_t c) {
+  FieldError e;
+  for (std::size_t f = 0; f < E.facetCount; ++f) e.largest = std::max(e.largest, double(reference.at(f, c)));
+  if (e.largest <= 0) return e;
+  double area = 0, sum = 0, sumReference = 0;
+  for (std::size_t f = 0; f < E.facetCount; ++f) {
+    const double s = scene.facets.area_m2[f];
+    sum += s * E.at(f, c), sumReference += s * reference.at(f, c);
+    if (reference.at(f, c) <= 0) continue;
+    area += s;
+    e.rms += s * std::pow((E.at(f, c) - reference.at(f, c)) / e.largest, 2);
+    if (stderr_) e.meanStderr += s * stderr_->at(f, c) / e.largest;
+  }
+  e.rms = std::sqrt(e.rms / area);
+  e.meanStderr /= area;
+  e.total = sum / sumReference - 1;
+  return e;
+}
+
+}  // namespace plenoscene

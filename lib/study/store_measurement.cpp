@@ -1,0 +1,180 @@
+#include "study/store_measurement.h"
+
+#include "core/local_frame.h"
+#include "core/units.h"
+#include "store/lightfield_file.h"
+#include "store/lightfield_store.h"
+#include "store/voxel_lobes.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+namespace plenoscene {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
+
+double directRadiance(const StudyContext& context, std::size_t f, const Vec3d& toViewer) {
+  std::vector<float> L(context.scene.grid.size());
+  context.radiance.toward(f, {toViewer}, L.data());  // (13)
+  return L[context.channel];
+}
+
+}  // namespace
+
+QuerySamples sampleQueries(const StudyContext& context, std::size_t facets, std::size_t perFacet) {
+  const FacetTable& table = context.scene.facets;
+  std::vector<std::size_t> valid;
+  for (std::size_t f = 0; f < table.size(); ++f) {
+    if (table.valid[f]) valid.push_back(f);
+  }
+  QuerySamples q;
+  std::mt19937_64 random(20240601);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, valid.size() - 1);
+  for (std::size_t i = 0; i < facets; ++i) {
+    const std::size_t f = valid[pick(random)];
+    const LocalFrame frame = LocalFrame::fromNormal(toDouble(table.normal[f]));
+    // Uniform directions of the upper hemisphere; a few tries for one that is not blocked.
+    for (std::size_t found = 0, tries = 0; found < perFacet && tries < 8 * perFacet; ++tries) {
+      const double z = unit(random), phi = 2 * kPi * unit(random), r = std::sqrt(std::max(0.0, 1 - z * z));
+      const Vec3d d = frame.worldFromLocal(Vec3d(r * std::cos(phi), r * std::sin(phi), z));
+      const Vec3f df(float(d.x), float(d.y), float(d.z));
+      std::uint8_t blocked = 0;
+      context.tracer.occludedFromPoint(rayOriginAbove(table, f), &df, 1, std::numeric_limits<float>::infinity(),
+                                       &blocked);
+      if (blocked) continue;
+      q.samples.push_back({f, d, directRadiance(context, f, d)});
+      ++found;
+    }
+  }
+  for (const Probe& p : context.probes) {
+    const Vec3d n = toDouble(table.normal[p.facet]);
+    q.probes.push_back({p.facet, n, directRadiance(context, p.facet, n)});
+  }
+  return q;
+}
+
+StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basis, double voxelSize_m,
+                              const QuerySamples& queries) {
+  const Scene& scene = context.scene;
+  StoreMeasurement m;
+  auto start = std::chrono::steady_clock::now();
+  const VoxelLobes lobes = buildVoxelLobes(scene, context.radiance, basis, voxelSize_m);
+  m.buildSeconds = secondsSince(start);
+  m.voxels = lobes.voxels.size();
+  m.coefficients = basis.size();
+  m.valueBytesPerVoxel = double((lobes.channels + 1) * basis.size() + 1) * sizeof(float);
+
+  StoreDescription d;
+  d.grid = scene.grid;
+  d.basis = basis.name();
+  d.order = basis.order();
+  d.origin_m = scene.mesh.origin_m;
+  d.crs = scene.crs;
+  d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
+  d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
+  d.atmosphere = scene.atmosphere->description();
+  d.settings = {{"scene", scene.file}, {"written_by", "plenoscene study"}, {"voxel_size_m", voxelSize_m}};
+  d.halfFloats = scene.store.halfFloats;
+  const std::string path =
+      (std::filesystem::path(context.scratchDirectory) / fmt::format("{}{}_{:g}m.vdb", basis.name(), basis.order(), voxelSize_m))
+          .string();
+  start = std::chrono::steady_clock::now();
+  writeLightField(path, lobes, d);
+  m.writeSeconds = secondsSince(start);
+  m.fileBytes = double(std::filesystem::file_size(path));
+
+  {
+    const LightFieldStore store = LightFieldStore::open(path);
+    const LightFieldStore::Accessor accessor = store.accessor();
+    const auto query = [&](const QuerySample& s) {
+      return accessor.radiance(toDouble(scene.facets.centroid_m[s.facet]), s.toViewer, context.channel);
+    };
+    double squares = 0, directSquares = 0;
+    std::vector<double> deviations;
+    for (const QuerySample& s : queries.samples) {
+      const std::optional<double> L = query(s);
+      if (!L) ++m.queryMisses;
+      const double e = L.value_or(0.0) - s.direct;
+      squares += e * e;
+      directSquares += s.direct * s.direct;
+      deviations.push_back(std::abs(e));
+    }
+    const double rmsDirect = std::sqrt(directSquares / std::max<std::size_t>(1, queries.samples.size()));
+    if (rmsDirect > 0) {
+      m.queryRms = std::sqrt(squares / queries.samples.size()) / rmsDirect;
+      std::sort(deviations.begin(), deviations.end());
+      m.query95 = deviations[std::min(deviations.size() - 1, deviations.size() * 95 / 100)] / rmsDirect;
+    }
+    for (const QuerySample& s : queries.probes) {
+      const double L = query(s).value_or(0.0);
+      m.probeValue.push_back(L);
+      m.probeError.push_back(s.direct > 0 ? L / s.direct - 1 : (rmsDirect > 0 ? L / rmsDirect : 0.0));
+    }
+  }
+  std::filesystem::remove(path);
+  const bool quick = context.options.quick;
+  const std::size_t checked = quick ? 200 : 800;
+  m.lobeError = measureLobeError(scene, context.radiance, basis, lobes, std::max<std::size_t>(1, m.voxels / checked),
+                                 quick ? 64 : 128);
+  return m;
+}
+
+std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes) {
+  std::vector<std::string> h{"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes", "file_bytes_per_voxel",
+                             "lobe_rms_error", "lobe_largest_error", "query_rms_error", "query_p95_error", "query_misses"};
+  for (const Probe& p : probes) h.insert(h.end(), {p.key + "_L", p.key + "_relative_error"});
+  h.insert(h.end(), {"build_seconds", "write_seconds"});
+  return h;
+}
+
+std::vector<StudyTable::Cell> storeCsvCells(const StoreMeasurement& m) {
+  using T = StudyTable;
+  std::vector<T::Cell> cells{T::number(double(m.voxels)), T::number(double(m.coefficients)),
+                             T::number(m.valueBytesPerVoxel), T::number(m.fileBytes),
+                             T::number(m.fileBytes / double(std::max<std::size_t>(1, m.voxels))),
+                             T::number(m.lobeError.rms), T::number(m.lobeError.largest), T::number(m.queryRms),
+                             T::number(m.query95), T::number(double(m.queryMisses))};
+  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
+    cells.insert(cells.end(), {T::number(m.probeValue[i]), T::number(m.probeError[i])});
+  }
+  cells.insert(cells.end(), {T::number(m.buildSeconds), T::number(m.writeSeconds)});
+  return cells;
+}
+
+std::vector<std::string> storeShownHeaders(const std::vector<Probe>& probes) {
+  std::vector<std::string> h{"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
+                             "lobe RMS error (largest)", "query RMS error (95 %)", "misses"};
+  for (const Probe& p : probes) h.push_back("L " + p.label + " (error)");
+  h.push_back("fit + write (s)");
+  return h;
+}
+
+std::vector<StudyTable::Cell> storeShownCells(const StoreMeasurement& m) {
+  using T = StudyTable;
+  const double perVoxel = m.fileBytes / double(std::max<std::size_t>(1, m.voxels));
+  std::vector<T::Cell> cells{T::number(double(m.voxels), "{:.0f}"), T::number(double(m.coefficients), "{:.0f}"),
+                             T::text(fmt::format("{:.0f}, {:.0f}", m.valueBytesPerVoxel, perVoxel)),
+                             T::number(m.fileBytes / 1e6, "{:.2f}"),
+                             T::text(fmt::format("{:.2f} % ({:.0f} %)", 100 * m.lobeError.rms, 100 * m.lobeError.largest)),
+                             T::text(fmt::format("{:.2f} % ({:.1f} %)", 100 * m.queryRms, 100 * m.query95)),
+                             T::number(double(m.queryMisses), "{:.0f}")};
+  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
+    cells.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", m.probeValue[i], m.probeError[i])));
+  }
+  cells.push_back(T::number(m.buildSeconds + m.writeSeconds, "{:.2f}"));
+  return cells;
+}
+
+}  // namespace plenoscene
