@@ -7,6 +7,7 @@
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
 #include "simulate/simulation.h"
+#include "study/background_comparison.h"
 
 #include <fmt/format.h>
 
@@ -27,33 +28,6 @@ double secondsOf(const std::function<void()>& work) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-struct Error {
-  double rms = 0;        // area-weighted RMS of (E − E_ref) / max E_ref, over facets with E_ref > 0
-  double total = 0;      // relative error of Σ s·E over the scene
-  double meanStderr = 0; // area-weighted mean of the stated standard error / max E_ref
-};
-
-Error errorAgainst(const Scene& scene, const SpectralField& E, const SpectralField& reference,
-                   const SpectralField* stderr_) {
-  const std::size_t c = scene.grid.size() / 2;
-  double largest = 0;
-  for (std::size_t f = 0; f < E.facetCount; ++f) largest = std::max(largest, double(reference.at(f, c)));
-  Error e;
-  double area = 0, sum = 0, sumReference = 0;
-  for (std::size_t f = 0; f < E.facetCount; ++f) {
-    const double s = scene.facets.area_m2[f];
-    sum += s * E.at(f, c), sumReference += s * reference.at(f, c);
-    if (reference.at(f, c) <= 0) continue;
-    area += s;
-    e.rms += s * std::pow((E.at(f, c) - reference.at(f, c)) / largest, 2);
-    if (stderr_) e.meanStderr += s * stderr_->at(f, c) / largest;
-  }
-  e.rms = std::sqrt(e.rms / area);
-  e.meanStderr /= area;
-  e.total = sum / sumReference - 1;
-  return e;
-}
-
 void row(const std::string& figure, double value, const std::string& unit, const std::string& better,
          const std::string& note = "") {
   fmt::print("| {:<58} | {:>11.4g} | {:<8} | {:<6} | {} |\n", figure, value, unit, better, note);
@@ -71,13 +45,9 @@ int main(int argc, char** argv) {
     return computeIrradiance(noBackground, tracer, false);
   }();
   const std::size_t n = scene.facets.size();
-  const auto oneBounce = [&](const TransportMatrix& m, bool sky, SpectralField* stderr_) {
-    SpectralField sun("E_bkg_sun", "", scene.grid, n), skyPart("E_bkg_sky", "", scene.grid, n);
-    std::vector<BounceTerm> terms{{&light.E_dir, true, &sun}};
-    if (sky) terms.push_back({&light.E_sky, false, &skyPart});
-    gatherBounce(scene, m, terms, stderr_);
-    for (std::size_t i = 0; i < sun.values.size(); ++i) sun.values[i] += skyPart.values[i];
-    return sun;
+  const std::size_t channel = scene.grid.size() / 2;
+  const auto oneBounce = [&](const TransportMatrix& m, bool sky) {
+    return bounceOnce(scene, m, light.E_dir, sky ? &light.E_sky : nullptr);
   };
 
   fmt::print("Default scene: {} facets, {} wavelengths; errors at {} against the exact pair sum, one bounce\n\n", n,
@@ -89,7 +59,7 @@ int main(int argc, char** argv) {
   TransportMatrix exact;
   const double exactBuild_s = secondsOf([&] { exact = buildExactTransport(scene, tracer, scene.background.nearFieldRatio, exactStats, false); });
   SpectralField reference;
-  const double exactGather_s = secondsOf([&] { reference = oneBounce(exact, true, nullptr); });
+  const double exactGather_s = secondsOf([&] { reference = oneBounce(exact, true).total; });
   row("exact pair sum: build (pair tests + visibility rays)", exactBuild_s, "s", "lower",
       fmt::format("{} rays, {} pairs culled", exactStats.rays, exactStats.raysSkipped));
   row("exact pair sum: one bounce through the stored matrix", exactGather_s, "s", "lower",
@@ -103,9 +73,9 @@ int main(int argc, char** argv) {
     StageStats stats;
     TransportMatrix m;
     const double build_s = secondsOf([&] { m = buildGatheringTransport(scene, tracer, K, 1, stats, false); });
-    SpectralField E, se("se", "", scene.grid, n);
-    const double gather_s = secondsOf([&] { E = oneBounce(m, true, &se); });
-    const Error e = errorAgainst(scene, E, reference, &se);
+    OneBounce b;
+    const double gather_s = secondsOf([&] { b = oneBounce(m, true); });
+    const FieldError e = errorAgainst(scene, b.total, reference, &b.stderr_, channel);
     row(fmt::format("gathering K = {}: trace + one bounce", K), build_s + gather_s, "s", "lower",
         fmt::format("{:.1f} Mrays/s; {} entries", stats.rays / build_s / 1e6, m.entries()));
     row(fmt::format("gathering K = {}: RMS error / max E_bkg", K), e.rms, "", "lower",
@@ -115,8 +85,8 @@ int main(int argc, char** argv) {
 
   // Sky via background: on shared rays, the sky part is one more spectrum per hit.
   SpectralField withSky, sunOnly;
-  const double sky_s = secondsOf([&] { withSky = oneBounce(gather256, true, nullptr); });
-  const double sun_s = secondsOf([&] { sunOnly = oneBounce(gather256, false, nullptr); });
+  const double sky_s = secondsOf([&] { withSky = oneBounce(gather256, true).total; });
+  const double sun_s = secondsOf([&] { sunOnly = oneBounce(gather256, false).total; });
   // Area-weighted share of the sky part in E_bkg, per material (the paper's Fig. 7 is the sphere's).
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
     double skyPart = 0, total = 0;

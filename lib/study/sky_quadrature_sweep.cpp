@@ -102,11 +102,11 @@ SkyQuadratureSweep runSkyQuadratureSweep(const StudyContext& context) {
   // Adaptive refinement far finer than any row, checked on another cell grid.
   const AdaptiveSkySettings fine{quick ? 32 : 64, quick ? 128 : 256, quick ? 5 : 7, 10};
   const AdaptiveSkySettings check{quick ? 24 : 48, quick ? 96 : 192, quick ? 4 : 6, 10};
-  const SkySampling open{QuadratureRule::GaussLegendre, quick ? 200 : 400, quick ? 800 : 1600};
-  const SkySampling openCheck{QuadratureRule::Rectangle, open.zenithSamples, open.azimuthSamples};
+  const SkySampling openRule{QuadratureRule::GaussLegendre, quick ? 200 : 400, quick ? 800 : 1600};
+  const SkySampling openCheck{QuadratureRule::Rectangle, openRule.zenithSamples, openRule.azimuthSamples};
   sweep.referenceMethod = "adaptive " + fine.description();
   sweep.checkMethod = "adaptive " + check.description();
-  sweep.openReferenceMethod = fmt::format("gauss {} x {}, V = 1", open.zenithSamples, open.azimuthSamples);
+  sweep.openReferenceMethod = fmt::format("gauss {} x {}, V = 1", openRule.zenithSamples, openRule.azimuthSamples);
   sweep.openCheckMethod = fmt::format("rectangle {} x {}, V = 1", openCheck.zenithSamples, openCheck.azimuthSamples);
   std::vector<float> E(scene.grid.size());
   AdaptiveSkyIntegrator reference(scene, context.tracer, fine), referenceCheck(scene, context.tracer, check);
@@ -116,7 +116,7 @@ SkyQuadratureSweep runSkyQuadratureSweep(const StudyContext& context) {
     referenceCheck.integrate(p.facet, E.data());
     sweep.referenceCheck.push_back(E[c]);
   }
-  skyAtFacet(scene, empty, openFacet, SkyQuadrature::make(open), E);
+  skyAtFacet(scene, empty, openFacet, SkyQuadrature::make(openRule), E);
   sweep.openReference = E[c];
   skyAtFacet(scene, empty, openFacet, SkyQuadrature::make(openCheck), E);
   sweep.openReferenceCheck = E[c];
