@@ -52,7 +52,7 @@ StudySection BackgroundEstimatorSweep::section() const {
   StudySection section;
   section.title = "Background estimator (formulas 6–12, one bounce)";
   std::vector<std::string> headers{"estimator", "K"};
-  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg", p.key + "_relative_error"});
+  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_relative_error"});
   headers.insert(headers.end(), {"rms_error_over_max", "total_error", "mean_stated_stderr_over_max", "rays",
                                  "matrix_entries", "wall_seconds"});
   StudyTable csv(headers);

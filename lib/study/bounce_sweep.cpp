@@ -104,7 +104,7 @@ StudySection BounceSweep::section() const {
   StudySection section;
   section.title = "Background bounces";
   std::vector<std::string> headers{"bounces"};
-  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg", p.key + "_relative_error"});
+  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_relative_error"});
   headers.insert(headers.end(), {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here",
                                  "wall_seconds"});
   StudyTable csv(headers);

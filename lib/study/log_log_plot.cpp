@@ -135,14 +135,23 @@ void drawLegend(cairo_t* cr, const std::vector<PlotSeries>& series) {
   }
 }
 
+bool drawable(double x, double y) { return x > 0 && y > 0 && std::isfinite(x) && std::isfinite(y); }
+
 }  // namespace
 
-void writeLogLogPlot(const std::string& path, const LogLogPlot& plot) {
+void writeLogLogPlot(const std::string& path, const LogLogPlot& given) {
+  // Series without a point to draw (e.g. errors that are all 0) are left out of the legend too.
+  LogLogPlot plot = given;
+  plot.series.clear();
   std::vector<double> xs, ys;
-  for (const PlotSeries& s : plot.series) {
+  for (const PlotSeries& s : given.series) {
+    bool any = false;
     for (const auto& [x, y] : s.points) {
-      if (x > 0 && y > 0 && std::isfinite(x) && std::isfinite(y)) xs.push_back(x), ys.push_back(y);
+      if (!drawable(x, y)) continue;
+      xs.push_back(x), ys.push_back(y);
+      any = true;
     }
+    if (any) plot.series.push_back(s);
   }
   const Decades dx = decadesOf(xs), dy = decadesOf(ys);
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
@@ -172,7 +181,7 @@ void writeLogLogPlot(const std::string& path, const LogLogPlot& plot) {
     bool drawing = false;
     std::vector<std::pair<double, double>> onCanvas;
     for (const auto& [x, y] : plot.series[s].points) {
-      if (!(x > 0 && y > 0 && std::isfinite(x) && std::isfinite(y))) {
+      if (!drawable(x, y)) {
         drawing = false;  // a gap where a point cannot be drawn
         continue;
       }

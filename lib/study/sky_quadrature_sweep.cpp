@@ -162,9 +162,9 @@ StudySection SkyQuadratureSweep::section() const {
   // Full rows for tools.
   std::vector<std::string> headers{"rule", "samples", "layout", "zenith_nodes"};
   for (const Probe& p : probes) {
-    for (const char* what : {"E_sky", "relative_error", "rays"}) headers.push_back(fmt::format("{}_{}", p.key, what));
+    for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "rays"}) headers.push_back(fmt::format("{}_{}", p.key, what));
   }
-  for (const char* what : {"E_sky", "relative_error", "directions"}) headers.push_back(fmt::format("open_v1_{}", what));
+  for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "directions"}) headers.push_back(fmt::format("open_v1_{}", what));
   headers.insert(headers.end(), {"mean_rays_per_facet", "wall_seconds_all_facets"});
   StudyTable csv(headers);
   std::vector<std::string> shortHeaders{"rule", "N", "layout"};
@@ -191,7 +191,8 @@ StudySection SkyQuadratureSweep::section() const {
   }
   section.csvFiles.emplace_back("sky_quadrature.csv", csv);
 
-  StudyTable references({"probe", "facet", "reference E_sky", "method", "check", "check method", "relative difference"});
+  StudyTable references({"probe", "facet", "reference E_sky (W m-2 nm-1)", "method", "check (W m-2 nm-1)", "check method",
+                          "relative difference"});
   for (std::size_t i = 0; i < probes.size(); ++i) {
     references.addRow({T::text(probes[i].label), T::number(double(probes[i].facet), "{:.0f}"),
                        T::number(reference[i], "{:.7g}"), T::text(referenceMethod), T::number(referenceCheck[i], "{:.7g}"),

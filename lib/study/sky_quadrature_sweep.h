@@ -28,7 +28,7 @@ struct SkySweepRow {
   std::string series;  // the rule family: one line per series in the plots and the order table
   long samples = 0;    // nominal count N (base cells for the adaptive rule)
   std::string layout;  // e.g. "6 x 30", "lattice", "6 x 30, depth 3"
-  int zenithNodes = 0; // n_θ, or rings of the equal-area rules; 0 for the lattice
+  int zenithNodes = 0;  // n_θ of the product rule or cells; 0 for the lattice
   std::vector<SkySweepValue> probes;  // per probe, true visibility
   SkySweepValue open;                 // first probe, V = 1
   double meanRaysPerFacet = 0;

@@ -62,7 +62,7 @@ StudySection SkyViaBackgroundSweep::section() const {
   section.title = "Sky via background";
   std::vector<std::string> headers{"estimator", "sky_via_background"};
   for (const Probe& p : probes) {
-    headers.insert(headers.end(), {p.key + "_E_bkg", p.key + "_sky_share", p.key + "_relative_error"});
+    headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_sky_share", p.key + "_relative_error"});
   }
   headers.insert(headers.end(), {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"});
   StudyTable csv(headers);

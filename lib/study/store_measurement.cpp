@@ -134,7 +134,7 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
 std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes) {
   std::vector<std::string> h{"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes", "file_bytes_per_voxel",
                              "lobe_rms_error", "lobe_largest_error", "query_rms_error", "query_p95_error", "query_misses"};
-  for (const Probe& p : probes) h.insert(h.end(), {p.key + "_L", p.key + "_relative_error"});
+  for (const Probe& p : probes) h.insert(h.end(), {p.key + "_L_W_m-2_sr-1_nm-1", p.key + "_relative_error"});
   h.insert(h.end(), {"build_seconds", "write_seconds"});
   return h;
 }

@@ -106,8 +106,9 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string md = fmt::format(
       "# Accuracy study: {}\n\n"
-      "`plenoscene study {}`{}: {} facets, {} channels; values and errors at {}. Every error is against a "
-      "reference computed in the same run (each section names it). Whole study: {:.1f} s.\n\n"
+      "`plenoscene study {}`{}: {} facets, {} channels; values and errors at {} (irradiance E in W m-2 nm-1, "
+      "radiance L in W m-2 sr-1 nm-1, errors relative). Every error is against a reference computed in the same run "
+      "(each section names it). Whole study: {:.1f} s.\n\n"
       "Timings are wall times on a machine with {} hardware threads that was shared with other jobs: compare "
       "times within one run, and read them as ratios, not as absolute speeds.\n\n"
       "## Probe facets\n\n{}\n",
