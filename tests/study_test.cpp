@@ -155,9 +155,9 @@ TEST_CASE("Study: the open facet's error falls with samples at each rule's known
 TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep", "[study]") {
   const Study& s = quickStudy();
   const std::filesystem::path out = s.folder.path() / "out";
-  for (const char* csv : {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv",
-                          "background_estimator.csv", "bounces.csv", "sky_via_background.csv",
-                          "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv"}) {
+  for (const char* csv :
+       {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv", "background_estimator.csv",
+        "bounces.csv", "sky_via_background.csv", "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv"}) {
     CAPTURE(csv);
     const std::string text = read(out / csv);
     std::size_t lines = 0;

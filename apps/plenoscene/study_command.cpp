@@ -16,9 +16,10 @@ std::function<void()> addStudyCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
-  CLI::App* command = app.add_subcommand(
-      "study", "What each accuracy setting costs in time and buys in error: sweeps, CSV, plots, study.md "
-               "(docs/accuracy.md)");
+  CLI::App* command =
+      app.add_subcommand("study",
+                         "What each accuracy setting costs in time and buys in error: sweeps, CSV, plots, study.md "
+                         "(docs/accuracy.md)");
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
   command->add_flag("--quick", args->quick, "Fewer and smaller settings (seconds, for tests)");

@@ -80,15 +80,17 @@ class CornerTable {
   std::size_t count_ = 0;
 };
 
-
-// Directions, weights and "leave out" flags for one sky accumulator.
+// Directions and weights for one sky accumulator (V is in the weights: nothing is left out).
 struct Nodes {
   std::vector<Vec3d> directions;
   std::vector<double> weights;
-  std::vector<std::uint8_t> leftOut;
-  void clear() { directions.clear(), weights.clear(), leftOut.clear(); }
-  void add(const Vec3d& d, double w, bool out) { directions.push_back(d), weights.push_back(w), leftOut.push_back(out); }
-  void sumInto(SkyAccumulator& a) const { a.addVisible(directions.data(), weights.data(), leftOut.data(), directions.size()); }
+  std::vector<std::uint8_t> noneLeftOut;
+  void clear() { directions.clear(), weights.clear(); }
+  void add(const Vec3d& d, double w) { directions.push_back(d), weights.push_back(w); }
+  void sumInto(SkyAccumulator& a) {
+    noneLeftOut.assign(directions.size(), 0);
+    a.addVisible(directions.data(), weights.data(), noneLeftOut.data(), directions.size());
+  }
 };
 
 }  // namespace
@@ -121,9 +123,9 @@ struct AdaptiveSkyIntegrator::Impl {
   int depth, shift;  // R = 2^shift fine steps per base cell side
   int edgeSteps;
   std::int64_t R, A, B;
-  double stepTheta, stepPhi;  // rad per fine step
+  double stepTheta, stepPhi;                                    // rad per fine step
   std::vector<std::pair<double, double>> thetaTable, phiTable;  // sin, cos at half-steps
-  std::vector<Vec3d> cornerDirections;  // base corners, facet frame: (rings + 1) × sectors
+  std::vector<Vec3d> cornerDirections;                          // base corners, facet frame: (rings + 1) × sectors
   SkyQuadrature openRule;                // Gauss n_θ × n_φ, for the sky as if nothing blocked it
   std::vector<std::int8_t> baseCorners;  // 1 blocked, 0 not (sky or no sky), −1 unknown, −2 asked for
   CornerTable fineCorners;
@@ -141,9 +143,11 @@ struct AdaptiveSkyIntegrator::Impl {
 
   Impl(const Scene& scene_, const RayTracer& tracer_, const AdaptiveSkySettings& settings)
       : scene(scene_), tracer(tracer_), sky(scene_.atmosphere->sky()) {
-    if (settings.zenithCells < 1 || settings.azimuthCells < 1 || settings.maxDepth < 0 || settings.maxDepth > 20) {
-      throw InputError(fmt::format("adaptive sky rule: expected cells >= 1 and a depth in [0, 20], got {}",
-                                   settings.description()));
+    if (settings.zenithCells < 1 || settings.azimuthCells < 1 || settings.maxDepth < 0 || settings.maxDepth > 20 ||
+        settings.edgeSteps < 0 || settings.edgeSteps > 30) {
+      throw InputError(fmt::format(
+          "adaptive sky rule: expected cells >= 1, a depth in [0, 20] and edge steps in [0, 30], got {}",
+          settings.description()));
     }
     rings = std::size_t(settings.zenithCells), sectors = std::size_t(settings.azimuthCells);
     depth = shift = settings.maxDepth;
@@ -155,10 +159,12 @@ struct AdaptiveSkyIntegrator::Impl {
         const double theta = std::min(0.5 * double(i) * stepTheta, kHighestCornerZenith);
         thetaTable.emplace_back(std::sin(theta), std::cos(theta));
       }
-      for (std::int64_t j = 0; j < 2 * B; ++j) phiTable.emplace_back(std::sin(0.5 * double(j) * stepPhi), std::cos(0.5 * double(j) * stepPhi));
+      for (std::int64_t j = 0; j < 2 * B; ++j)
+        phiTable.emplace_back(std::sin(0.5 * double(j) * stepPhi), std::cos(0.5 * double(j) * stepPhi));
     }
     for (std::size_t i = 0; i <= rings; ++i) {
-      for (std::size_t j = 0; j < sectors; ++j) cornerDirections.push_back(cornerLocal(std::int64_t(i) * R, std::int64_t(j) * R));
+      for (std::size_t j = 0; j < sectors; ++j)
+        cornerDirections.push_back(cornerLocal(std::int64_t(i) * R, std::int64_t(j) * R));
     }
     openRule = SkyQuadrature::make({QuadratureRule::GaussLegendre, settings.zenithCells, settings.azimuthCells});
     baseCorners.resize((rings + 1) * sectors);
@@ -196,7 +202,8 @@ struct AdaptiveSkyIntegrator::Impl {
     if (b >= B) b -= B;
     if (a == 0) return baseCorners[0];
     const std::int64_t fine = R - 1;
-    if ((a & fine) == 0 && (b & fine) == 0) return baseCorners[std::size_t(a >> shift) * sectors + std::size_t(b >> shift)];
+    if ((a & fine) == 0 && (b & fine) == 0)
+      return baseCorners[std::size_t(a >> shift) * sectors + std::size_t(b >> shift)];
     return fineCorners[std::uint64_t(a) * std::uint64_t(B) + std::uint64_t(b)];
   }
 
@@ -214,8 +221,8 @@ struct AdaptiveSkyIntegrator::Impl {
     traced.clear();
     for (const auto& [a, b] : pending) {
       const bool base = (a & (R - 1)) == 0 && (b & (R - 1)) == 0;
-      const Vec3d d = frame.worldFromLocal(base ? cornerDirections[std::size_t(a >> shift) * sectors + std::size_t(b >> shift)]
-                                                : cornerLocal(a, b));
+      const Vec3d d = frame.worldFromLocal(
+          base ? cornerDirections[std::size_t(a >> shift) * sectors + std::size_t(b >> shift)] : cornerLocal(a, b));
       if (!sky.covers(d)) {
         corner(a, b) = 0;
         continue;
@@ -224,8 +231,8 @@ struct AdaptiveSkyIntegrator::Impl {
       traced.emplace_back(a, b);
     }
     occluded.resize(rayDirections.size());
-    tracer.occludedFromPoint(origin, rayDirections.data(), rayDirections.size(),
-                             std::numeric_limits<float>::infinity(), occluded.data());
+    tracer.occludedFromPoint(origin, rayDirections.data(), rayDirections.size(), std::numeric_limits<float>::infinity(),
+                             occluded.data());
     for (std::size_t k = 0; k < traced.size(); ++k) corner(traced[k].first, traced[k].second) = occluded[k] ? 1 : 0;
     pending.clear();
     return rayDirections.size();
@@ -234,7 +241,7 @@ struct AdaptiveSkyIntegrator::Impl {
   // A hidden share of a last-level cell, with Ls at its centre, to be taken off the open sky.
   void addHidden(const Cell& cell, double share) {
     const Vec3d d = frame.worldFromLocal(centre(cell));
-    if (sky.covers(d)) blockedNodes.add(d, -share * measure(cell), false);
+    if (sky.covers(d)) blockedNodes.add(d, -share * measure(cell));
   }
 
   // A cell whose corners agree is hidden or not. A hidden one is integrated by 2 × 2
@@ -247,7 +254,7 @@ struct AdaptiveSkyIntegrator::Impl {
       const double theta = (double(cell.a) + da) * stepTheta;
       for (double db : {offset, side - offset}) {
         const Vec3d d = frame.worldFromLocal(directionFromAngles(theta, (double(cell.b) + db) * stepPhi));
-        if (sky.covers(d)) blockedNodes.add(d, -halfTheta * halfPhi * std::cos(theta) * std::sin(theta), false);
+        if (sky.covers(d)) blockedNodes.add(d, -halfTheta * halfPhi * std::cos(theta) * std::sin(theta));
       }
     }
   }
@@ -264,14 +271,19 @@ struct AdaptiveSkyIntegrator::Impl {
   };
   static SideStart sideOf(const Cell& leaf, int k) {
     switch (k) {
-      case 0: return {leaf.a, leaf.b, false};
-      case 1: return {leaf.a + 1, leaf.b, true};
-      case 2: return {leaf.a, leaf.b + 1, false};
-      default: return {leaf.a, leaf.b, true};
+      case 0:
+        return {leaf.a, leaf.b, false};
+      case 1:
+        return {leaf.a + 1, leaf.b, true};
+      case 2:
+        return {leaf.a, leaf.b + 1, false};
+      default:
+        return {leaf.a, leaf.b, true};
     }
   }
   std::array<std::int8_t, 4> cornersOf(const Cell& leaf) {  // counter-clockwise from (a, b)
-    return {corner(leaf.a, leaf.b), corner(leaf.a + 1, leaf.b), corner(leaf.a + 1, leaf.b + 1), corner(leaf.a, leaf.b + 1)};
+    return {corner(leaf.a, leaf.b), corner(leaf.a + 1, leaf.b), corner(leaf.a + 1, leaf.b + 1),
+            corner(leaf.a, leaf.b + 1)};
   }
   Vec3d sidePoint(const Crossing& c, double t) const {
     const double a = double(c.a) + (c.alongPhi ? 0 : t), b = double(c.b) + (c.alongPhi ? t : 0);
@@ -346,7 +358,7 @@ struct AdaptiveSkyIntegrator::Impl {
     openNodes.clear();
     for (std::size_t k = 0; k < openRule.size(); ++k) {
       const Vec3d d = frame.worldFromLocal(openRule.localDirections[k]);
-      if (sky.covers(d)) openNodes.add(d, openRule.weights[k], false);
+      if (sky.covers(d)) openNodes.add(d, openRule.weights[k]);
     }
   }
 
@@ -400,7 +412,7 @@ struct AdaptiveSkyIntegrator::Impl {
     rays += locateEdges(origin);
     for (const Cell& leaf : mixedLeaves) emitMixed(leaf);
     collectOpenSky();
-    openNodes.sumInto(*openSum);  // (4), (5) with V = 1 ...
+    openNodes.sumInto(*openSum);        // (4), (5) with V = 1 ...
     blockedNodes.sumInto(*blockedSum);  // ... less Ls·cos θ dω where geometry hides the sky
     openSum->finish(out);
     blockedSum->finish(blockedSpectrum.data());

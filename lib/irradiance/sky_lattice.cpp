@@ -9,7 +9,8 @@
 namespace plenoscene {
 
 SkyQuadrature makeFibonacciSkyQuadrature(int directions) {
-  if (directions < 1) throw InputError("Fibonacci sky rule: expected at least 1 direction, got " + std::to_string(directions));
+  if (directions < 1)
+    throw InputError("Fibonacci sky rule: expected at least 1 direction, got " + std::to_string(directions));
   const CosineWeightedLattice lattice(directions);
   SkyQuadrature q;
   for (int k = 0; k < directions; ++k) {

@@ -54,8 +54,11 @@ OneBounce bounceOnce(const Scene& scene, const TransportMatrix& matrix, const Sp
                      const SpectralField* E_sky) {
   const std::size_t n = scene.facets.size();
   const std::string unit = "W m-2 nm-1";
-  OneBounce b{{"E_bkg_sun", unit, scene.grid, n}, {"E_bkg_sky", unit, scene.grid, n},
-              {"E_bkg", unit, scene.grid, n},     {"E_bkg_stderr", unit, scene.grid, n}, 0};
+  OneBounce b{{"E_bkg_sun", unit, scene.grid, n},
+              {"E_bkg_sky", unit, scene.grid, n},
+              {"E_bkg", unit, scene.grid, n},
+              {"E_bkg_stderr", unit, scene.grid, n},
+              0};
   std::vector<BounceTerm> terms{{&E_dir, true, &b.sun}};
   if (E_sky) terms.push_back({E_sky, false, &b.sky});
   const auto start = std::chrono::steady_clock::now();

@@ -30,12 +30,18 @@ BackgroundEstimatorSweep runBackgroundEstimatorSweep(const StudyContext& context
     }
     sweep.rows.push_back(row);
   };
-  addRow({reference.method, 0, {}, {}, {}, reference.rays, reference.matrix.entries(),
+  addRow({reference.method,
+          0,
+          {},
+          {},
+          {},
+          reference.rays,
+          reference.matrix.entries(),
           reference.buildSeconds + referenceBounce.seconds},
          referenceBounce);
 
-  const std::vector<int> Ks = context.options.quick ? std::vector<int>{16, 64, 256}
-                                                    : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
+  const std::vector<int> Ks =
+      context.options.quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 32, 64, 128, 256, 512, 1024};
   Progress progress("study: background estimators", Ks.size(), context.options.showProgress);
   for (int K : Ks) {
     StageStats stats;
@@ -79,8 +85,11 @@ StudySection BackgroundEstimatorSweep::section() const {
   }
   section.csvFiles.emplace_back("background_estimator.csv", csv);
 
-  LogLogPlot plot{"background_estimator_time.png", "E_bkg by gathering against the " + referenceMethod + ", " + channelLabel,
-                  "wall time, matrix + one bounce (s)", "error", {}};
+  LogLogPlot plot{"background_estimator_time.png",
+                  "E_bkg by gathering against the " + referenceMethod + ", " + channelLabel,
+                  "wall time, matrix + one bounce (s)",
+                  "error",
+                  {}};
   PlotSeries rms{"RMS over facets / max E_bkg", {}}, stated{"stated standard error / max", {}};
   std::vector<PlotSeries> atProbes;
   for (const Probe& p : probes) atProbes.push_back({"|error| " + p.label, {}});

@@ -12,7 +12,7 @@ namespace plenoscene {
 
 struct BackgroundEstimatorRow {
   std::string estimator;
-  int raysPerFacet = 0;  // K; 0 for the exact pair sum
+  int raysPerFacet = 0;              // K; 0 for the exact pair sum
   std::vector<double> value, error;  // per probe: E_bkg (W m-2 nm-1), error relative to the reference
   FieldError scene;                  // over all facets
   std::uint64_t rays = 0;

@@ -22,8 +22,8 @@ struct Bounce {
   SpectralField sun, sky;
 };
 
-Bounce next(const Scene& scene, const TransportMatrix& m, const SpectralField& sunBefore, const SpectralField& skyBefore,
-            bool first) {
+Bounce next(const Scene& scene, const TransportMatrix& m, const SpectralField& sunBefore,
+            const SpectralField& skyBefore, bool first) {
   const std::size_t n = scene.facets.size();
   Bounce b{{"sun", "W m-2 nm-1", scene.grid, n}, {"sky", "W m-2 nm-1", scene.grid, n}};
   gatherBounce(scene, m, {{&sunBefore, first, &b.sun}, {&skyBefore, false, &b.sky}}, nullptr);
@@ -88,7 +88,8 @@ BounceSweep runBounceSweep(const StudyContext& context, const BackgroundReferenc
       row.error.push_back(r > 0 ? v / r - 1 : (largest > 0 ? v / largest : 0.0));
     }
     for (std::size_t f = 0; f < n; ++f) {
-      if (E_in[f * C + c] > 0) row.largestMissing = std::max(row.largestMissing, (converged[f] - E[f]) / E_in[f * C + c]);
+      if (E_in[f * C + c] > 0)
+        row.largestMissing = std::max(row.largestMissing, (converged[f] - E[f]) / E_in[f * C + c]);
     }
     row.lastBounceShare = shares[b - 1];
     row.autoStopsHere = !stopped && row.lastBounceShare < sweep.tolerance;
@@ -105,8 +106,8 @@ StudySection BounceSweep::section() const {
   section.title = "Background bounces";
   std::vector<std::string> headers{"bounces"};
   for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_relative_error"});
-  headers.insert(headers.end(), {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here",
-                                 "wall_seconds"});
+  headers.insert(headers.end(),
+                 {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here", "wall_seconds"});
   StudyTable csv(headers);
   std::vector<std::string> shownHeaders{"bounces"};
   for (const Probe& p : probes) shownHeaders.push_back("E_bkg " + p.label + " (error)");
@@ -127,8 +128,11 @@ StudySection BounceSweep::section() const {
     table.addRow(brief);
   }
   section.csvFiles.emplace_back("bounces.csv", csv);
-  LogLogPlot plot{"bounces_time.png", "Background bounces, " + referenceMethod + ", " + channelLabel,
-                  "wall time of the bounces (s)", "error", {}};
+  LogLogPlot plot{"bounces_time.png",
+                  "Background bounces, " + referenceMethod + ", " + channelLabel,
+                  "wall time of the bounces (s)",
+                  "error",
+                  {}};
   PlotSeries missing{"largest missing share of E_in", {}};
   std::vector<PlotSeries> atProbes;
   for (const Probe& p : probes) atProbes.push_back({"|error| " + p.label, {}});

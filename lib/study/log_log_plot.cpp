@@ -18,10 +18,9 @@ constexpr int kWidth = 960, kHeight = 600;
 constexpr double kLeft = 90, kRight = 690, kTop = 50, kBottom = 520;  // the plot area
 
 // Tableau 10, whose colours stay apart for most colour vision.
-constexpr double kPalette[10][3] = {{0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173},
-                                    {0.839, 0.153, 0.157}, {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294},
-                                    {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498}, {0.737, 0.741, 0.133},
-                                    {0.090, 0.745, 0.812}};
+constexpr double kPalette[10][3] = {
+    {0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157}, {0.580, 0.404, 0.741},
+    {0.549, 0.337, 0.294}, {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498}, {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}};
 
 // Whole decades [lo, hi] that hold every positive value of one axis.
 struct Decades {
@@ -65,8 +64,12 @@ void powerOfTen(cairo_t* cr, double x, double y, int exponent, double alignX, do
 void marker(cairo_t* cr, double x, double y, int shape) {
   const double r = 4;
   switch (shape % 4) {
-    case 0: cairo_arc(cr, x, y, r, 0, 2 * kPi); break;
-    case 1: cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r); break;
+    case 0:
+      cairo_arc(cr, x, y, r, 0, 2 * kPi);
+      break;
+    case 1:
+      cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+      break;
     case 2:
       cairo_move_to(cr, x, y - 1.2 * r);
       cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r);

@@ -78,7 +78,8 @@ bool chooseAutomatically(const Scene& scene, const Geometry& g, const std::strin
     if (g.ground.empty()) return false;
     if (g.occluders.empty()) {
       probe.facet = best(g.ground, distance2);
-      probe.chosenBy = "automatic: the ground facet nearest the ground's centre " + centre + " (nothing above the ground)";
+      probe.chosenBy =
+          "automatic: the ground facet nearest the ground's centre " + centre + " (nothing above the ground)";
     } else {
       probe.facet = best(g.ground, [&](std::size_t f) { return -distance2(f); });
       probe.chosenBy = "automatic: the ground facet farthest from the occluders' footprint centre " + centre;

@@ -18,8 +18,8 @@
 namespace plenoscene {
 
 struct Probe {
-  std::string key;       // e.g. "below_occluder"
-  std::string label;     // e.g. "ground below the occluder"
+  std::string key;    // e.g. "below_occluder"
+  std::string label;  // e.g. "ground below the occluder"
   std::size_t facet = 0;
   std::string chosenBy;  // how it was found, for the report
 };

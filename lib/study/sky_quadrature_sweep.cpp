@@ -26,7 +26,7 @@ struct Setting {
   std::string layout;
   int zenithNodes;
   bool adaptive;
-  SkyQuadrature quadrature;      // fixed rules
+  SkyQuadrature quadrature;        // fixed rules
   AdaptiveSkySettings refinement;  // adaptive rules
 };
 
@@ -57,24 +57,34 @@ std::uint64_t skyAtFacet(const Scene& scene, const RayTracer& tracer, std::size_
 }
 
 std::vector<Setting> settingsOf(bool quick) {
-  const std::vector<long> counts = quick ? std::vector<long>{24, 48, 180, 720, 1620}
-                                         : std::vector<long>{24, 48, 180, 720, 1620, 6480};
+  const std::vector<long> counts =
+      quick ? std::vector<long>{24, 48, 180, 720, 1620} : std::vector<long>{24, 48, 180, 720, 1620, 6480};
   std::vector<Setting> settings;
   for (QuadratureRule rule : {QuadratureRule::Rectangle, QuadratureRule::Trapezoid, QuadratureRule::GaussLegendre}) {
     for (long n : counts) {
       const SkySampling s = SkySampling::fromTotal(rule, n);
-      settings.push_back({nameOf(rule), n, fmt::format("{} x {}", s.zenithSamples, s.azimuthSamples), s.zenithSamples,
-                          false, SkyQuadrature::make(s), {}});
+      settings.push_back({nameOf(rule),
+                          n,
+                          fmt::format("{} x {}", s.zenithSamples, s.azimuthSamples),
+                          s.zenithSamples,
+                          false,
+                          SkyQuadrature::make(s),
+                          {}});
     }
   }
-  for (long n : counts) settings.push_back({"fibonacci", n, "lattice", 0, false, makeFibonacciSkyQuadrature(int(n)), {}});
+  for (long n : counts)
+    settings.push_back({"fibonacci", n, "lattice", 0, false, makeFibonacciSkyQuadrature(int(n)), {}});
   // The adaptive rule costs more per ray (its rays graze the edges): fewer settings.
   const int depth = 3;
   for (long n : quick ? std::vector<long>{24, 48, 180} : std::vector<long>{24, 48, 180, 720}) {
     const SkySampling s = SkySampling::fromTotal(QuadratureRule::Rectangle, n);  // the same split into cells
-    settings.push_back({fmt::format("adaptive, depth {}", depth), n,
-                        fmt::format("{} x {}, depth {}", s.zenithSamples, s.azimuthSamples, depth), s.zenithSamples,
-                        true, {}, {s.zenithSamples, s.azimuthSamples, depth}});
+    settings.push_back({fmt::format("adaptive, depth {}", depth),
+                        n,
+                        fmt::format("{} x {}, depth {}", s.zenithSamples, s.azimuthSamples, depth),
+                        s.zenithSamples,
+                        true,
+                        {},
+                        {s.zenithSamples, s.azimuthSamples, depth}});
   }
   for (int d = 0; d <= (quick ? 3 : 4); ++d) {
     settings.push_back({"adaptive 6 x 30", 180, fmt::format("6 x 30, depth {}", d), 6, true, {}, {6, 30, d}});
@@ -131,7 +141,8 @@ SkyQuadratureSweep runSkyQuadratureSweep(const StudyContext& context) {
     if (s.adaptive) {
       field = computeAdaptiveSkyIrradiance(scene, context.tracer, s.refinement, stats, false);
       AdaptiveSkyIntegrator atProbe(scene, context.tracer, s.refinement), open(scene, empty, s.refinement);
-      for (const Probe& p : context.probes) row.probes.push_back({field.at(p.facet, c), 0, atProbe.integrate(p.facet, E.data())});
+      for (const Probe& p : context.probes)
+        row.probes.push_back({field.at(p.facet, c), 0, atProbe.integrate(p.facet, E.data())});
       row.open.rays = open.integrate(openFacet, E.data());
       row.open.value = E[c];
     } else {
@@ -162,9 +173,11 @@ StudySection SkyQuadratureSweep::section() const {
   // Full rows for tools.
   std::vector<std::string> headers{"rule", "samples", "layout", "zenith_nodes"};
   for (const Probe& p : probes) {
-    for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "rays"}) headers.push_back(fmt::format("{}_{}", p.key, what));
+    for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "rays"})
+      headers.push_back(fmt::format("{}_{}", p.key, what));
   }
-  for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "directions"}) headers.push_back(fmt::format("open_v1_{}", what));
+  for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "directions"})
+    headers.push_back(fmt::format("open_v1_{}", what));
   headers.insert(headers.end(), {"mean_rays_per_facet", "wall_seconds_all_facets"});
   StudyTable csv(headers);
   std::vector<std::string> shortHeaders{"rule", "N", "layout"};
@@ -177,8 +190,8 @@ StudySection SkyQuadratureSweep::section() const {
                               T::number(r.zenithNodes, "{:.0f}")};
     std::vector<T::Cell> brief{T::text(r.series), T::number(double(r.samples), "{:.0f}"), T::text(r.layout)};
     for (const SkySweepValue& v : r.probes) {
-      full.insert(full.end(), {T::number(v.value, "{:.6g}"), T::number(v.error, "{:+.2e}"),
-                               T::number(double(v.rays), "{:.0f}")});
+      full.insert(full.end(),
+                  {T::number(v.value, "{:.6g}"), T::number(v.error, "{:+.2e}"), T::number(double(v.rays), "{:.0f}")});
       brief.push_back(T::text(fmt::format("{:+.2e} ({})", v.error, v.rays)));
     }
     full.insert(full.end(), {T::number(r.open.value, "{:.6g}"), T::number(r.open.error, "{:+.2e}"),
@@ -191,12 +204,12 @@ StudySection SkyQuadratureSweep::section() const {
   }
   section.csvFiles.emplace_back("sky_quadrature.csv", csv);
 
-  StudyTable references({"probe", "facet", "reference E_sky (W m-2 nm-1)", "method", "check (W m-2 nm-1)", "check method",
-                          "relative difference"});
+  StudyTable references({"probe", "facet", "reference E_sky (W m-2 nm-1)", "method", "check (W m-2 nm-1)",
+                         "check method", "relative difference"});
   for (std::size_t i = 0; i < probes.size(); ++i) {
     references.addRow({T::text(probes[i].label), T::number(double(probes[i].facet), "{:.0f}"),
-                       T::number(reference[i], "{:.7g}"), T::text(referenceMethod), T::number(referenceCheck[i], "{:.7g}"),
-                       T::text(checkMethod),
+                       T::number(reference[i], "{:.7g}"), T::text(referenceMethod),
+                       T::number(referenceCheck[i], "{:.7g}"), T::text(checkMethod),
                        T::number(relativeError(referenceCheck[i], reference[i], openReference), "{:+.2e}")});
   }
   references.addRow({T::text(openLabel), T::number(double(probes.front().facet), "{:.0f}"),
@@ -226,9 +239,7 @@ StudySection SkyQuadratureSweep::section() const {
         exact &= std::abs(v.error) < 1e-6;
       }
       const std::optional<double> p = observedOrder(points);
-      row.push_back(exact && !points.empty() ? T::text("exact (< 1e-6)")
-                    : p                      ? T::number(*p, "{:.2f}")
-                                             : T::text("-"));
+      row.push_back(exact && !points.empty() ? T::text("exact (< 1e-6)") : p ? T::number(*p, "{:.2f}") : T::text("-"));
     }
     orders.addRow(row);
   }

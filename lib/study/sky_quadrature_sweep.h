@@ -19,16 +19,16 @@
 namespace plenoscene {
 
 struct SkySweepValue {
-  double value = 0;  // E_sky, W m-2 nm-1, at the context's channel
-  double error = 0;  // relative to the reference (to the open reference where the reference is 0)
+  double value = 0;        // E_sky, W m-2 nm-1, at the context's channel
+  double error = 0;        // relative to the reference (to the open reference where the reference is 0)
   std::uint64_t rays = 0;  // visibility rays (for V = 1: sky directions evaluated)
 };
 
 struct SkySweepRow {
-  std::string series;  // the rule family: one line per series in the plots and the order table
-  long samples = 0;    // nominal count N (base cells for the adaptive rule)
-  std::string layout;  // e.g. "6 x 30", "lattice", "6 x 30, depth 3"
-  int zenithNodes = 0;  // n_θ of the product rule or cells; 0 for the lattice
+  std::string series;                 // the rule family: one line per series in the plots and the order table
+  long samples = 0;                   // nominal count N (base cells for the adaptive rule)
+  std::string layout;                 // e.g. "6 x 30", "lattice", "6 x 30, depth 3"
+  int zenithNodes = 0;                // n_θ of the product rule or cells; 0 for the lattice
   std::vector<SkySweepValue> probes;  // per probe, true visibility
   SkySweepValue open;                 // first probe, V = 1
   double meanRaysPerFacet = 0;

@@ -7,7 +7,8 @@
 namespace plenoscene {
 
 SkyViaBackgroundSweep runSkyViaBackgroundSweep(const StudyContext& context, const BackgroundReference& reference,
-                                               const OneBounce& referenceBounce, const BackgroundReference& sceneGathering) {
+                                               const OneBounce& referenceBounce,
+                                               const BackgroundReference& sceneGathering) {
   const Scene& scene = context.scene;
   const std::size_t c = context.channel;
   const IrradianceResult& light = context.baseline;
@@ -64,7 +65,8 @@ StudySection SkyViaBackgroundSweep::section() const {
   for (const Probe& p : probes) {
     headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_sky_share", p.key + "_relative_error"});
   }
-  headers.insert(headers.end(), {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"});
+  headers.insert(headers.end(),
+                 {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"});
   StudyTable csv(headers);
   std::vector<std::string> shownHeaders{"estimator", "sky via background"};
   for (const Probe& p : probes) shownHeaders.push_back("E_bkg " + p.label + " (sky share, or error)");
@@ -77,7 +79,9 @@ StudySection SkyViaBackgroundSweep::section() const {
     const bool timed = r.bounceSeconds >= 0;
     const double bounceRatio = timed ? on.bounceSeconds / off.bounceSeconds : 0;
     const double stageRatio = timed ? on.stageSeconds / off.stageSeconds : 0;
-    const auto timing = [&](double value, const char* format) { return timed ? T::number(value, format) : T::text(""); };
+    const auto timing = [&](double value, const char* format) {
+      return timed ? T::number(value, format) : T::text("");
+    };
     std::vector<T::Cell> full{T::text(r.estimator), T::text(r.skyViaBackground ? "on" : "off")};
     std::vector<T::Cell> brief = full;
     for (std::size_t i = 0; i < probes.size(); ++i) {
@@ -88,10 +92,10 @@ StudySection SkyViaBackgroundSweep::section() const {
     }
     full.insert(full.end(), {timing(r.bounceSeconds, "{:.4f}"), timing(r.stageSeconds, "{:.3f}"),
                              timing(bounceRatio, "{:.2f}"), timing(stageRatio, "{:.3f}")});
-    brief.insert(brief.end(), {timed ? T::number(r.bounceSeconds, "{:.4f}") : T::text("-"),
-                               timed ? T::number(r.stageSeconds, "{:.3f}") : T::text("-"),
-                               T::text(timed && r.skyViaBackground ? fmt::format("{:.2f}, {:.3f}", bounceRatio, stageRatio)
-                                                                   : "")});
+    brief.insert(brief.end(),
+                 {timed ? T::number(r.bounceSeconds, "{:.4f}") : T::text("-"),
+                  timed ? T::number(r.stageSeconds, "{:.3f}") : T::text("-"),
+                  T::text(timed && r.skyViaBackground ? fmt::format("{:.2f}, {:.3f}", bounceRatio, stageRatio) : "")});
     csv.addRow(full);
     shown.addRow(brief);
   }

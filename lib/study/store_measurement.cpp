@@ -87,9 +87,9 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
   d.atmosphere = scene.atmosphere->description();
   d.settings = {{"scene", scene.file}, {"written_by", "plenoscene study"}, {"voxel_size_m", voxelSize_m}};
   d.halfFloats = scene.store.halfFloats;
-  const std::string path =
-      (std::filesystem::path(context.scratchDirectory) / fmt::format("{}{}_{:g}m.vdb", basis.name(), basis.order(), voxelSize_m))
-          .string();
+  const std::string path = (std::filesystem::path(context.scratchDirectory) /
+                            fmt::format("{}{}_{:g}m.vdb", basis.name(), basis.order(), voxelSize_m))
+                               .string();
   start = std::chrono::steady_clock::now();
   writeLightField(path, lobes, d);
   m.writeSeconds = secondsSince(start);
@@ -132,8 +132,9 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
 }
 
 std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes) {
-  std::vector<std::string> h{"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes", "file_bytes_per_voxel",
-                             "lobe_rms_error", "lobe_largest_error", "query_rms_error", "query_p95_error", "query_misses"};
+  std::vector<std::string> h{"active_voxels",        "coefficients",   "value_bytes_per_voxel", "file_bytes",
+                             "file_bytes_per_voxel", "lobe_rms_error", "lobe_largest_error",    "query_rms_error",
+                             "query_p95_error",      "query_misses"};
   for (const Probe& p : probes) h.insert(h.end(), {p.key + "_L_W_m-2_sr-1_nm-1", p.key + "_relative_error"});
   h.insert(h.end(), {"build_seconds", "write_seconds"});
   return h;
@@ -141,11 +142,16 @@ std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes) {
 
 std::vector<StudyTable::Cell> storeCsvCells(const StoreMeasurement& m) {
   using T = StudyTable;
-  std::vector<T::Cell> cells{T::number(double(m.voxels)), T::number(double(m.coefficients)),
-                             T::number(m.valueBytesPerVoxel), T::number(m.fileBytes),
+  std::vector<T::Cell> cells{T::number(double(m.voxels)),
+                             T::number(double(m.coefficients)),
+                             T::number(m.valueBytesPerVoxel),
+                             T::number(m.fileBytes),
                              T::number(m.fileBytes / double(std::max<std::size_t>(1, m.voxels))),
-                             T::number(m.lobeError.rms), T::number(m.lobeError.largest), T::number(m.queryRms),
-                             T::number(m.query95), T::number(double(m.queryMisses))};
+                             T::number(m.lobeError.rms),
+                             T::number(m.lobeError.largest),
+                             T::number(m.queryRms),
+                             T::number(m.query95),
+                             T::number(double(m.queryMisses))};
   for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
     cells.insert(cells.end(), {T::number(m.probeValue[i]), T::number(m.probeError[i])});
   }
@@ -154,8 +160,13 @@ std::vector<StudyTable::Cell> storeCsvCells(const StoreMeasurement& m) {
 }
 
 std::vector<std::string> storeShownHeaders(const std::vector<Probe>& probes) {
-  std::vector<std::string> h{"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
-                             "lobe RMS error (largest)", "query RMS error (95 %)", "misses"};
+  std::vector<std::string> h{"voxels",
+                             "coefficients",
+                             "bytes per voxel: values, file",
+                             "file (MB)",
+                             "lobe RMS error (largest)",
+                             "query RMS error (95 %)",
+                             "misses"};
   for (const Probe& p : probes) h.push_back("L " + p.label + " (error)");
   h.push_back("fit + write (s)");
   return h;
@@ -164,12 +175,14 @@ std::vector<std::string> storeShownHeaders(const std::vector<Probe>& probes) {
 std::vector<StudyTable::Cell> storeShownCells(const StoreMeasurement& m) {
   using T = StudyTable;
   const double perVoxel = m.fileBytes / double(std::max<std::size_t>(1, m.voxels));
-  std::vector<T::Cell> cells{T::number(double(m.voxels), "{:.0f}"), T::number(double(m.coefficients), "{:.0f}"),
-                             T::text(fmt::format("{:.0f}, {:.0f}", m.valueBytesPerVoxel, perVoxel)),
-                             T::number(m.fileBytes / 1e6, "{:.2f}"),
-                             T::text(fmt::format("{:.2f} % ({:.0f} %)", 100 * m.lobeError.rms, 100 * m.lobeError.largest)),
-                             T::text(fmt::format("{:.2f} % ({:.1f} %)", 100 * m.queryRms, 100 * m.query95)),
-                             T::number(double(m.queryMisses), "{:.0f}")};
+  std::vector<T::Cell> cells{
+      T::number(double(m.voxels), "{:.0f}"),
+      T::number(double(m.coefficients), "{:.0f}"),
+      T::text(fmt::format("{:.0f}, {:.0f}", m.valueBytesPerVoxel, perVoxel)),
+      T::number(m.fileBytes / 1e6, "{:.2f}"),
+      T::text(fmt::format("{:.2f} % ({:.0f} %)", 100 * m.lobeError.rms, 100 * m.lobeError.largest)),
+      T::text(fmt::format("{:.2f} % ({:.1f} %)", 100 * m.queryRms, 100 * m.query95)),
+      T::number(double(m.queryMisses), "{:.0f}")};
   for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
     cells.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", m.probeValue[i], m.probeError[i])));
   }

@@ -17,8 +17,8 @@ namespace plenoscene {
 
 struct QuerySample {
   std::size_t facet = 0;
-  Vec3d toViewer;       // unit, world
-  double direct = 0;    // Lo (13) at the context's channel, W m-2 sr-1 nm-1
+  Vec3d toViewer;     // unit, world
+  double direct = 0;  // Lo (13) at the context's channel, W m-2 sr-1 nm-1
 };
 
 struct QuerySamples {
@@ -35,11 +35,11 @@ struct StoreMeasurement {
   double valueBytesPerVoxel = 0;  // floats kept per voxel: (channels + 1) lobes + the facet area
   double fileBytes = 0;
   double buildSeconds = 0, writeSeconds = 0;
-  double queryRms = 0;        // RMS(store − direct) / RMS(direct) over the samples
-  double query95 = 0;         // 95th percentile of |store − direct| / RMS(direct)
-  std::size_t queryMisses = 0;  // samples the store had no answer for (counted as 0)
+  double queryRms = 0;                         // RMS(store − direct) / RMS(direct) over the samples
+  double query95 = 0;                          // 95th percentile of |store − direct| / RMS(direct)
+  std::size_t queryMisses = 0;                 // samples the store had no answer for (counted as 0)
   std::vector<double> probeValue, probeError;  // store's L toward each probe's normal, relative error
-  LobeError lobeError;        // the lobes against L_vox (store/lobe_error.h)
+  LobeError lobeError;                         // the lobes against L_vox (store/lobe_error.h)
 };
 
 StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basis, double voxelSize_m,

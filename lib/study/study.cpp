@@ -44,8 +44,9 @@ std::string writeSection(const StudySection& section, const std::filesystem::pat
     files.push_back(plot.file);
     md += fmt::format("![{}]({})\n\n", plot.title, plot.file);
   }
-  md += "CSV: " ;
-  for (std::size_t i = 0; i < section.csvFiles.size(); ++i) md += (i ? ", " : "") + fmt::format("`{}`", section.csvFiles[i].first);
+  md += "CSV: ";
+  for (std::size_t i = 0; i < section.csvFiles.size(); ++i)
+    md += (i ? ", " : "") + fmt::format("`{}`", section.csvFiles[i].first);
   return md + "\n\n";
 }
 
@@ -75,6 +76,12 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
   const std::filesystem::path folder(outputDirectory);
   const std::filesystem::path scratch = folder / ".study-scratch";
   std::filesystem::create_directories(scratch);
+  // Temporary stores go, whether the sweeps finish or throw.
+  const std::unique_ptr<const std::filesystem::path, void (*)(const std::filesystem::path*)> removeScratch(
+      &scratch, [](const std::filesystem::path* p) {
+        std::error_code ignored;
+        std::filesystem::remove_all(*p, ignored);
+      });
   const StudySession session(scenePath, options, scratch.string());
   const StudyContext& context = session.context();
   const Scene& scene = context.scene;
@@ -101,7 +108,6 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
   result.lobes = runLobeSweep(context, queries);
   say(options, "voxel-size sweep");
   result.voxelSize = runVoxelSizeSweep(context, queries);
-  std::filesystem::remove_all(scratch);
 
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string md = fmt::format(

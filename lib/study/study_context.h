@@ -24,7 +24,7 @@ struct StudyContext {
   const Scene& scene;
   const RayTracer& tracer;
   std::vector<Probe> probes;
-  std::size_t channel = 0;         // errors and probe values at this channel: the grid's middle one
+  std::size_t channel = 0;  // errors and probe values at this channel: the grid's middle one
   StudyOptions options;
   const IrradianceResult& baseline;  // formulas (1)–(12) with the scene's settings
   const OutgoingRadiance& radiance;  // formula (13) from the baseline

@@ -55,7 +55,9 @@ StudySection VoxelSizeSweep::section() const {
   for (bool againstTime : {false, true}) {
     LogLogPlot plot{againstTime ? "voxel_size_time.png" : "voxel_size_bytes.png",
                     "Voxel size (" + basis + "), " + channelLabel,
-                    againstTime ? "lobe fit + write time (s)" : "lightfield.vdb size (bytes)", "RMS relative error", {}};
+                    againstTime ? "lobe fit + write time (s)" : "lightfield.vdb size (bytes)",
+                    "RMS relative error",
+                    {}};
     PlotSeries query{"query vs (13) at facet centres", {}}, lobe{"lobe vs L_vox", {}};
     for (const VoxelSizeRow& r : rows) {
       const double x = againstTime ? r.store.buildSeconds + r.store.writeSeconds : r.store.fileBytes;
