@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       plenoscene::cli::addAtmosphereCommand(app),
       plenoscene::cli::addInspectCommand(app),
       plenoscene::cli::addQueryCommand(app),
+      plenoscene::cli::addStudyCommand(app),
   };
   try {
     app.parse(argc, argv);
