@@ -8,4 +8,4 @@ add_executable(bench_sky_quadrature bench_sky_quadrature.cpp)
 target_link_libraries(bench_sky_quadrature PRIVATE plenoscene)
 
 add_executable(bench_store bench_store.cpp)
-target_link_libraries(bench_store PRIVATE plenoscene)
+target_link_libraries(bench_store PRIVATE plenoscene CLI11::CLI11)

@@ -10,8 +10,10 @@
 #include "store/lobe_error.h"
 #include "store/voxel_lobes.h"
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -32,7 +34,14 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string scenePath = argc > 1 ? argv[1] : "assets/scenes/sphere-over-ground/scene.json";
+  CLI::App app("Light-field store cost per basis and order on a scene");
+  std::string scenePath = "assets/scenes/sphere-over-ground/scene.json";
+  std::string only;
+  int repeats = 1;
+  app.add_option("scene", scenePath, "Scene file");
+  app.add_option("--only", only, "Only this basis and order, e.g. sh:4 (besides the default settings)");
+  app.add_option("--repeat", repeats, "Runs per basis; the times are the fastest")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
   const Scene scene = loadScene(scenePath);
   const RayTracer tracer(scene.mesh, scene.facets);
   const auto t0 = Clock::now();
@@ -73,12 +82,26 @@ int main(int argc, char** argv) {
     return std::make_pair(row, lobes.voxels.size());
   };
 
+  // The fastest of `repeats` runs: on a shared machine the minimum is the least disturbed.
+  const auto fastest = [&](const std::string& name, int order) {
+    auto best = run(name, order);
+    for (int r = 1; r < repeats; ++r) {
+      const auto again = run(name, order);
+      best.first.buildSeconds = std::min(best.first.buildSeconds, again.first.buildSeconds);
+      best.first.writeSeconds = std::min(best.first.writeSeconds, again.first.writeSeconds);
+      best.first.openSeconds = std::min(best.first.openSeconds, again.first.openSeconds);
+    }
+    return best;
+  };
   std::vector<Row> rows;
-  std::size_t voxels = 0;
-  for (int order : {2, 4, 6, 8}) rows.push_back(run("sh", order).first);
-  for (int nside : {2, 4, 8}) rows.push_back(run("healpix", nside).first);
-  const auto [defaults, defaultVoxels] = run(scene.store.basis, scene.store.order);
-  voxels = defaultVoxels;
+  const auto wanted = [&](const std::string& name, int order) { return only.empty() || only == fmt::format("{}:{}", name, order); };
+  for (int order : {2, 4, 6, 8}) {
+    if (wanted("sh", order)) rows.push_back(fastest("sh", order).first);
+  }
+  for (int nside : {2, 4, 8}) {
+    if (wanted("healpix", nside)) rows.push_back(fastest("healpix", nside).first);
+  }
+  const auto [defaults, voxels] = fastest(scene.store.basis, scene.store.order);
 
   fmt::print("Light-field store on {} ({} facets, {} channels; irradiance stages {:.2f} s): voxel size {:.4g} m "
              "(default), {} active voxels, Blosc, {} floats. Error: lobe vs direct formula (13) at 256 "

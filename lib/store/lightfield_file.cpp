@@ -5,20 +5,50 @@
 #include <fmt/format.h>
 #include <openvdb/openvdb.h>
 
-#include <sstream>
+#include <fstream>
+#include <stdexcept>
 
 namespace plenoscene {
 namespace {
 
-openvdb::FloatGrid::Ptr newGrid(const std::string& name, const std::string& unit,
-                                const openvdb::math::Transform::Ptr& transform, bool halfFloats) {
-  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(0.f);
-  grid->setName(name);
-  grid->setTransform(transform);
-  grid->insertMeta("unit", openvdb::StringMetadata(unit));
-  grid->setSaveFloatAsHalf(halfFloats);
-  return grid;
-}
+// OpenVDB's own file layout (io::File::write: header, file metadata, grid count, then each
+// grid with its descriptor and offsets), written one grid at a time. Every grid of the
+// store has the topology of surface_area, so one tree is filled with each grid's values in
+// turn and written, rather than a tree per grid held at once: each tree costs 1.4 MB on the
+// default scene (the upper internal nodes), and touching 101 of them (5 300 for 211 bands)
+// for the first time was most of the write time.
+class GridStreamWriter : public openvdb::io::Archive {
+ public:
+  GridStreamWriter(const std::string& path, std::uint32_t compression) : file_(path, std::ios::binary | std::ios::trunc) {
+    if (!file_) throw std::runtime_error("cannot open " + path + " for writing");
+    setCompression(compression);
+  }
+
+  void begin(const openvdb::MetaMap& meta, std::int32_t gridCount) {
+    streamMetadata_ = std::make_shared<openvdb::io::StreamMetadata>();
+    openvdb::io::setStreamMetadataPtr(file_, streamMetadata_, /*transfer=*/false);
+    openvdb::io::setDataCompression(file_, compression());
+    openvdb::io::setWriteGridStatsMetadata(file_, isGridStatsMetadataEnabled());
+    writeHeader(file_, /*seekable=*/true);
+    meta.writeMeta(file_);
+    file_.write(reinterpret_cast<const char*>(&gridCount), sizeof gridCount);
+  }
+
+  void write(const openvdb::GridBase::ConstPtr& grid) {
+    openvdb::io::GridDescriptor descriptor(grid->getName(), grid->type(), grid->saveFloatAsHalf());
+    writeGrid(descriptor, grid, file_, /*seekable=*/true);
+    openvdb::io::setDataCompression(file_, compression());  // mask compression is set per grid
+  }
+
+  void end(const std::string& path) {
+    file_.close();
+    if (!file_) throw std::runtime_error("cannot write " + path);
+  }
+
+ private:
+  std::ofstream file_;
+  openvdb::io::StreamMetadata::Ptr streamMetadata_;
+};
 
 std::string joined(const SpectralGrid& grid, bool fwhm) {
   std::string s;
@@ -29,45 +59,7 @@ std::string joined(const SpectralGrid& grid, bool fwhm) {
   return s;
 }
 
-}  // namespace
-
-void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d) {
-  openvdb::initialize();
-  const auto transform = openvdb::math::Transform::createLinearTransform(lobes.voxelSize_m);
-  const std::size_t N = lobes.coefficients, C = lobes.channels;
-  openvdb::GridPtrVec grids;
-  openvdb::FloatGrid::Ptr surface = newGrid("surface_area", "m2", transform, false);
-  std::vector<openvdb::FloatGrid::Ptr> area, radiance;
-  for (std::size_t k = 0; k < N; ++k) area.push_back(newGrid(fmt::format("A_{:03d}", k), "m2", transform, d.halfFloats));
-  for (std::size_t c = 0; c < C; ++c) {
-    for (std::size_t k = 0; k < N; ++k) {
-      radiance.push_back(newGrid(fmt::format("L_{}_{:03d}", d.grid.label(c), k), "W m-2 sr-1 nm-1", transform,
-                                 d.halfFloats));
-    }
-  }
-  {
-    auto surfaceAccess = surface->getAccessor();
-    for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
-      const openvdb::Coord ijk(lobes.voxels[v][0], lobes.voxels[v][1], lobes.voxels[v][2]);
-      surfaceAccess.setValue(ijk, lobes.surfaceArea[v]);
-    }
-  }
-  // Every lobe grid has the topology of surface_area: the same active voxels.
-  const auto fill = [&](openvdb::FloatGrid& grid, const auto& valueOf) {
-    grid.setTree(std::make_shared<openvdb::FloatTree>(surface->tree(), 0.f, openvdb::TopologyCopy()));
-    auto access = grid.getAccessor();
-    for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
-      access.setValue(openvdb::Coord(lobes.voxels[v][0], lobes.voxels[v][1], lobes.voxels[v][2]), valueOf(v));
-    }
-  };
-  for (std::size_t k = 0; k < N; ++k) fill(*area[k], [&](std::size_t v) { return lobes.areaLobe(v)[k]; });
-  for (std::size_t c = 0; c < C; ++c) {
-    for (std::size_t k = 0; k < N; ++k) fill(*radiance[c * N + k], [&](std::size_t v) { return lobes.lobe(v, c)[k]; });
-  }
-  grids.push_back(surface);
-  grids.insert(grids.end(), area.begin(), area.end());
-  grids.insert(grids.end(), radiance.begin(), radiance.end());
-
+openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d) {
   openvdb::MetaMap meta;
   meta.insertMeta("plenoscene_format_version", openvdb::Int32Metadata(kStoreFormatVersion));
   meta.insertMeta("plenoscene_version", openvdb::StringMetadata(PLENOSCENE_VERSION));
@@ -80,7 +72,7 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
   meta.insertMeta("fwhm_nm", openvdb::StringMetadata(joined(d.grid, true)));
   meta.insertMeta("basis", openvdb::StringMetadata(d.basis));
   meta.insertMeta("order", openvdb::Int32Metadata(d.order));
-  meta.insertMeta("coefficients", openvdb::Int32Metadata(static_cast<int>(N)));
+  meta.insertMeta("coefficients", openvdb::Int32Metadata(static_cast<int>(lobes.coefficients)));
   meta.insertMeta("voxel_size_m", openvdb::DoubleMetadata(lobes.voxelSize_m));
   meta.insertMeta("origin_m", openvdb::Vec3DMetadata(openvdb::Vec3d(d.origin_m.x, d.origin_m.y, d.origin_m.z)));
   meta.insertMeta("crs", openvdb::StringMetadata(d.crs));
@@ -88,17 +80,67 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
   meta.insertMeta("sun_azimuth_deg", openvdb::DoubleMetadata(d.sunAzimuth_deg));
   meta.insertMeta("atmosphere", openvdb::StringMetadata(d.atmosphere));
   meta.insertMeta("settings", openvdb::StringMetadata(d.settings.dump()));
+  return meta;
+}
+
+// Where each voxel's value lives in a tree of the store's topology: its leaf and offset.
+struct VoxelSlots {
+  std::vector<openvdb::FloatTree::LeafNodeType*> leaf;
+  std::vector<openvdb::Index> offset;
+
+  VoxelSlots(openvdb::FloatTree& tree, const VoxelLobes& lobes) {
+    for (const auto& v : lobes.voxels) {
+      const openvdb::Coord ijk(v[0], v[1], v[2]);
+      leaf.push_back(tree.probeLeaf(ijk));
+      offset.push_back(openvdb::FloatTree::LeafNodeType::coordToOffset(ijk));
+    }
+  }
+};
+
+}  // namespace
+
+void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d) {
+  openvdb::initialize();
+  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size();
+  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(0.f);
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(lobes.voxelSize_m));
+  {
+    auto access = grid->getAccessor();
+    for (std::size_t v = 0; v < V; ++v) {
+      access.setValueOn(openvdb::Coord(lobes.voxels[v][0], lobes.voxels[v][1], lobes.voxels[v][2]), 0.f);
+    }
+  }
+  const VoxelSlots slots(grid->tree(), lobes);
+  // Every grid has the topology of surface_area: the same active voxels, the values of `valueOf`.
+  const auto fill = [&](const std::string& name, const std::string& unit, bool half, const auto& valueOf) {
+    for (std::size_t v = 0; v < V; ++v) slots.leaf[v]->setValueOnly(slots.offset[v], valueOf(v));
+    grid->setName(name);
+    grid->insertMeta("unit", openvdb::StringMetadata(unit));
+    grid->setSaveFloatAsHalf(half);
+  };
 
   AtomicFile file(path);
-  openvdb::io::File out(file.temporaryPath());
   // ACTIVE_MASK (OpenVDB's default, which setCompression replaces) writes only the active
   // values of each leaf: without it every leaf's 512 values went to Blosc and the default
   // scene's store was 2 500 bytes per voxel instead of a few hundred.
-  out.setCompression(openvdb::io::COMPRESS_ACTIVE_MASK | (openvdb::io::Archive::hasBloscCompression()
-                                                              ? openvdb::io::COMPRESS_BLOSC
-                                                              : openvdb::io::COMPRESS_ZIP));
-  out.write(grids, meta);
-  out.close();
+  GridStreamWriter out(file.temporaryPath(), openvdb::io::COMPRESS_ACTIVE_MASK |
+                                                 (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
+                                                                                              : openvdb::io::COMPRESS_ZIP));
+  out.begin(fileMetadata(lobes, d), static_cast<std::int32_t>(1 + N + C * N));
+  fill("surface_area", "m2", false, [&](std::size_t v) { return lobes.surfaceArea[v]; });
+  out.write(grid);
+  for (std::size_t k = 0; k < N; ++k) {
+    fill(fmt::format("A_{:03d}", k), "m2", d.halfFloats, [&](std::size_t v) { return lobes.areaLobe(v)[k]; });
+    out.write(grid);
+  }
+  for (std::size_t c = 0; c < C; ++c) {
+    for (std::size_t k = 0; k < N; ++k) {
+      fill(fmt::format("L_{}_{:03d}", d.grid.label(c), k), "W m-2 sr-1 nm-1", d.halfFloats,
+           [&](std::size_t v) { return lobes.lobe(v, c)[k]; });
+      out.write(grid);
+    }
+  }
+  out.end(file.temporaryPath());
   file.commit();
 }
 
