@@ -6,13 +6,17 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace plenoscene {
 namespace {
 
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
+
+std::atomic<std::uint64_t> instances{0};
 
 }  // namespace
 
@@ -20,7 +24,7 @@ OutgoingRadiance::OutgoingRadiance(const Scene& scene, const SkyQuadrature& quad
                                    const SkyVisibility& visibility, const SpectralField& E_dir,
                                    const SpectralField& E_sky, const BackgroundResult& background)
     : scene_(scene), quadrature_(quadrature), visibility_(visibility), E_dir_(E_dir), E_sky_(E_sky),
-      background_(background), diffuse_(E_sky) {
+      background_(background), diffuse_(E_sky), id_(++instances) {
   if (background.E_bkg.facetCount == diffuse_.facetCount) {
     for (std::size_t i = 0; i < diffuse_.values.size(); ++i) diffuse_.values[i] += background.E_bkg.values[i];
   }
@@ -32,31 +36,24 @@ double OutgoingRadiance::incidentBytesPerFacet() const {
          static_cast<double>(background_.transport.bytes()) / static_cast<double>(n);
 }
 
-void OutgoingRadiance::addSun(std::size_t f, const LocalFrame& frame, const std::vector<Vec3d>& out,
-                              float* L) const {
-  const std::size_t channels = scene_.grid.size();
-  const ReflectanceModel& model = *scene_.materials[scene_.facets.material[f]].reflectance;
-  const Vec3d toSun = frame.localFromWorld(scene_.sun.towardSun());
-  std::vector<float> term(channels);
-  for (std::size_t d = 0; d < out.size(); ++d) {
-    if (out[d].z <= 0) continue;
-    model.radianceFromDirectional(E_dir_.row(f), toSun, out[d], term.data());  // (13), first term
-    for (std::size_t c = 0; c < channels; ++c) L[d * channels + c] += term[c];
-  }
-}
-
 namespace {
 
-// ρ(ω_k, ω_d, λ)/π for every sky node k and outgoing direction d of one facet frame, kept
-// per thread for the last (material, normal, directions) seen: facets that share a normal
-// and a material (a flat ground) share the table, so the BRF is evaluated once for all of
-// them rather than once per facet.
-struct BrfTable {
+// What formula (13) needs of one facet frame (material, normal) and one set of outgoing
+// directions, kept per thread for the last one seen: facets that share a normal and a
+// material (a flat ground) share it, so the BRF is evaluated once for all of them rather
+// than once per facet.
+struct FrameTables {
+  std::uint64_t owner = 0;  // the OutgoingRadiance they belong to
   std::uint32_t material = ~0u;
   Vec3f normal;
   std::uint64_t directionsKey = 0;
-  std::vector<float> values;           // [(k · directions + d) · channels + c]
-  std::vector<std::uint32_t> visible;  // the directions d above the facet's horizon
+  std::size_t directions = 0;
+  std::vector<std::uint32_t> visible;  // the directions d above the facet's horizon, j-th entry
+  std::vector<float> brf;              // [(k · visible + j) · channels + c]: ρ(ω_k, ω_j)/π
+  std::vector<double> sun;             // [j · channels + c]: ρ(ω_sun, ω_j)/π
+  std::vector<char> covered;           // [k]: the sky model defines radiance toward node k
+  std::vector<double> sky;             // [k · channels + c]: w_k·Ls(ω_k), 0 where not covered
+  std::vector<double> openSky;         // [j · channels + c]: Σ_k w_k Ls(ω_k) ρ(ω_k, ω_j)/π
 };
 
 std::uint64_t keyOf(const std::vector<Vec3d>& directions) {
@@ -71,59 +68,51 @@ std::uint64_t keyOf(const std::vector<Vec3d>& directions) {
   return h;
 }
 
-}  // namespace
-
-// The sky and background terms of (13) as Σ_k c_k(λ)·ρ(ω_k, ω_o, λ)/π over the sky
-// quadrature's nodes: c_k = V_k w_k Ls(ω_k) for the sky; each background entry adds
-// w_e·L(s_e → t) at the node nearest its direction. The BRF table comes from a
-// per-thread cache, so a flat ground evaluates its BRF once for all its facets.
-void OutgoingRadiance::addDiffuse(std::size_t f, const LocalFrame& frame, const std::vector<Vec3d>& out,
-                                  float* L) const {
-  const std::size_t channels = scene_.grid.size(), K = quadrature_.size(), D = out.size();
-  const std::uint32_t material = scene_.facets.material[f];
-  const ReflectanceModel& model = *scene_.materials[material].reflectance;
-  thread_local BrfTable table;
-  const std::uint64_t key = keyOf(out);
-  if (table.material != material || table.normal != scene_.facets.normal[f] || table.directionsKey != key ||
-      table.values.size() != K * D * channels) {
-    table.material = material;
-    table.normal = scene_.facets.normal[f];
-    table.directionsKey = key;
-    table.values.assign(K * D * channels, 0.f);
-    table.visible.clear();
-    for (std::size_t d = 0; d < D; ++d) {
-      if (out[d].z > 0) table.visible.push_back(static_cast<std::uint32_t>(d));
-    }
-    for (std::size_t k = 0; k < K; ++k) {
-      for (std::uint32_t d : table.visible) {
-        for (std::size_t c = 0; c < channels; ++c) {
-          table.values[(k * D + d) * channels + c] =
-              static_cast<float>(model.brf(quadrature_.localDirections[k], out[d], c) / kPi);
-        }
+void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& quadrature, const LocalFrame& frame,
+                     const std::vector<Vec3d>& out) {
+  const std::size_t channels = scene.grid.size(), K = quadrature.size();
+  const ReflectanceModel& model = *scene.materials[t.material].reflectance;
+  t.visible.clear();
+  for (std::size_t d = 0; d < out.size(); ++d) {
+    if (out[d].z > 0) t.visible.push_back(static_cast<std::uint32_t>(d));
+  }
+  const std::size_t J = t.visible.size();
+  t.brf.assign(K * J * channels, 0.f);
+  for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t j = 0; j < J; ++j) {
+      for (std::size_t c = 0; c < channels; ++c) {
+        t.brf[(k * J + j) * channels + c] =
+            static_cast<float>(model.brf(quadrature.localDirections[k], out[t.visible[j]], c) / kPi);
       }
     }
   }
-  std::vector<double> incident(K * channels, 0.0);  // c_k(λ), W m-2 nm-1
-  const SkyRadiance& sky = scene_.atmosphere->sky();
-  for (std::size_t k = 0; k < K; ++k) {
-    if (!visibility_.visible(f, k)) continue;
-    const std::vector<double> Ls = sky.radiance(frame.worldFromLocal(quadrature_.localDirections[k]));
-    for (std::size_t c = 0; c < channels; ++c) incident[k * channels + c] += quadrature_.weights[k] * Ls[c];
+  const Vec3d toSun = frame.localFromWorld(scene.sun.towardSun());
+  t.sun.assign(J * channels, 0.0);
+  for (std::size_t j = 0; j < J; ++j) {
+    for (std::size_t c = 0; c < channels; ++c) t.sun[j * channels + c] = model.brf(toSun, out[t.visible[j]], c) / kPi;
   }
-  addBackground(f, frame, incident);
+  const SkyRadiance& sky = scene.atmosphere->sky();
+  t.covered.assign(K, 0);
+  t.sky.assign(K * channels, 0.0);
+  t.openSky.assign(J * channels, 0.0);
   for (std::size_t k = 0; k < K; ++k) {
-    const double* c_k = &incident[k * channels];
-    bool any = false;
-    for (std::size_t c = 0; c < channels; ++c) any |= c_k[c] != 0;
-    if (!any) continue;
-    const float* rho = &table.values[k * D * channels];
-    for (std::uint32_t d : table.visible) {
-      for (std::size_t c = 0; c < channels; ++c) L[d * channels + c] += static_cast<float>(c_k[c]) * rho[d * channels + c];
+    const Vec3d world = frame.worldFromLocal(quadrature.localDirections[k]);
+    if (!sky.covers(world)) continue;
+    t.covered[k] = 1;
+    const std::vector<double> Ls = sky.radiance(world);
+    for (std::size_t c = 0; c < channels; ++c) t.sky[k * channels + c] = quadrature.weights[k] * Ls[c];
+    for (std::size_t j = 0; j < J; ++j) {
+      for (std::size_t c = 0; c < channels; ++c) {
+        t.openSky[j * channels + c] += t.sky[k * channels + c] * t.brf[(k * J + j) * channels + c];
+      }
     }
   }
 }
 
-void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, std::vector<double>& incident) const {
+}  // namespace
+
+void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFrame& frame,
+                                     std::vector<double>& incident) const {
   const TransportMatrix& m = background_.transport;
   if (m.rows() == 0) return;
   const std::size_t channels = scene_.grid.size();
@@ -133,6 +122,8 @@ void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, std
   for (std::uint64_t e = m.rowStart[t]; e < m.rowStart[t + 1]; ++e) {
     const std::uint32_t s = m.source[e];
     const Vec3d toSource_world = (toDouble(facets.centroid_m[s]) - target).normalized();
+    const Vec3d in = frame.localFromWorld(toSource_world);
+    if (in.z <= 0) continue;
     // What s sends toward t (formulas 6, 8): its sun part, and its sky and background as diffuse light.
     const LocalFrame sourceFrame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
     const Vec3d toTarget_s = sourceFrame.localFromWorld(-toSource_world);
@@ -140,35 +131,108 @@ void OutgoingRadiance::addBackground(std::size_t t, const LocalFrame& frame, std
     sourceModel.radianceFromDirectional(E_dir_.row(s), sourceFrame.localFromWorld(scene_.sun.towardSun()), toTarget_s,
                                         arriving.data());
     sourceModel.radianceFromDiffuse(diffuse_.row(s), toTarget_s, part.data());
-    const Vec3d in = frame.localFromWorld(toSource_world);
-    if (in.z <= 0) continue;
     double* c_k = &incident[quadrature_.nearestNode(in) * channels];
-    for (std::size_t c = 0; c < channels; ++c) c_k[c] += m.weight[e] * (arriving[c] + part[c]);
+    const double w = weight * m.weight[e];
+    for (std::size_t c = 0; c < channels; ++c) c_k[c] += w * (arriving[c] + part[c]);
   }
 }
 
 void OutgoingRadiance::toward(std::size_t f, const std::vector<Vec3d>& toViewer_world, float* L,
                               bool isotropicShortcut) const {
-  const std::size_t channels = scene_.grid.size();
-  std::fill_n(L, toViewer_world.size() * channels, 0.f);
-  if (!scene_.facets.valid[f]) return;
-  const LocalFrame frame = LocalFrame::fromNormal(toDouble(scene_.facets.normal[f]));
+  const std::uint32_t facet = static_cast<std::uint32_t>(f);
+  const float one = 1.f;
+  towardSum(&facet, &one, 1, toViewer_world, L, isotropicShortcut);
+}
+
+// Formula (13) summed over a group of facets i with weights w_i that share a frame:
+//   Σ w_i Lo_i(ω) = ρ(ω_sun, ω)/π · Σ w_i E_dir,i
+//                 + Σ_k [ (Σ w_i V_ik) w_k Ls(ω_k) + Σ w_i B_ik ] ρ(ω_k, ω)/π,
+// B_ik being facet i's background entries carried at node k. With W = Σ w_i the sky part is
+// W·S(ω) − Σ_k (Σ w_i (1 − V_ik)) w_k Ls(ω_k) ρ(ω_k, ω)/π, where S is the open-sky term of
+// the frame (a facet that sees every covered node), so only the nodes some facet does not
+// see, or that carry background, cost a product over the directions.
+void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weights, std::size_t count,
+                                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut) const {
+  const std::size_t channels = scene_.grid.size(), K = quadrature_.size(), D = toViewer_world.size();
+  const FacetTable& facets = scene_.facets;
+  std::fill_n(L, D * channels, 0.f);
+  if (count == 0) return;
+  const std::uint32_t material = facets.material[group[0]];
+  const Vec3f normal = facets.normal[group[0]];
+  double W = 0;
+  std::vector<double> E_sun(channels, 0.0), E_diffuse(channels, 0.0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t f = group[i];
+    if (facets.material[f] != material || facets.normal[f] != normal) {
+      throw std::invalid_argument("OutgoingRadiance::towardSum: the facets must share a normal and a material");
+    }
+    if (!facets.valid[f]) continue;
+    W += weights[i];
+    for (std::size_t c = 0; c < channels; ++c) {
+      E_sun[c] += weights[i] * double(E_dir_.at(f, c));
+      E_diffuse[c] += weights[i] * double(diffuse_.at(f, c));
+    }
+  }
+  if (W == 0) return;
+  const LocalFrame frame = LocalFrame::fromNormal(toDouble(normal));
   std::vector<Vec3d> out;
   for (const Vec3d& d : toViewer_world) out.push_back(frame.localFromWorld(d));
-  const ReflectanceModel& model = *scene_.materials[scene_.facets.material[f]].reflectance;
+  const ReflectanceModel& model = *scene_.materials[material].reflectance;
   if (isotropicShortcut && model.isotropic()) {  // Lambertian: ρ·E_in/π toward every direction above the horizon
-    std::vector<float> direct(channels), diffuse(channels);
-    model.radianceFromDirectional(E_dir_.row(f), frame.localFromWorld(scene_.sun.towardSun()), Vec3d(0, 0, 1),
+    const std::vector<float> sun(E_sun.begin(), E_sun.end()), diffuse(E_diffuse.begin(), E_diffuse.end());
+    std::vector<float> direct(channels), scattered(channels);
+    model.radianceFromDirectional(sun.data(), frame.localFromWorld(scene_.sun.towardSun()), Vec3d(0, 0, 1),
                                   direct.data());
-    model.radianceFromDiffuse(diffuse_.row(f), Vec3d(0, 0, 1), diffuse.data());
-    for (std::size_t d = 0; d < out.size(); ++d) {
+    model.radianceFromDiffuse(diffuse.data(), Vec3d(0, 0, 1), scattered.data());
+    for (std::size_t d = 0; d < D; ++d) {
       if (out[d].z <= 0) continue;
-      for (std::size_t c = 0; c < channels; ++c) L[d * channels + c] = direct[c] + diffuse[c];
+      for (std::size_t c = 0; c < channels; ++c) L[d * channels + c] = direct[c] + scattered[c];
     }
     return;
   }
-  addSun(f, frame, out, L);
-  addDiffuse(f, frame, out, L);
+  thread_local FrameTables t;
+  const std::uint64_t key = keyOf(out);
+  if (t.owner != id_ || t.material != material || t.normal != normal || t.directionsKey != key || t.directions != D) {
+    t.owner = id_;
+    t.material = material;
+    t.normal = normal;
+    t.directionsKey = key;
+    t.directions = D;
+    fillFrameTables(t, scene_, quadrature_, frame, out);
+  }
+  // δ_k(λ): background carried at node k, less the sky of node k that facets do not see.
+  std::vector<double> delta(K * channels, 0.0), unseen(K, 0.0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t f = group[i];
+    if (!facets.valid[f]) continue;
+    for (std::size_t k = 0; k < K; ++k) {
+      if (t.covered[k] && !visibility_.visible(f, k)) unseen[k] += weights[i];
+    }
+    addBackground(f, weights[i], frame, delta);
+  }
+  const std::size_t J = t.visible.size();
+  std::vector<double> sum(J * channels);
+  for (std::size_t j = 0; j < J; ++j) {
+    for (std::size_t c = 0; c < channels; ++c) {
+      sum[j * channels + c] = W * t.openSky[j * channels + c] + E_sun[c] * t.sun[j * channels + c];
+    }
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    double* d_k = &delta[k * channels];
+    bool any = false;
+    for (std::size_t c = 0; c < channels; ++c) {
+      d_k[c] -= unseen[k] * t.sky[k * channels + c];
+      any |= d_k[c] != 0;
+    }
+    if (!any) continue;
+    const float* rho = &t.brf[k * J * channels];
+    for (std::size_t j = 0; j < J; ++j) {
+      for (std::size_t c = 0; c < channels; ++c) sum[j * channels + c] += d_k[c] * rho[j * channels + c];
+    }
+  }
+  for (std::size_t j = 0; j < J; ++j) {
+    for (std::size_t c = 0; c < channels; ++c) L[t.visible[j] * channels + c] = static_cast<float>(sum[j * channels + c]);
+  }
 }
 
 std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,

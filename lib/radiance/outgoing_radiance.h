@@ -7,7 +7,7 @@
 // The incident distribution is kept per facet as the sky-visibility bits of the
 // quadrature (24 bytes for 180 directions), its row of the transport matrix (8 bytes per
 // entry) and the irradiance fields, so Lo toward any direction needs no ray.
-// Shared read-only; toward() may be called from many threads.
+// Shared read-only; toward() and towardSum() may be called from many threads.
 #pragma once
 
 #include "core/local_frame.h"
@@ -17,6 +17,7 @@
 #include "irradiance/sky_visibility.h"
 #include "scene/scene.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace plenoscene {
@@ -32,14 +33,19 @@ class OutgoingRadiance {
   void toward(std::size_t facet, const std::vector<Vec3d>& toViewer_world, float* L,
               bool isotropicShortcut = true) const;
 
+  // Σ_i w_i·Lo_i toward each direction, for facets that share one normal and one material
+  // (throws std::invalid_argument otherwise), written as toward() writes; invalid facets
+  // add nothing. Formula (13) is linear in each facet's incident light, so the group costs
+  // one BRF product, not one per facet: a voxel of the flat ground costs as one facet.
+  void towardSum(const std::uint32_t* facets, const float* weights, std::size_t count,
+                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut = true) const;
+
   // Memory that keeps the incident distribution, per facet, in bytes (fields excluded).
   double incidentBytesPerFacet() const;
 
  private:
-  void addSun(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
-  void addDiffuse(std::size_t facet, const LocalFrame& frame, const std::vector<Vec3d>& toViewer_local, float* L) const;
-  // Adds each transport entry's w_e·L(s_e → t) at the sky node nearest its direction.
-  void addBackground(std::size_t facet, const LocalFrame& frame, std::vector<double>& incident) const;
+  // Adds weight · w_e·L(s_e → t) of each transport entry at the sky node nearest its direction.
+  void addBackground(std::size_t facet, double weight, const LocalFrame& frame, std::vector<double>& incident) const;
 
   const Scene& scene_;
   const SkyQuadrature& quadrature_;
@@ -48,6 +54,7 @@ class OutgoingRadiance {
   const SpectralField& E_sky_;
   const BackgroundResult& background_;
   SpectralField diffuse_;  // E_sky + E_bkg: what the sources send as diffuse light
+  std::uint64_t id_;       // unique per instance: per-thread tables are kept for one instance
 };
 
 // Lo toward each view direction (zenith, azimuth in the world frame, radians) on every

@@ -31,8 +31,11 @@ HealpixBasis::HealpixBasis(int nside) : nside_(nside), impl_(std::make_unique<Im
 
 HealpixBasis::~HealpixBasis() = default;
 
-void HealpixBasis::fit(const float* values, const float* weights, float* coefficients) const {
-  for (std::size_t p = 0; p < directions_.size(); ++p) coefficients[p] = weights[p] > 0 ? values[p] : 0.f;
+void HealpixBasis::fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const {
+  const std::size_t n = directions_.size();
+  for (std::size_t p = 0; p < n; ++p) {
+    for (std::size_t c = 0; c < channels; ++c) coefficients[c * n + p] = weights[p] > 0 ? values[p * channels + c] : 0.f;
+  }
 }
 
 double HealpixBasis::evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& d) const {

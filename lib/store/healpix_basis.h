@@ -20,7 +20,8 @@ class HealpixBasis final : public LobeBasis {
   int order() const override { return nside_; }
   std::size_t size() const override { return directions_.size(); }
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
-  void fit(const float* values, const float* weights, float* coefficients) const override;
+  using LobeBasis::fit;
+  void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
   double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
 
   // The HEALPix pixel centres, unit vectors (z = world Up), in RING order.

@@ -25,7 +25,15 @@ class LobeBasis {
   // Coefficients of the lobe that best matches values[j] at sampleDirections()[j], where
   // weights[j] > 0 (the voxel's projected area toward direction j); samples of weight 0
   // are outside the fit.
-  virtual void fit(const float* values, const float* weights, float* coefficients) const = 0;
+  void fit(const float* values, const float* weights, float* coefficients) const {
+    fit(values, 1, weights, coefficients);
+  }
+
+  // The same for `channels` lobes that share the weights (a voxel's channels) at once:
+  // values[j · channels + c], coefficients[c · size() + k]. The fit is linear in the
+  // values, so the channels cost one projection; each channel's coefficients equal a
+  // single-channel fit of its values.
+  virtual void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const = 0;
 
   // The lobe toward a unit direction. `areaCoefficients`, the lobe of the projected
   // area fitted with the same basis, lets a basis weight its interpolation by what can be

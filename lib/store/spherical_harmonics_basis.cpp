@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace plenoscene {
 namespace {
@@ -18,8 +19,9 @@ int samplingNside(std::size_t coefficients) {
   return nside;
 }
 
-// Solves the symmetric positive-definite system A x = b in place (Cholesky, A row-major n × n).
-void solveCholesky(std::vector<double>& A, std::vector<double>& b, std::size_t n) {
+// Factors the symmetric positive-definite A = L Lᵀ in place (Cholesky; A row-major n × n,
+// L left in its lower triangle).
+void factorCholesky(std::vector<double>& A, std::size_t n) {
   for (std::size_t j = 0; j < n; ++j) {
     double d = A[j * n + j];
     for (std::size_t k = 0; k < j; ++k) d -= A[j * n + k] * A[j * n + k];
@@ -31,15 +33,43 @@ void solveCholesky(std::vector<double>& A, std::vector<double>& b, std::size_t n
       A[i * n + j] = s / d;
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {  // L y = b
-    for (std::size_t k = 0; k < i; ++k) b[i] -= A[i * n + k] * b[k];
-    b[i] /= A[i * n + i];
+}
+
+// Solves L Lᵀ X = B in place for every column of B (row-major n × columns), L from
+// factorCholesky; the columns are innermost, so that they go through the substitutions
+// side by side.
+void solveFactored(const std::vector<double>& L, double* B, std::size_t n, std::size_t columns) {
+  for (std::size_t i = 0; i < n; ++i) {  // L Y = B
+    double* b_i = &B[i * columns];
+    for (std::size_t k = 0; k < i; ++k) {
+      const double l = L[i * n + k];
+      const double* b_k = &B[k * columns];
+      for (std::size_t c = 0; c < columns; ++c) b_i[c] -= l * b_k[c];
+    }
+    for (std::size_t c = 0; c < columns; ++c) b_i[c] /= L[i * n + i];
   }
-  for (std::size_t i = n; i-- > 0;) {  // Lᵀ x = y
-    for (std::size_t k = i + 1; k < n; ++k) b[i] -= A[k * n + i] * b[k];
-    b[i] /= A[i * n + i];
+  for (std::size_t i = n; i-- > 0;) {  // Lᵀ X = Y
+    double* b_i = &B[i * columns];
+    for (std::size_t k = i + 1; k < n; ++k) {
+      const double l = L[k * n + i];
+      const double* b_k = &B[k * columns];
+      for (std::size_t c = 0; c < columns; ++c) b_i[c] -= l * b_k[c];
+    }
+    for (std::size_t c = 0; c < columns; ++c) b_i[c] /= L[i * n + i];
   }
 }
+
+// The factored normal equations of one set of used samples. They depend only on which
+// samples a voxel is seen from, and every voxel of a flat ground is seen from the same
+// ones: a few recent sets are kept per thread (the projected-area lobe, which uses every
+// sample, alternates with the radiance lobes).
+struct NormalEquations {
+  int degree = -1;
+  std::vector<std::uint64_t> usedBits;
+  std::vector<std::uint32_t> used;
+  std::vector<double> factor;
+};
+constexpr std::size_t kKeptNormalEquations = 4;
 
 }  // namespace
 
@@ -82,22 +112,57 @@ void SphericalHarmonicsBasis::evaluateBasis(const Vec3d& d, double* y) const {
   }
 }
 
-void SphericalHarmonicsBasis::fit(const float* values, const float* weights, float* coefficients) const {
-  const std::size_t n = size();
-  std::vector<double> A(n * n, 0.0), b(n, 0.0);
-  std::size_t used = 0;
-  for (std::size_t j = 0; j < directions_.size(); ++j) {
-    if (!(weights[j] > 0)) continue;
-    ++used;
+// Least squares over the used samples: (Yᵀ Y + ridge) x_c = Yᵀ v_c for every channel c,
+// with one factorisation for all channels and Yᵀ V as one product.
+void SphericalHarmonicsBasis::fit(const float* values, std::size_t channels, const float* weights,
+                                  float* coefficients) const {
+  const std::size_t n = size(), S = directions_.size();
+  std::vector<std::uint64_t> usedBits((S + 63) / 64, 0);
+  for (std::size_t j = 0; j < S; ++j) {
+    if (weights[j] > 0) usedBits[j / 64] |= std::uint64_t{1} << (j % 64);
+  }
+  thread_local std::vector<NormalEquations> kept;  // most recently used first
+  auto found = std::find_if(kept.begin(), kept.end(),
+                            [&](const NormalEquations& e) { return e.degree == degree_ && e.usedBits == usedBits; });
+  if (found == kept.end()) {
+    if (kept.size() == kKeptNormalEquations) kept.pop_back();
+    NormalEquations e{degree_, usedBits, {}, {}};
+    for (std::size_t j = 0; j < S; ++j) {
+      if (weights[j] > 0) e.used.push_back(static_cast<std::uint32_t>(j));
+    }
+    e.factor = normalEquations(e.used);
+    kept.insert(kept.begin(), std::move(e));
+  } else if (found != kept.begin()) {
+    std::rotate(kept.begin(), found, found + 1);
+  }
+  const NormalEquations& eq = kept.front();
+  if (eq.used.empty()) {
+    std::fill_n(coefficients, channels * n, 0.f);
+    return;
+  }
+  std::vector<double> B(n * channels, 0.0);  // Yᵀ V, [r · channels + c]
+  for (std::uint32_t j : eq.used) {
     const double* y = &basisAtSamples_[j * n];
+    const float* v = &values[j * channels];
     for (std::size_t r = 0; r < n; ++r) {
-      b[r] += y[r] * values[j];
-      for (std::size_t c = 0; c <= r; ++c) A[r * n + c] += y[r] * y[c];
+      for (std::size_t c = 0; c < channels; ++c) B[r * channels + c] += y[r] * v[c];
     }
   }
-  if (used == 0) {
-    std::fill_n(coefficients, n, 0.f);
-    return;
+  solveFactored(eq.factor, B.data(), n, channels);
+  for (std::size_t c = 0; c < channels; ++c) {
+    for (std::size_t r = 0; r < n; ++r) coefficients[c * n + r] = static_cast<float>(B[r * channels + c]);
+  }
+}
+
+// Yᵀ Y over the used samples, with the ridge, factored.
+std::vector<double> SphericalHarmonicsBasis::normalEquations(const std::vector<std::uint32_t>& used) const {
+  const std::size_t n = size();
+  std::vector<double> A(n * n, 0.0);
+  for (std::uint32_t j : used) {
+    const double* y = &basisAtSamples_[j * n];
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t c = 0; c <= r; ++c) A[r * n + c] += y[r] * y[c];
+    }
   }
   // Ridge: 1e-3 of the mean diagonal on every ℓ ≥ 1 coefficient keeps directions no sample
   // constrains near zero. Y00 is left free, so a lobe constant over the visible directions
@@ -105,12 +170,9 @@ void SphericalHarmonicsBasis::fit(const float* values, const float* weights, flo
   // smaller-norm "constant above the horizon, zero below" and biased such lobes by up to 5 %.
   double trace = 0;
   for (std::size_t r = 0; r < n; ++r) trace += A[r * n + r];
-  for (std::size_t r = 0; r < n; ++r) {
-    if (r > 0) A[r * n + r] += 1e-3 * trace / n;
-    for (std::size_t c = r + 1; c < n; ++c) A[r * n + c] = A[c * n + r];
-  }
-  solveCholesky(A, b, n);
-  for (std::size_t r = 0; r < n; ++r) coefficients[r] = static_cast<float>(b[r]);
+  for (std::size_t r = 1; r < n; ++r) A[r * n + r] += 1e-3 * trace / n;
+  factorCholesky(A, n);
+  return A;
 }
 
 double SphericalHarmonicsBasis::evaluate(const float* coefficients, const float*, const Vec3d& d) const {

@@ -6,6 +6,8 @@
 
 #include "store/lobe_basis.h"
 
+#include <cstdint>
+
 namespace plenoscene {
 
 class SphericalHarmonicsBasis final : public LobeBasis {
@@ -16,13 +18,16 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   int order() const override { return degree_; }
   std::size_t size() const override { return static_cast<std::size_t>((degree_ + 1) * (degree_ + 1)); }
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
-  void fit(const float* values, const float* weights, float* coefficients) const override;
+  using LobeBasis::fit;
+  void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
   double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
 
   // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m.
   void evaluateBasis(const Vec3d& direction, double* y) const;
 
  private:
+  std::vector<double> normalEquations(const std::vector<std::uint32_t>& used) const;
+
   int degree_;
   std::vector<Vec3d> directions_;
   std::vector<double> basisAtSamples_;  // [sample · size + index]

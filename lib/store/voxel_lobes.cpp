@@ -111,6 +111,60 @@ VoxelSamples sampleVoxel(const Scene& scene, const OutgoingRadiance& radiance, c
   return s;
 }
 
+namespace {
+
+// A voxel's facets that share a material and a normal: their L_vox terms
+// a_i max(0, n·ω) Lo_i(ω) sum to max(0, n·ω) Σ a_i Lo_i(ω), which towardSum evaluates at the
+// cost of one facet.
+struct FacetGroup {
+  std::uint32_t material;
+  Vec3f normal;
+  std::vector<std::uint32_t> facets;
+  std::vector<float> areas;
+};
+
+std::vector<FacetGroup> groupFacets(const Scene& scene, const VoxelMembers& members, std::size_t voxel) {
+  std::vector<FacetGroup> groups;
+  for (std::uint64_t e = members.start[voxel]; e < members.start[voxel + 1]; ++e) {
+    const std::uint32_t f = members.facet[e];
+    const std::uint32_t material = scene.facets.material[f];
+    const Vec3f& normal = scene.facets.normal[f];
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const FacetGroup& x) { return x.material == material && x.normal == normal; });
+    if (g == groups.end()) g = groups.insert(groups.end(), FacetGroup{material, normal, {}, {}});
+    g->facets.push_back(f);
+    g->areas.push_back(members.areaInVoxel[e]);
+  }
+  return groups;
+}
+
+// sampleVoxel's L_vox and A, from the voxel's facet groups.
+VoxelSamples sampleVoxelByGroups(const Scene& scene, const OutgoingRadiance& radiance, const VoxelMembers& members,
+                                 std::size_t voxel, const std::vector<Vec3d>& directions) {
+  const std::size_t channels = scene.grid.size(), D = directions.size();
+  VoxelSamples s{std::vector<float>(D * channels, 0.f), std::vector<float>(D, 0.f)};
+  std::vector<float> L(D * channels);
+  for (const FacetGroup& g : groupFacets(scene, members, voxel)) {
+    const Vec3d n = toDouble(g.normal);
+    double area = 0;
+    for (float a : g.areas) area += a;
+    radiance.towardSum(g.facets.data(), g.areas.data(), g.facets.size(), directions, L.data());
+    for (std::size_t d = 0; d < D; ++d) {
+      const double cosine = std::max(0.0, n ^ directions[d]);
+      if (!(cosine * area > 0)) continue;
+      s.area[d] += static_cast<float>(cosine * area);
+      for (std::size_t c = 0; c < channels; ++c) s.radiance[d * channels + c] += static_cast<float>(cosine) * L[d * channels + c];
+    }
+  }
+  for (std::size_t d = 0; d < D; ++d) {
+    if (s.area[d] <= 0) continue;
+    for (std::size_t c = 0; c < channels; ++c) s.radiance[d * channels + c] /= s.area[d];
+  }
+  return s;
+}
+
+}  // namespace
+
 VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
                            double voxelSize_m) {
   const VoxelMembers members = binFacets(scene, voxelSize_m);
@@ -125,15 +179,12 @@ VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance,
   lobes.surfaceArea.assign(V, 0.f);
   const std::vector<Vec3d>& directions = basis.sampleDirections();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, V, 16), [&](const auto& range) {
-    std::vector<float> values(directions.size()), ones(directions.size(), 1.f);
+    const std::vector<float> ones(directions.size(), 1.f);
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       for (std::uint64_t e = members.start[v]; e < members.start[v + 1]; ++e) lobes.surfaceArea[v] += members.areaInVoxel[e];
-      const VoxelSamples s = sampleVoxel(scene, radiance, members, v, directions);
+      const VoxelSamples s = sampleVoxelByGroups(scene, radiance, members, v, directions);
       basis.fit(s.area.data(), ones.data(), &lobes.area[v * N]);
-      for (std::size_t c = 0; c < C; ++c) {
-        for (std::size_t d = 0; d < directions.size(); ++d) values[d] = s.radiance[d * C + c];
-        basis.fit(values.data(), s.area.data(), &lobes.radiance[(v * C + c) * N]);
-      }
+      basis.fit(s.radiance.data(), C, s.area.data(), &lobes.radiance[v * C * N]);
     }
   });
   return lobes;
