@@ -196,3 +196,70 @@ TEST_CASE("lobe basis: the SH reconstruction error falls as the order rises for 
   CHECK(rms.back() < 0.045);
 }
 
+
+TEST_CASE("lobe basis: fitting several channels at once gives each channel's least-squares fit", "[lobe]") {
+  // Reference: the documented SH fit solved here independently — the normal equations
+  // (Yᵀ Y + ridge) x = Yᵀ v over the samples of positive weight, ridge 1e-3 of the mean
+  // diagonal on every ℓ ≥ 1 coefficient, by Gauss–Jordan elimination with partial pivoting —
+  // for three channels of pseudo-random values and two alternating sets of visible samples
+  // (so that a basis keeping factorisations per set must not mix them up). HEALPix: the node
+  // values themselves.
+  const SphericalHarmonicsBasis sh(3);
+  const std::size_t n = sh.size(), S = sh.sampleDirections().size(), C = 3;
+  std::vector<float> values(S * C);
+  for (std::size_t j = 0; j < values.size(); ++j) values[j] = static_cast<float>(std::sin(1.7 * j) + 0.3 * std::cos(0.31 * j * j));
+  std::vector<std::vector<float>> weightSets(2, std::vector<float>(S, 0.f));
+  for (std::size_t j = 0; j < S; ++j) {
+    weightSets[0][j] = sh.sampleDirections()[j].z > -0.2 ? 1.f : 0.f;
+    weightSets[1][j] = sh.sampleDirections()[j].x > 0.1 ? 0.5f : 0.f;
+  }
+  for (int pass = 0; pass < 4; ++pass) {
+    const std::vector<float>& w = weightSets[pass % 2];
+    std::vector<float> coefficients(C * n);
+    sh.fit(values.data(), C, w.data(), coefficients.data());
+    std::vector<double> A(n * n, 0.0), y(n);
+    std::vector<std::vector<double>> b(C, std::vector<double>(n, 0.0));
+    for (std::size_t j = 0; j < S; ++j) {
+      if (!(w[j] > 0)) continue;
+      sh.evaluateBasis(sh.sampleDirections()[j], y.data());
+      for (std::size_t r = 0; r < n; ++r) {
+        for (std::size_t q = 0; q < n; ++q) A[r * n + q] += y[r] * y[q];
+        for (std::size_t c = 0; c < C; ++c) b[c][r] += y[r] * values[j * C + c];
+      }
+    }
+    double trace = 0;
+    for (std::size_t r = 0; r < n; ++r) trace += A[r * n + r];
+    for (std::size_t r = 1; r < n; ++r) A[r * n + r] += 1e-3 * trace / n;
+    for (std::size_t c = 0; c < C; ++c) {
+      std::vector<double> M = A, x = b[c];
+      for (std::size_t col = 0; col < n; ++col) {
+        std::size_t pivot = col;
+        for (std::size_t r = col + 1; r < n; ++r) {
+          if (std::abs(M[r * n + col]) > std::abs(M[pivot * n + col])) pivot = r;
+        }
+        for (std::size_t q = 0; q < n; ++q) std::swap(M[col * n + q], M[pivot * n + q]);
+        std::swap(x[col], x[pivot]);
+        for (std::size_t r = 0; r < n; ++r) {
+          if (r == col) continue;
+          const double factor = M[r * n + col] / M[col * n + col];
+          for (std::size_t q = 0; q < n; ++q) M[r * n + q] -= factor * M[col * n + q];
+          x[r] -= factor * x[col];
+        }
+      }
+      for (std::size_t r = 0; r < n; ++r) {
+        CAPTURE(pass, c, r);
+        CHECK(coefficients[c * n + r] == Approx(x[r] / M[r * n + r]).epsilon(1e-5).margin(1e-6));
+      }
+    }
+  }
+  const HealpixBasis healpix(2);
+  std::vector<float> nodes(healpix.size() * C), weights(healpix.size()), coefficients(C * healpix.size());
+  for (std::size_t j = 0; j < nodes.size(); ++j) nodes[j] = static_cast<float>(j) + 0.5f;
+  for (std::size_t j = 0; j < weights.size(); ++j) weights[j] = j % 3 ? 1.f : 0.f;
+  healpix.fit(nodes.data(), C, weights.data(), coefficients.data());
+  for (std::size_t c = 0; c < C; ++c) {
+    for (std::size_t j = 0; j < healpix.size(); ++j) {
+      CHECK(coefficients[c * healpix.size() + j] == (weights[j] > 0 ? nodes[j * C + c] : 0.f));
+    }
+  }
+}

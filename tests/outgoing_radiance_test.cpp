@@ -129,3 +129,51 @@ TEST_CASE("the paper's three view directions differ over a grass ground and not 
     if (!grass) CHECK(largestSpread < 1e-6);
   }
 }
+
+TEST_CASE("Lo of a directional BRF equals formula (13) summed node by node under an anisotropic, partly hidden sky",
+          "[radiance]") {
+  // Reference: the first two terms of (13) written out — ρ(ω_s, ω_o)/π·E_dir plus
+  // Σ_k V_k w_k Ls(ω_k) ρ(ω_k, ω_o)/π over the sky quadrature — for RPV grass facets partly
+  // under a sphere (V_k = 0 for some nodes), the built-in clear sky with its CIE sky, and no
+  // background. toward() takes the frame's open-sky term less the nodes a facet does not see.
+  json d = baseScene();
+  d["sun"] = {{"zenith_deg", 35}, {"azimuth_deg", 300}};
+  d["materials"] = {{"grass", {{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}}},
+                    {"grey", {{"reflectance", 0.5}}}};
+  d["atmosphere"] = {{"model", "clear_sky"},       {"profile", "mid_latitude_summer"},
+                     {"day_of_year", 172},         {"latitude_deg", 45},
+                     {"surface_altitude_m", 0},    {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
+                     {"ground_albedo", 0.2},       {"sky", {{"model", "cie"}, {"type", 12}}}};
+  d["accuracy"]["background"] = {{"estimator", "none"}};
+  json ground = rectangle(3, 3, 72);
+  ground["material"] = "grass";
+  d["geometry"] = {ground, sphere(0.6, 200, {0.2, -0.1, 1.0})};
+  const auto s = simulate(d);
+  const std::size_t C = s->scene.grid.size(), K = s->quadrature.size();
+  const std::vector<Vec3d> views{directionFromAngles(0, 0), directionFromAngles(0.4, 2.0), directionFromAngles(1.1, 5.0)};
+  const ReflectanceModel& grass = *s->scene.materials[s->scene.facets.material[0]].reflectance;
+  std::vector<float> L(views.size() * C);
+  std::size_t partlyHidden = 0;
+  for (std::size_t f = 0; f < 72; ++f) {
+    const Vec3f nf = s->scene.facets.normal[f];
+    const LocalFrame frame = LocalFrame::fromNormal(Vec3d(nf.x, nf.y, nf.z));
+    std::size_t seen = 0;
+    for (std::size_t k = 0; k < K; ++k) seen += s->visibility.visible(f, k);
+    if (seen < K) ++partlyHidden;
+    s->radiance->toward(f, views, L.data());
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      const Vec3d out = frame.localFromWorld(views[v]);
+      for (std::size_t c = 0; c < C; ++c) {
+        double expected = grass.brf(frame.localFromWorld(s->scene.sun.towardSun()), out, c) / M_PI * s->E_dir.at(f, c);
+        for (std::size_t k = 0; k < K; ++k) {
+          if (!s->visibility.visible(f, k)) continue;
+          const Vec3d in = s->quadrature.localDirections[k];
+          expected += s->quadrature.weights[k] * s->scene.atmosphere->sky().radiance(frame.worldFromLocal(in))[c] *
+                      grass.brf(in, out, c) / M_PI;
+        }
+        CHECK(L[v * C + c] == Approx(expected).epsilon(1e-5));
+      }
+    }
+  }
+  CHECK(partlyHidden >= 5);
+}
