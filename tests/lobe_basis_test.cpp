@@ -203,7 +203,7 @@ TEST_CASE("lobe basis: fitting several channels at once gives each channel's lea
   // diagonal on every ℓ ≥ 1 coefficient, by Gauss–Jordan elimination with partial pivoting —
   // for three channels of pseudo-random values and two alternating sets of visible samples
   // (so that a basis keeping factorisations per set must not mix them up). HEALPix: the node
-  // values themselves.
+  // values themselves. Evaluating all channels at once must give each channel's own lobe.
   const SphericalHarmonicsBasis sh(3);
   const std::size_t n = sh.size(), S = sh.sampleDirections().size(), C = 3;
   std::vector<float> values(S * C);
@@ -251,6 +251,16 @@ TEST_CASE("lobe basis: fitting several channels at once gives each channel's lea
         CHECK(coefficients[c * n + r] == Approx(x[r] / M[r * n + r]).epsilon(1e-5).margin(1e-6));
       }
     }
+    // Evaluated all at once, each channel's lobe is its own: Σ_k x_k Y_k(ω).
+    const Vec3d toward = Vec3d(0.3, -0.5, 0.8).normalized();
+    std::vector<double> atOnce(C), y(n);
+    sh.evaluate(coefficients.data(), C, nullptr, toward, atOnce.data());
+    sh.evaluateBasis(toward, y.data());
+    for (std::size_t c = 0; c < C; ++c) {
+      double expected = 0;
+      for (std::size_t r = 0; r < n; ++r) expected += coefficients[c * n + r] * y[r];
+      CHECK(atOnce[c] == Approx(expected).epsilon(1e-12));
+    }
   }
   const HealpixBasis healpix(2);
   std::vector<float> nodes(healpix.size() * C), weights(healpix.size()), coefficients(C * healpix.size());
@@ -262,4 +272,7 @@ TEST_CASE("lobe basis: fitting several channels at once gives each channel's lea
       CHECK(coefficients[c * healpix.size() + j] == (weights[j] > 0 ? nodes[j * C + c] : 0.f));
     }
   }
+  std::vector<double> atOnce(C);
+  healpix.evaluate(coefficients.data(), C, nullptr, healpix.sampleDirections()[4], atOnce.data());
+  for (std::size_t c = 0; c < C; ++c) CHECK(atOnce[c] == Approx(nodes[4 * C + c]).epsilon(1e-6));  // node 4 is kept
 }

@@ -38,17 +38,22 @@ void HealpixBasis::fit(const float* values, std::size_t channels, const float* w
   }
 }
 
-double HealpixBasis::evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& d) const {
+void HealpixBasis::evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients,
+                            const Vec3d& d, double* out) const {
   fix_arr<int, 4> pixel;
   fix_arr<double, 4> weight;
   impl_->base.get_interpol(pointing(vec3(d.x, d.y, d.z)), pixel, weight);
-  double sum = 0, total = 0;
+  double total = 0;
   for (int k = 0; k < 4; ++k) {
-    const double w = weight[k] * (areaCoefficients ? areaCoefficients[pixel[k]] : 1.0f);
-    sum += w * coefficients[pixel[k]];
-    total += w;
+    weight[k] *= areaCoefficients ? areaCoefficients[pixel[k]] : 1.0f;
+    total += weight[k];
   }
-  return total > 0 ? sum / total : 0.0;
+  const std::size_t n = directions_.size();
+  for (std::size_t c = 0; c < channels; ++c) {
+    double sum = 0;
+    for (int k = 0; k < 4; ++k) sum += weight[k] * coefficients[c * n + pixel[k]];
+    out[c] = total > 0 ? sum / total : 0.0;
+  }
 }
 
 }  // namespace plenoscene

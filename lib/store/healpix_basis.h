@@ -22,7 +22,9 @@ class HealpixBasis final : public LobeBasis {
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
   using LobeBasis::fit;
   void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
-  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  using LobeBasis::evaluate;
+  void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients, const Vec3d& direction,
+                double* out) const override;
 
   // The HEALPix pixel centres, unit vectors (z = world Up), in RING order.
   static std::vector<Vec3d> pixelCentres(int nside);

@@ -5,39 +5,72 @@
 #include <fmt/format.h>
 #include <openvdb/openvdb.h>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+
+#include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace plenoscene {
 namespace {
 
+// A stream tagged as io::Archive tags the file it writes (stream metadata, compression,
+// grid statistics), so that grids serialised on it read as if written in the file. `meta`
+// must outlive the stream's use.
+void tagStream(std::ostream& os, const openvdb::io::Archive& archive, openvdb::io::StreamMetadata::Ptr& meta) {
+  openvdb::io::setStreamMetadataPtr(os, meta, /*transfer=*/false);
+  openvdb::io::setDataCompression(os, archive.compression());
+  openvdb::io::setWriteGridStatsMetadata(os, archive.isGridStatsMetadataEnabled());
+}
+
+// One grid as io::Archive writes it (descriptor, three stream offsets, metadata, transform,
+// topology, buffers), serialised to memory with offsets counted from the chunk's start.
+struct GridChunk {
+  std::string bytes;
+  std::int64_t offsets[3];  // grid, blocks, end (GridDescriptor::writeStreamPos)
+  std::size_t offsetsAt;    // where they are in `bytes`
+};
+
 // OpenVDB's own file layout (io::File::write: header, file metadata, grid count, then each
-// grid with its descriptor and offsets), written one grid at a time. Every grid of the
-// store has the topology of surface_area, so one tree is filled with each grid's values in
-// turn and written, rather than a tree per grid held at once: each tree costs 1.4 MB on the
-// default scene (the upper internal nodes), and touching 101 of them (5 300 for 211 bands)
-// for the first time was most of the write time.
-class GridStreamWriter : public openvdb::io::Archive {
+// grid with its descriptor and absolute offsets). Grids are serialised to memory
+// independently (so in parallel) and appended in order, their offsets moved by the chunk's
+// place in the file.
+class GridFileWriter : public openvdb::io::Archive {
  public:
-  GridStreamWriter(const std::string& path, std::uint32_t compression) : file_(path, std::ios::binary | std::ios::trunc) {
+  GridFileWriter(const std::string& path, std::uint32_t compression) : file_(path, std::ios::binary | std::ios::trunc) {
     if (!file_) throw std::runtime_error("cannot open " + path + " for writing");
     setCompression(compression);
   }
 
   void begin(const openvdb::MetaMap& meta, std::int32_t gridCount) {
-    streamMetadata_ = std::make_shared<openvdb::io::StreamMetadata>();
-    openvdb::io::setStreamMetadataPtr(file_, streamMetadata_, /*transfer=*/false);
-    openvdb::io::setDataCompression(file_, compression());
-    openvdb::io::setWriteGridStatsMetadata(file_, isGridStatsMetadataEnabled());
+    tagStream(file_, *this, fileMetadata_);
     writeHeader(file_, /*seekable=*/true);
     meta.writeMeta(file_);
     file_.write(reinterpret_cast<const char*>(&gridCount), sizeof gridCount);
   }
 
-  void write(const openvdb::GridBase::ConstPtr& grid) {
+  // Thread-safe: touches neither the file nor the writer.
+  GridChunk serialise(const openvdb::GridBase::ConstPtr& grid) const {
+    auto meta = std::make_shared<openvdb::io::StreamMetadata>();
+    std::ostringstream os(std::ios::binary);
+    tagStream(os, *this, meta);
     openvdb::io::GridDescriptor descriptor(grid->getName(), grid->type(), grid->saveFloatAsHalf());
-    writeGrid(descriptor, grid, file_, /*seekable=*/true);
-    openvdb::io::setDataCompression(file_, compression());  // mask compression is set per grid
+    writeGrid(descriptor, grid, os, /*seekable=*/true);
+    const std::size_t offsetsAt = static_cast<std::size_t>(descriptor.getGridPos()) - 3 * sizeof(std::int64_t);
+    return {std::move(os).str(),
+            {descriptor.getGridPos(), descriptor.getBlockPos(), descriptor.getEndPos()},
+            offsetsAt};
+  }
+
+  void append(GridChunk& chunk) {
+    const std::int64_t base = file_.tellp();
+    for (int i = 0; i < 3; ++i) {
+      const std::int64_t absolute = chunk.offsets[i] + base;
+      std::memcpy(&chunk.bytes[chunk.offsetsAt + i * sizeof absolute], &absolute, sizeof absolute);
+    }
+    file_.write(chunk.bytes.data(), static_cast<std::streamsize>(chunk.bytes.size()));
   }
 
   void end(const std::string& path) {
@@ -47,7 +80,7 @@ class GridStreamWriter : public openvdb::io::Archive {
 
  private:
   std::ofstream file_;
-  openvdb::io::StreamMetadata::Ptr streamMetadata_;
+  openvdb::io::StreamMetadata::Ptr fileMetadata_ = std::make_shared<openvdb::io::StreamMetadata>();
 };
 
 std::string joined(const SpectralGrid& grid, bool fwhm) {
@@ -83,63 +116,86 @@ openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d
   return meta;
 }
 
-// Where each voxel's value lives in a tree of the store's topology: its leaf and offset.
-struct VoxelSlots {
-  std::vector<openvdb::FloatTree::LeafNodeType*> leaf;
+// A grid of the store's topology whose values are refilled for each grid written: every
+// grid has the active voxels of surface_area, so one tree per thread serves them all
+// instead of a tree per grid (1.4 MB each on the default scene, mostly upper internal
+// nodes; touching 101 of them, or 5 300 for 211 bands, for the first time was most of the
+// write time).
+struct ReusedGrid {
+  openvdb::FloatGrid::Ptr grid;
+  std::vector<openvdb::FloatTree::LeafNodeType*> leaf;  // voxel v's leaf and offset in it
   std::vector<openvdb::Index> offset;
 
-  VoxelSlots(openvdb::FloatTree& tree, const VoxelLobes& lobes) {
+  ReusedGrid(const openvdb::FloatGrid& topology, const VoxelLobes& lobes) : grid(topology.deepCopy()) {
     for (const auto& v : lobes.voxels) {
       const openvdb::Coord ijk(v[0], v[1], v[2]);
-      leaf.push_back(tree.probeLeaf(ijk));
+      leaf.push_back(grid->tree().probeLeaf(ijk));
       offset.push_back(openvdb::FloatTree::LeafNodeType::coordToOffset(ijk));
     }
   }
 };
 
+// Name, unit, precision and values of grid g: surface_area, then A_k, then L_<label>_k.
+struct GridContent {
+  std::string name, unit;
+  bool half;
+  const float* values;  // voxel v's value at values[v · stride]
+  std::size_t stride;
+};
+
+GridContent contentOf(std::size_t g, const VoxelLobes& lobes, const StoreDescription& d) {
+  const std::size_t N = lobes.coefficients, C = lobes.channels;
+  if (g == 0) return {"surface_area", "m2", false, lobes.surfaceArea.data(), 1};
+  if (g <= N) return {fmt::format("A_{:03d}", g - 1), "m2", d.halfFloats, &lobes.area[g - 1], N};
+  const std::size_t c = (g - 1 - N) / N, k = (g - 1 - N) % N;
+  return {fmt::format("L_{}_{:03d}", d.grid.label(c), k), "W m-2 sr-1 nm-1", d.halfFloats, &lobes.radiance[c * N + k],
+          C * N};
+}
+
 }  // namespace
 
 void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d) {
   openvdb::initialize();
-  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size();
-  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(0.f);
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(lobes.voxelSize_m));
+  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size(), grids = 1 + N + C * N;
+  openvdb::FloatGrid topology(0.f);
+  topology.setTransform(openvdb::math::Transform::createLinearTransform(lobes.voxelSize_m));
   {
-    auto access = grid->getAccessor();
-    for (std::size_t v = 0; v < V; ++v) {
-      access.setValueOn(openvdb::Coord(lobes.voxels[v][0], lobes.voxels[v][1], lobes.voxels[v][2]), 0.f);
-    }
+    auto access = topology.getAccessor();
+    for (const auto& v : lobes.voxels) access.setValueOn(openvdb::Coord(v[0], v[1], v[2]), 0.f);
   }
-  const VoxelSlots slots(grid->tree(), lobes);
-  // Every grid has the topology of surface_area: the same active voxels, the values of `valueOf`.
-  const auto fill = [&](const std::string& name, const std::string& unit, bool half, const auto& valueOf) {
-    for (std::size_t v = 0; v < V; ++v) slots.leaf[v]->setValueOnly(slots.offset[v], valueOf(v));
-    grid->setName(name);
-    grid->insertMeta("unit", openvdb::StringMetadata(unit));
-    grid->setSaveFloatAsHalf(half);
-  };
+  tbb::enumerable_thread_specific<ReusedGrid> reused([&] { return ReusedGrid(topology, lobes); });
 
   AtomicFile file(path);
   // ACTIVE_MASK (OpenVDB's default, which setCompression replaces) writes only the active
   // values of each leaf: without it every leaf's 512 values went to Blosc and the default
   // scene's store was 2 500 bytes per voxel instead of a few hundred.
-  GridStreamWriter out(file.temporaryPath(), openvdb::io::COMPRESS_ACTIVE_MASK |
-                                                 (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
-                                                                                              : openvdb::io::COMPRESS_ZIP));
-  out.begin(fileMetadata(lobes, d), static_cast<std::int32_t>(1 + N + C * N));
-  fill("surface_area", "m2", false, [&](std::size_t v) { return lobes.surfaceArea[v]; });
-  out.write(grid);
-  for (std::size_t k = 0; k < N; ++k) {
-    fill(fmt::format("A_{:03d}", k), "m2", d.halfFloats, [&](std::size_t v) { return lobes.areaLobe(v)[k]; });
-    out.write(grid);
-  }
-  for (std::size_t c = 0; c < C; ++c) {
-    for (std::size_t k = 0; k < N; ++k) {
-      fill(fmt::format("L_{}_{:03d}", d.grid.label(c), k), "W m-2 sr-1 nm-1", d.halfFloats,
-           [&](std::size_t v) { return lobes.lobe(v, c)[k]; });
-      out.write(grid);
-    }
-  }
+  GridFileWriter out(file.temporaryPath(), openvdb::io::COMPRESS_ACTIVE_MASK |
+                                               (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
+                                                                                            : openvdb::io::COMPRESS_ZIP));
+  out.begin(fileMetadata(lobes, d), static_cast<std::int32_t>(grids));
+  // Grids are filled and serialised in parallel and appended in order; a few in flight per
+  // thread bound the memory.
+  std::size_t next = 0;
+  tbb::parallel_pipeline(
+      2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                          [&](tbb::flow_control& control) {
+                                            if (next == grids) control.stop();
+                                            return next++;
+                                          }) &
+          tbb::make_filter<std::size_t, GridChunk>(tbb::filter_mode::parallel,
+                                                   [&](std::size_t g) {
+                                                     const GridContent content = contentOf(g, lobes, d);
+                                                     ReusedGrid& r = reused.local();
+                                                     for (std::size_t v = 0; v < V; ++v) {
+                                                       r.leaf[v]->setValueOnly(r.offset[v], content.values[v * content.stride]);
+                                                     }
+                                                     r.grid->setName(content.name);
+                                                     r.grid->insertMeta("unit", openvdb::StringMetadata(content.unit));
+                                                     r.grid->setSaveFloatAsHalf(content.half);
+                                                     return out.serialise(r.grid);
+                                                   }) &
+          tbb::make_filter<GridChunk, void>(tbb::filter_mode::serial_in_order, [&](GridChunk chunk) { out.append(chunk); }));
   out.end(file.temporaryPath());
   file.commit();
 }

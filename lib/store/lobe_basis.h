@@ -38,7 +38,16 @@ class LobeBasis {
   // The lobe toward a unit direction. `areaCoefficients`, the lobe of the projected
   // area fitted with the same basis, lets a basis weight its interpolation by what can be
   // seen (the HEALPix basis does; SH ignores it).
-  virtual double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const = 0;
+  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const {
+    double value;
+    evaluate(coefficients, 1, areaCoefficients, direction, &value);
+    return value;
+  }
+
+  // The same for `channels` lobes at once (coefficients[c · size() + k], as fit() writes
+  // them), to out[c]: the basis is evaluated toward the direction once for all channels.
+  virtual void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients,
+                        const Vec3d& direction, double* out) const = 0;
 };
 
 // "sh" with degree ℓ_max ≥ 0, or "healpix" with N_side a power of two. Throws InputError.

@@ -34,14 +34,16 @@ LobeError measureLobeError(const Scene& scene, const OutgoingRadiance& radiance,
     const VoxelSamples direct = sampleVoxel(scene, radiance, members, v, directions);
     Sum& sum = sums.local();
     ++sum.voxels;
-    for (std::size_t c = 0; c < C; ++c) {
-      double scale = 0;
-      for (std::size_t d = 0; d < directions.size(); ++d) scale = std::max(scale, double(direct.radiance[d * C + c]));
-      if (scale <= 0) continue;
-      for (std::size_t d = 0; d < directions.size(); ++d) {
-        if (direct.area[d] <= 0) continue;
-        const double lobe = basis.evaluate(lobes.lobe(v, c), lobes.areaLobe(v), directions[d]);
-        const double e = std::abs(lobe - direct.radiance[d * C + c]) / scale;
+    std::vector<double> scale(C, 0.0), lobe(C);
+    for (std::size_t d = 0; d < directions.size(); ++d) {
+      for (std::size_t c = 0; c < C; ++c) scale[c] = std::max(scale[c], double(direct.radiance[d * C + c]));
+    }
+    for (std::size_t d = 0; d < directions.size(); ++d) {
+      if (direct.area[d] <= 0) continue;
+      basis.evaluate(lobes.lobe(v, 0), C, lobes.areaLobe(v), directions[d], lobe.data());  // every channel at once
+      for (std::size_t c = 0; c < C; ++c) {
+        if (scale[c] <= 0) continue;
+        const double e = std::abs(lobe[c] - direct.radiance[d * C + c]) / scale[c];
         sum.squares += e * e;
         sum.largest = std::max(sum.largest, e);
         ++sum.samples;

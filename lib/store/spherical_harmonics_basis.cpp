@@ -175,12 +175,16 @@ std::vector<double> SphericalHarmonicsBasis::normalEquations(const std::vector<s
   return A;
 }
 
-double SphericalHarmonicsBasis::evaluate(const float* coefficients, const float*, const Vec3d& d) const {
-  std::vector<double> y(size());
+void SphericalHarmonicsBasis::evaluate(const float* coefficients, std::size_t channels, const float*, const Vec3d& d,
+                                       double* out) const {
+  const std::size_t n = size();
+  std::vector<double> y(n);
   evaluateBasis(d, y.data());
-  double sum = 0;
-  for (std::size_t k = 0; k < y.size(); ++k) sum += coefficients[k] * y[k];
-  return sum;
+  for (std::size_t c = 0; c < channels; ++c) {
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k) sum += coefficients[c * n + k] * y[k];
+    out[c] = sum;
+  }
 }
 
 std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {

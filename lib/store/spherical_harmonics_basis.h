@@ -20,7 +20,9 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
   using LobeBasis::fit;
   void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
-  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  using LobeBasis::evaluate;
+  void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients, const Vec3d& direction,
+                double* out) const override;
 
   // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m.
   void evaluateBasis(const Vec3d& direction, double* y) const;
