@@ -253,12 +253,12 @@ TEST_CASE("lobe basis: fitting several channels at once gives each channel's lea
     }
     // Evaluated all at once, each channel's lobe is its own: Σ_k x_k Y_k(ω).
     const Vec3d toward = Vec3d(0.3, -0.5, 0.8).normalized();
-    std::vector<double> atOnce(C), y(n);
+    std::vector<double> atOnce(C), basisThere(n);
     sh.evaluate(coefficients.data(), C, nullptr, toward, atOnce.data());
-    sh.evaluateBasis(toward, y.data());
+    sh.evaluateBasis(toward, basisThere.data());
     for (std::size_t c = 0; c < C; ++c) {
       double expected = 0;
-      for (std::size_t r = 0; r < n; ++r) expected += coefficients[c * n + r] * y[r];
+      for (std::size_t r = 0; r < n; ++r) expected += coefficients[c * n + r] * basisThere[r];
       CHECK(atOnce[c] == Approx(expected).epsilon(1e-12));
     }
   }

@@ -3,7 +3,8 @@
 // bytes per voxel, and the reconstruction error against a direct evaluation of formula (13)
 // (measureLobeError: every 4th voxel, 256 golden-spiral directions, relative to the voxel's
 // largest radiance in the channel) — and the default settings' write against the targets
-// (< 1 s, < 50 MB). Prints a markdown table. Not a test: times depend on the machine.
+// (< 1 s for lobes and file together, < 50 MB). Prints a markdown table; wall and CPU times
+// are the fastest of --repeat runs. Not a test: times depend on the machine.
 #include "simulate/simulation.h"
 #include "store/lightfield_file.h"
 #include "store/lightfield_store.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 
 using namespace plenoscene;
@@ -23,12 +25,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// CPU time of the process, all threads: less sensitive than wall time to the other users of
+// a shared machine.
+double cpuSecondsSince(std::clock_t c0) { return double(std::clock() - c0) / CLOCKS_PER_SEC; }
 
 struct Row {
   std::string basis;
   int order;
   std::size_t coefficients;
-  double buildSeconds, writeSeconds, openSeconds, bytes, bytesPerVoxel, rms, largest;
+  double buildSeconds, buildCpuSeconds, writeSeconds, writeCpuSeconds, openSeconds, bytes, bytesPerVoxel, rms, largest;
 };
 
 }  // namespace
@@ -56,8 +61,9 @@ int main(int argc, char** argv) {
   const auto run = [&](const std::string& name, int order) {
     const auto basis = makeLobeBasis(name, order);
     auto t = Clock::now();
+    auto c = std::clock();
     const VoxelLobes lobes = buildVoxelLobes(scene, radiance, *basis, voxelSize);
-    Row row{name, order, basis->size(), secondsSince(t), 0, 0, 0, 0, 0, 0};
+    Row row{name, order, basis->size(), secondsSince(t), cpuSecondsSince(c), 0, 0, 0, 0, 0, 0, 0};
     StoreDescription d;
     d.grid = scene.grid;
     d.basis = name;
@@ -68,8 +74,10 @@ int main(int argc, char** argv) {
     d.halfFloats = scene.store.halfFloats;
     const std::string path = (folder / fmt::format("{}{}.vdb", name, order)).string();
     t = Clock::now();
+    c = std::clock();
     writeLightField(path, lobes, d);
     row.writeSeconds = secondsSince(t);
+    row.writeCpuSeconds = cpuSecondsSince(c);
     t = Clock::now();
     const LightFieldStore store = LightFieldStore::open(path);
     row.openSeconds = secondsSince(t);
@@ -88,7 +96,9 @@ int main(int argc, char** argv) {
     for (int r = 1; r < repeats; ++r) {
       const auto again = run(name, order);
       best.first.buildSeconds = std::min(best.first.buildSeconds, again.first.buildSeconds);
+      best.first.buildCpuSeconds = std::min(best.first.buildCpuSeconds, again.first.buildCpuSeconds);
       best.first.writeSeconds = std::min(best.first.writeSeconds, again.first.writeSeconds);
+      best.first.writeCpuSeconds = std::min(best.first.writeCpuSeconds, again.first.writeCpuSeconds);
       best.first.openSeconds = std::min(best.first.openSeconds, again.first.openSeconds);
     }
     return best;
@@ -108,19 +118,23 @@ int main(int argc, char** argv) {
              "golden-spiral directions on every 4th voxel, relative to the voxel's largest radiance.\n\n",
              scenePath, scene.facets.size(), scene.grid.size(), irradianceSeconds, voxelSize, voxels,
              scene.store.halfFloats ? "half" : "32-bit");
-  fmt::print("| basis | order | coefficients per lobe | lobe build (s, lower is better) | write (s, lower is better) "
-             "| open (s, lower is better) | file (MB, lower is better) | bytes per voxel (lower is better) "
-             "| RMS error (%, lower is better) | largest error (%, lower is better) |\n"
-             "|---|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print("| basis | order | coefficients per lobe | lobe build (s, lower is better) | lobe build CPU (s, lower is "
+             "better) | write (s, lower is better) | write CPU (s, lower is better) | open (s, lower is better) "
+             "| file (MB, lower is better) | bytes per voxel (lower is better) | RMS error (%, lower is better) "
+             "| largest error (%, lower is better) |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.0f} | {:.2f} | {:.1f} |\n", r.basis, r.order,
-               r.coefficients, r.buildSeconds, r.writeSeconds, r.openSeconds, r.bytes / 1e6, r.bytesPerVoxel,
-               100 * r.rms, 100 * r.largest);
+    fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.0f} | {:.2f} | {:.1f} |\n",
+               r.basis, r.order, r.coefficients, r.buildSeconds, r.buildCpuSeconds, r.writeSeconds, r.writeCpuSeconds,
+               r.openSeconds, r.bytes / 1e6, r.bytesPerVoxel, 100 * r.rms, 100 * r.largest);
   }
-  const bool timeOk = defaults.writeSeconds < 1, sizeOk = defaults.bytes < 50e6;
-  fmt::print("\nDefault settings ({} order {}): write {:.3f} s (target < 1 s: {}), lobes + write {:.3f} s, file "
-             "{:.2f} MB (target < 50 MB: {}).\n",
-             defaults.basis, defaults.order, defaults.writeSeconds, timeOk ? "met" : "MISSED",
-             defaults.buildSeconds + defaults.writeSeconds, defaults.bytes / 1e6, sizeOk ? "met" : "MISSED");
+  // The store costs its lobes and its file: the target holds for both together.
+  const double storeSeconds = defaults.buildSeconds + defaults.writeSeconds;
+  const bool timeOk = storeSeconds < 1, sizeOk = defaults.bytes < 50e6;
+  fmt::print("\nDefault settings ({} order {}): lobes {:.3f} s + write {:.3f} s = {:.3f} s (target < 1 s: {}; CPU "
+             "{:.3f} s), file {:.2f} MB (target < 50 MB: {}).\n",
+             defaults.basis, defaults.order, defaults.buildSeconds, defaults.writeSeconds, storeSeconds,
+             timeOk ? "met" : "MISSED", defaults.buildCpuSeconds + defaults.writeCpuSeconds, defaults.bytes / 1e6,
+             sizeOk ? "met" : "MISSED");
   return 0;
 }

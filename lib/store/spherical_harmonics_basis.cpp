@@ -59,17 +59,19 @@ void solveFactored(const std::vector<double>& L, double* B, std::size_t n, std::
   }
 }
 
-// The factored normal equations of one set of used samples. They depend only on which
-// samples a voxel is seen from, and every voxel of a flat ground is seen from the same
-// ones: a few recent sets are kept per thread (the projected-area lobe, which uses every
-// sample, alternates with the radiance lobes).
-struct NormalEquations {
+// The least-squares fit over one set of used samples: the normal equations
+// (Yᵀ Y + ridge) x_c = Yᵀ v_c, factored, and the projection P = (Yᵀ Y + ridge)⁻¹ Yᵀ that
+// gives x_c = P v_c. Both depend only on which samples a voxel is seen from, and every
+// voxel of a flat ground is seen from the same ones. A few recent sets are kept per thread
+// (the projected-area lobe, which uses every sample, alternates with the radiance lobes).
+struct LeastSquares {
   int degree = -1;
   std::vector<std::uint64_t> usedBits;
   std::vector<std::uint32_t> used;
-  std::vector<double> factor;
+  std::vector<double> factor;   // Cholesky factor of the normal equations
+  std::vector<double> columns;  // [i · n + r]: P's column for sample used[i]; empty until formed
 };
-constexpr std::size_t kKeptNormalEquations = 4;
+constexpr std::size_t kKeptFits = 4;
 
 }  // namespace
 
@@ -112,8 +114,10 @@ void SphericalHarmonicsBasis::evaluateBasis(const Vec3d& d, double* y) const {
   }
 }
 
-// Least squares over the used samples: (Yᵀ Y + ridge) x_c = Yᵀ v_c for every channel c,
-// with one factorisation for all channels and Yᵀ V as one product.
+// Least squares over the used samples for every channel at once: X = P V as one product,
+// or, for a set of samples not met before, Yᵀ V and the substitutions with all channels side
+// by side. P costs n²·U to form (U samples used) and saves n²·channels per use, so it is
+// formed when a set is met again, or at once when the channels outnumber the samples.
 void SphericalHarmonicsBasis::fit(const float* values, std::size_t channels, const float* weights,
                                   float* coefficients) const {
   const std::size_t n = size(), S = directions_.size();
@@ -121,34 +125,50 @@ void SphericalHarmonicsBasis::fit(const float* values, std::size_t channels, con
   for (std::size_t j = 0; j < S; ++j) {
     if (weights[j] > 0) usedBits[j / 64] |= std::uint64_t{1} << (j % 64);
   }
-  thread_local std::vector<NormalEquations> kept;  // most recently used first
+  thread_local std::vector<LeastSquares> kept;  // most recently used first
   auto found = std::find_if(kept.begin(), kept.end(),
-                            [&](const NormalEquations& e) { return e.degree == degree_ && e.usedBits == usedBits; });
-  if (found == kept.end()) {
-    if (kept.size() == kKeptNormalEquations) kept.pop_back();
-    NormalEquations e{degree_, usedBits, {}, {}};
+                            [&](const LeastSquares& f) { return f.degree == degree_ && f.usedBits == usedBits; });
+  const bool metBefore = found != kept.end();
+  if (!metBefore) {
+    if (kept.size() == kKeptFits) kept.pop_back();
+    LeastSquares f{degree_, usedBits, {}, {}, {}};
     for (std::size_t j = 0; j < S; ++j) {
-      if (weights[j] > 0) e.used.push_back(static_cast<std::uint32_t>(j));
+      if (weights[j] > 0) f.used.push_back(static_cast<std::uint32_t>(j));
     }
-    e.factor = normalEquations(e.used);
-    kept.insert(kept.begin(), std::move(e));
+    f.factor = normalEquations(f.used);
+    kept.insert(kept.begin(), std::move(f));
   } else if (found != kept.begin()) {
     std::rotate(kept.begin(), found, found + 1);
   }
-  const NormalEquations& eq = kept.front();
-  if (eq.used.empty()) {
+  LeastSquares& f = kept.front();
+  const std::size_t U = f.used.size();
+  if (U == 0) {
     std::fill_n(coefficients, channels * n, 0.f);
     return;
   }
+  if (f.columns.empty() && (metBefore || channels >= U)) f.columns = projectionColumns(f.factor, f.used);
+  if (!f.columns.empty()) {
+    std::vector<double> x(channels * n, 0.0);  // [c · n + r]
+    for (std::size_t i = 0; i < U; ++i) {
+      const double* column = &f.columns[i * n];
+      const float* v = &values[f.used[i] * channels];
+      for (std::size_t c = 0; c < channels; ++c) {
+        double* x_c = &x[c * n];
+        for (std::size_t r = 0; r < n; ++r) x_c[r] += column[r] * v[c];
+      }
+    }
+    for (std::size_t k = 0; k < x.size(); ++k) coefficients[k] = static_cast<float>(x[k]);
+    return;
+  }
   std::vector<double> B(n * channels, 0.0);  // Yᵀ V, [r · channels + c]
-  for (std::uint32_t j : eq.used) {
+  for (std::uint32_t j : f.used) {
     const double* y = &basisAtSamples_[j * n];
     const float* v = &values[j * channels];
     for (std::size_t r = 0; r < n; ++r) {
       for (std::size_t c = 0; c < channels; ++c) B[r * channels + c] += y[r] * v[c];
     }
   }
-  solveFactored(eq.factor, B.data(), n, channels);
+  solveFactored(f.factor, B.data(), n, channels);
   for (std::size_t c = 0; c < channels; ++c) {
     for (std::size_t r = 0; r < n; ++r) coefficients[c * n + r] = static_cast<float>(B[r * channels + c]);
   }
@@ -173,6 +193,22 @@ std::vector<double> SphericalHarmonicsBasis::normalEquations(const std::vector<s
   for (std::size_t r = 1; r < n; ++r) A[r * n + r] += 1e-3 * trace / n;
   factorCholesky(A, n);
   return A;
+}
+
+// P = (Yᵀ Y + ridge)⁻¹ Yᵀ over the used samples, one column per sample.
+std::vector<double> SphericalHarmonicsBasis::projectionColumns(const std::vector<double>& factor,
+                                                               const std::vector<std::uint32_t>& used) const {
+  const std::size_t n = size(), U = used.size();
+  std::vector<double> Yt(n * U);  // Yᵀ, [r · U + i], solved in place into P
+  for (std::size_t i = 0; i < U; ++i) {
+    for (std::size_t r = 0; r < n; ++r) Yt[r * U + i] = basisAtSamples_[used[i] * n + r];
+  }
+  solveFactored(factor, Yt.data(), n, U);
+  std::vector<double> columns(U * n);
+  for (std::size_t i = 0; i < U; ++i) {
+    for (std::size_t r = 0; r < n; ++r) columns[i * n + r] = Yt[r * U + i];
+  }
+  return columns;
 }
 
 void SphericalHarmonicsBasis::evaluate(const float* coefficients, std::size_t channels, const float*, const Vec3d& d,
