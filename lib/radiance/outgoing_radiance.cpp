@@ -77,7 +77,7 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
     if (out[d].z > 0) t.visible.push_back(static_cast<std::uint32_t>(d));
   }
   const std::size_t J = t.visible.size();
-  t.brf.assign(K * J * channels, 0.f);
+  t.brf.resize(K * J * channels);  // every entry is written below
   for (std::size_t k = 0; k < K; ++k) {
     for (std::size_t j = 0; j < J; ++j) {
       for (std::size_t c = 0; c < channels; ++c) {
@@ -111,8 +111,40 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
 
 }  // namespace
 
-void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFrame& frame,
-                                     std::vector<double>& incident) const {
+// δ_k(λ) of towardSum for the sky nodes k that need it, per-thread scratch: zero except at
+// the touched nodes, and cleared there after use.
+struct OutgoingRadiance::NodeTerms {
+  std::vector<double> delta;  // [k · channels + c]
+  std::vector<double> unseen;  // [k]: Σ w_i over the facets that do not see node k
+  std::vector<char> touched;
+  std::vector<std::uint32_t> nodes;  // the touched nodes
+
+  void prepare(std::size_t K, std::size_t channels) {
+    if (delta.size() != K * channels || unseen.size() != K) {
+      delta.assign(K * channels, 0.0);
+      unseen.assign(K, 0.0);
+      touched.assign(K, 0);
+      nodes.clear();
+    }
+  }
+  double* touch(std::size_t k, std::size_t channels) {
+    if (!touched[k]) {
+      touched[k] = 1;
+      nodes.push_back(static_cast<std::uint32_t>(k));
+    }
+    return &delta[k * channels];
+  }
+  void clear(std::size_t channels) {
+    for (std::uint32_t k : nodes) {
+      std::fill_n(&delta[k * channels], channels, 0.0);
+      unseen[k] = 0;
+      touched[k] = 0;
+    }
+    nodes.clear();
+  }
+};
+
+void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFrame& frame, NodeTerms& terms) const {
   const TransportMatrix& m = background_.transport;
   if (m.rows() == 0) return;
   const std::size_t channels = scene_.grid.size();
@@ -131,7 +163,7 @@ void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFr
     sourceModel.radianceFromDirectional(E_dir_.row(s), sourceFrame.localFromWorld(scene_.sun.towardSun()), toTarget_s,
                                         arriving.data());
     sourceModel.radianceFromDiffuse(diffuse_.row(s), toTarget_s, part.data());
-    double* c_k = &incident[quadrature_.nearestNode(in) * channels];
+    double* c_k = terms.touch(quadrature_.nearestNode(in), channels);
     const double w = weight * m.weight[e];
     for (std::size_t c = 0; c < channels; ++c) c_k[c] += w * (arriving[c] + part[c]);
   }
@@ -201,14 +233,18 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
     fillFrameTables(t, scene_, quadrature_, frame, out);
   }
   // δ_k(λ): background carried at node k, less the sky of node k that facets do not see.
-  std::vector<double> delta(K * channels, 0.0), unseen(K, 0.0);
+  thread_local NodeTerms terms;
+  terms.prepare(K, channels);
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t f = group[i];
     if (!facets.valid[f]) continue;
     for (std::size_t k = 0; k < K; ++k) {
-      if (t.covered[k] && !visibility_.visible(f, k)) unseen[k] += weights[i];
+      if (t.covered[k] && !visibility_.visible(f, k)) {
+        terms.touch(k, channels);
+        terms.unseen[k] += weights[i];
+      }
     }
-    addBackground(f, weights[i], frame, delta);
+    addBackground(f, weights[i], frame, terms);
   }
   const std::size_t J = t.visible.size();
   std::vector<double> sum(J * channels);
@@ -217,19 +253,15 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
       sum[j * channels + c] = W * t.openSky[j * channels + c] + E_sun[c] * t.sun[j * channels + c];
     }
   }
-  for (std::size_t k = 0; k < K; ++k) {
-    double* d_k = &delta[k * channels];
-    bool any = false;
-    for (std::size_t c = 0; c < channels; ++c) {
-      d_k[c] -= unseen[k] * t.sky[k * channels + c];
-      any |= d_k[c] != 0;
-    }
-    if (!any) continue;
+  for (std::uint32_t k : terms.nodes) {
+    double* d_k = &terms.delta[k * channels];
+    for (std::size_t c = 0; c < channels; ++c) d_k[c] -= terms.unseen[k] * t.sky[k * channels + c];
     const float* rho = &t.brf[k * J * channels];
     for (std::size_t j = 0; j < J; ++j) {
       for (std::size_t c = 0; c < channels; ++c) sum[j * channels + c] += d_k[c] * rho[j * channels + c];
     }
   }
+  terms.clear(channels);
   for (std::size_t j = 0; j < J; ++j) {
     for (std::size_t c = 0; c < channels; ++c) L[t.visible[j] * channels + c] = static_cast<float>(sum[j * channels + c]);
   }

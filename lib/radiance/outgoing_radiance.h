@@ -44,8 +44,9 @@ class OutgoingRadiance {
   double incidentBytesPerFacet() const;
 
  private:
+  struct NodeTerms;
   // Adds weight · w_e·L(s_e → t) of each transport entry at the sky node nearest its direction.
-  void addBackground(std::size_t facet, double weight, const LocalFrame& frame, std::vector<double>& incident) const;
+  void addBackground(std::size_t facet, double weight, const LocalFrame& frame, NodeTerms& terms) const;
 
   const Scene& scene_;
   const SkyQuadrature& quadrature_;
