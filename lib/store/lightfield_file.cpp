@@ -45,7 +45,7 @@ class GridFileWriter : public openvdb::io::Archive {
   }
 
   void begin(const openvdb::MetaMap& meta, std::int32_t gridCount) {
-    tagStream(file_, *this, fileMetadata_);
+    tagStream(file_, *this, streamMetadata_);
     writeHeader(file_, /*seekable=*/true);
     meta.writeMeta(file_);
     file_.write(reinterpret_cast<const char*>(&gridCount), sizeof gridCount);
@@ -80,7 +80,7 @@ class GridFileWriter : public openvdb::io::Archive {
 
  private:
   std::ofstream file_;
-  openvdb::io::StreamMetadata::Ptr fileMetadata_ = std::make_shared<openvdb::io::StreamMetadata>();
+  openvdb::io::StreamMetadata::Ptr streamMetadata_ = std::make_shared<openvdb::io::StreamMetadata>();
 };
 
 std::string joined(const SpectralGrid& grid, bool fwhm) {
