@@ -34,12 +34,29 @@ class LobeBasis {
   // Coefficients of the lobe that best matches values[j] at sampleDirections()[j], where
   // weights[j] > 0 (the voxel's projected area toward direction j); samples of weight 0
   // are outside the fit.
-  virtual void fit(const float* values, const float* weights, float* coefficients) const = 0;
+  void fit(const float* values, const float* weights, float* coefficients) const {
+    fit(values, 1, weights, coefficients);
+  }
+
+  // The same for `channels` lobes that share the weights (a voxel's channels) at once:
+  // values[j · channels + c], coefficients[c · size() + k]. The fit is linear in the
+  // values, so the channels cost one projection; each channel's coefficients equal a
+  // single-channel fit of its values.
+  virtual void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const = 0;
 
   // The lobe toward a unit direction. `areaCoefficients`, the lobe of the projected
   // area fitted with the same basis, lets a basis weight its interpolation by what can be
   // seen (the HEALPix basis does; SH ignores it).
-  virtual double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const = 0;
+  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const {
+    double value;
+    evaluate(coefficients, 1, areaCoefficients, direction, &value);
+    return value;
+  }
+
+  // The same for `channels` lobes at once (coefficients[c · size() + k], as fit() writes
+  // them), to out[c]: the basis is evaluated toward the direction once for all channels.
+  virtual void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients,
+                        const Vec3d& direction, double* out) const = 0;
 
   // The form of the area lobe toward a unit direction: A(ω) = Σ weight·A_coefficients.
   virtual void formToward(const Vec3d& direction, LobeForm& form) const = 0;

@@ -6,6 +6,8 @@
 
 #include "store/lobe_basis.h"
 
+#include <cstdint>
+
 namespace plenoscene {
 
 class SphericalHarmonicsBasis final : public LobeBasis {
@@ -16,8 +18,11 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   int order() const override { return degree_; }
   std::size_t size() const override { return static_cast<std::size_t>((degree_ + 1) * (degree_ + 1)); }
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
-  void fit(const float* values, const float* weights, float* coefficients) const override;
-  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  using LobeBasis::fit;
+  void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
+  using LobeBasis::evaluate;
+  void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients, const Vec3d& direction,
+                double* out) const override;
   void formToward(const Vec3d& direction, LobeForm& form) const override;  // Y_k for every k
   bool weightsByArea() const override { return false; }
 
@@ -25,6 +30,9 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   void evaluateBasis(const Vec3d& direction, double* y) const;
 
  private:
+  std::vector<double> normalEquations(const std::vector<std::uint32_t>& used) const;
+  std::vector<double> projectionColumns(const std::vector<double>& factor, const std::vector<std::uint32_t>& used) const;
+
   int degree_;
   std::vector<Vec3d> directions_;
   std::vector<double> basisAtSamples_;  // [sample · size + index]
