@@ -10,7 +10,7 @@
 // Not a test: times depend on the machine; compare ratios measured in the same run.
 #include "core/process_usage.h"
 #include "generate/town_scene.h"
-#include "irradiance/cosine_lattice.h"
+#include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/sky_rays.h"
 #include "output/png_writer.h"
 #include "simulate/simulation.h"

@@ -22,4 +22,9 @@ std::function<void()> addGenerateCommand(CLI::App& app);
 // Adds `inspect` (summary of a light-field store; docs/store-format.md).
 std::function<void()> addInspectCommand(CLI::App& app);
 
+// Adds `query` (at-sensor radiance from a light-field store; docs/query.md).
+std::function<void()> addQueryCommand(CLI::App& app);
+// Adds `study` (accuracy against time: sweeps, CSV, plots, study.md; docs/accuracy.md).
+std::function<void()> addStudyCommand(CLI::App& app);
+
 }  // namespace plenoscene::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
       plenoscene::cli::addBrfCommand(app),
       plenoscene::cli::addAtmosphereCommand(app),
       plenoscene::cli::addInspectCommand(app),
+      plenoscene::cli::addQueryCommand(app),
+      plenoscene::cli::addStudyCommand(app),
       plenoscene::cli::addGenerateCommand(app),
   };
   try {

@@ -2,7 +2,7 @@
 
 #include "core/progress.h"
 #include "core/units.h"
-#include "irradiance/cosine_lattice.h"
+#include "irradiance/cosine_weighted_lattice.h"
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -14,7 +14,8 @@
 namespace plenoscene {
 
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
-                                        std::uint64_t seed, StageStats& stats, bool showProgress) {
+                                        std::uint64_t seed, StageStats& stats, bool showProgress,
+                                        const RayFilter* filter) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const std::size_t n = facets.size();
@@ -33,8 +34,10 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   struct Scratch {
     std::vector<Vec3f> directions;
     std::vector<std::int32_t> hits;
+    FilteredRays filtered;
   };
-  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K)}; });
+  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K), {}}; });
+  tbb::enumerable_thread_specific<std::uint64_t> rays(0);
   Progress progress("background rays", n, showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
     enableFlushToZeroForThisThread();
@@ -45,7 +48,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
       for (std::size_t t = b * kBlock; t < last; ++t) {
         if (!facets.valid[t]) continue;
         lattice.directionsFor(facets.normal[t], seed, t, s.directions.data());
-        tracer.firstHitsFromPoint(rayOriginAbove(facets, t), s.directions.data(), K, s.hits.data());
+        rays.local() += firstHitsFromFacet(tracer, filter, t, rayOriginAbove(facets, t), s.directions.data(), K,
+                                           s.hits.data(), s.filtered);
         const std::size_t before = sources.size();
         for (int k = 0; k < K; ++k) {
           // A facet seen from behind sends nothing (facets emit from their front side).
@@ -64,7 +68,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
     std::vector<std::uint32_t>().swap(sourcesOfBlock[b]);
   });
   matrix.uniformWeight = static_cast<float>(kPi / K);
-  stats.rays = static_cast<std::uint64_t>(n - facets.degenerateCount) * K;
+  stats.rays = rays.combine(std::plus<>());
+  stats.raysSkipped = static_cast<std::uint64_t>(n - facets.degenerateCount) * K - stats.rays;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;
 }

@@ -21,12 +21,14 @@ struct FacetScratch {
   FacetSkyRays rays;
   std::vector<std::uint8_t> occluded;
   std::unique_ptr<SkyAccumulator> accumulator;
+  FilteredRays filtered;
 };
 
 }  // namespace
 
 SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress, SkyVisibility* visibility) {
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility,
+                                   const RayFilter* filter) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const SkyRadiance& sky = scene.atmosphere->sky();
@@ -46,9 +48,8 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       if (!facets.valid[f]) continue;
       const std::size_t n = s.rays.fill(quadrature, sky, facets.normal[f]);
-      tracer.occludedFromPoint(rayOriginAbove(facets, f), s.rays.directions.data(), n,
-                               std::numeric_limits<float>::infinity(), s.occluded.data());
-      rays.local() += n;
+      rays.local() += occludedFromFacet(tracer, filter, f, rayOriginAbove(facets, f), s.rays.directions.data(), n,
+                                        std::numeric_limits<float>::infinity(), s.occluded.data(), s.filtered);
       s.accumulator->addVisible(s.rays.directions_d.data(), s.rays.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
       if (visibility) {
         for (std::size_t k = 0; k < n; ++k) {

@@ -7,6 +7,7 @@
 #include "core/quadrature.h"
 #include "core/spectral_grid.h"
 #include "reflectance/material.h"
+#include "scene/effects_settings.h"
 #include "scene/facet_table.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -34,10 +35,10 @@ struct BackgroundSettings {
   Estimator estimator = Estimator::Gathering;
   int raysPerFacet = 256;        // gathering K
   double nearFieldRatio = 30;    // exact: contour form factor for r < ratio · √s (point form error ~ 0.1/ratio²)
-  int bounces = 0;               // 0: auto, until a bounce adds less than `tolerance`
+  int bounces = 0;               // 0: as effects.further_bounces decides (auto: until the bound on the rest < tolerance)
   int maxBounces = 50;           // auto mode stops here at the latest
-  double tolerance = 1e-3;       // relative to each facet's E_in, largest over facets
-  bool skyViaBackground = true;  // propagate the sky part of (6), not only the sun part
+  double tolerance = 1e-3;       // of the bounce decision, relative to each facet's E_in; default: effects tolerance
+  bool skyViaBackground = true;  // false: never propagate the sky part of (6) (= effects sky_via_background off)
   std::uint64_t seed = 1;
 };
 
@@ -48,6 +49,12 @@ struct StoreSettings {
   int order = 4;             // SH degree, or HEALPix N_side
   double voxelSize_m = 0;    // 0: twice the median facet edge
   bool halfFloats = false;
+};
+
+// Probe facets of `plenoscene study` named in the scene (study.probes): the facet whose
+// centroid is nearest each world point. Probes not named are chosen from the geometry.
+struct StudySettings {
+  std::vector<std::pair<std::string, Vec3d>> probePoints_m;  // probe key, world point (m)
 };
 
 struct PreviewSettings {
@@ -66,8 +73,10 @@ struct Scene {
   std::shared_ptr<const Atmosphere> atmosphere;
   SkySampling sky;
   BackgroundSettings background;
+  EffectsSettings effects;
   PreviewSettings previews;
   StoreSettings store;
+  StudySettings study;
   // Directions toward which `simulate` writes L_o (formula 13): world zenith and
   // azimuth of the direction toward the viewer, radians.
   std::vector<std::pair<double, double>> viewDirections_rad;

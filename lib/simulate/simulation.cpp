@@ -1,5 +1,7 @@
 #include "simulate/simulation.h"
 
+#include "atmosphere/embedded_atmosphere.h"
+#include "core/json_reader.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "output/atomic_file.h"
@@ -11,6 +13,7 @@
 #include "store/lightfield_file.h"
 #include "store/lobe_error.h"
 #include "store/voxel_lobes.h"
+#include "simulate/effects_planner.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
@@ -103,6 +106,9 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
 // Lobes per voxel, their reconstruction error, and lightfield.vdb.
 template <class Timed>
 nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, const std::string& path, Timed& timed) {
+  // What rebuilds the sun and the atmosphere from the store alone (a query needs them).
+  const nlohmann::json document = JsonReader::parseFile(scene.file);
+  const nlohmann::json atmosphereModel = embedAtmosphere(document.at("sun"), document.at("atmosphere"), scene.file);
   const std::unique_ptr<LobeBasis> basis = makeLobeBasis(scene.store.basis, scene.store.order);
   const double voxelSize = scene.store.voxelSize_m > 0 ? scene.store.voxelSize_m : defaultVoxelSize(scene.facets);
   VoxelLobes lobes;
@@ -120,6 +126,7 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
   d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
   d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
   d.atmosphere = scene.atmosphere->description();
+  d.atmosphereModel = atmosphereModel;
   d.settings = {{"scene", scene.file},
                 {"sky", {{"rule", nameOf(scene.sky.zenithRule)}, {"zenith_samples", scene.sky.zenithSamples},
                          {"azimuth_samples", scene.sky.azimuthSamples}}},
@@ -148,17 +155,32 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
   IrradianceResult result;
+  const auto planningStart = Clock::now();
+  const EffectsPlanner planner(scene);
+  StageStats planning;
+  planning.name = "effects planner";
+  planning.method = fmt::format("occluder bounds ({:.1f} MiB), {} of {} facets with no geometry above their plane",
+                                planner.bytes() / 1048576.0, planner.openFacets(),
+                                scene.facets.size() - scene.facets.degenerateCount);
+  planning.seconds = secondsSince(planningStart);
+  result.stages.push_back(planning);
   result.stages.emplace_back();
-  measured(result.stages.back(), [&] { result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back()); });
+  measured(result.stages.back(), [&] {
+    result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back(), &planner.shadowRays());
+  });
   result.stages.emplace_back();
   result.quadrature = SkyQuadrature::make(scene.sky);
   measured(result.stages.back(), [&] {
     result.E_sky = computeSkyIrradiance(scene, tracer, result.quadrature, result.stages.back(), showProgress,
-                                        &result.skyVisibility);
+                                        &result.skyVisibility, &planner.skyRays());
   });
-  result.background = computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky, showProgress);
+  const BackgroundDecision background = planner.planBackground(result.E_dir, result.E_sky);
+  result.background = background.compute ? computeBackgroundIrradiance(scene, tracer, result.E_dir, result.E_sky,
+                                                                       showProgress, &planner.gatheringRays())
+                                         : noBackground(scene);
   result.stages.insert(result.stages.end(), result.background.stages.begin(), result.background.stages.end());
   result.E_in = sumOf("E_in", sumOf("E_in", result.E_dir, result.E_sky), result.background.E_bkg);  // (1)
+  result.effects = planner.report(result.E_dir, result.E_in, background, result.background);
   return result;
 }
 
@@ -222,6 +244,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   outputs.push_back("report.json");
   nlohmann::json report = makeReport(scene, fields, stages, outputs, secondsSince(start));
   addBackgroundToReport(report, scene, bkg);
+  report["effects"] = irradiance.effects;
   if (!storeReport.is_null()) report["store"] = storeReport;
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},

@@ -20,8 +20,13 @@ class HealpixBasis final : public LobeBasis {
   int order() const override { return nside_; }
   std::size_t size() const override { return directions_.size(); }
   const std::vector<Vec3d>& sampleDirections() const override { return directions_; }
-  void fit(const float* values, const float* weights, float* coefficients) const override;
-  double evaluate(const float* coefficients, const float* areaCoefficients, const Vec3d& direction) const override;
+  using LobeBasis::fit;
+  void fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const override;
+  using LobeBasis::evaluate;
+  void evaluate(const float* coefficients, std::size_t channels, const float* areaCoefficients, const Vec3d& direction,
+                double* out) const override;
+  void formToward(const Vec3d& direction, LobeForm& form) const override;  // the four bilinear weights
+  bool weightsByArea() const override { return true; }
 
   // The HEALPix pixel centres, unit vectors (z = world Up), in RING order.
   static std::vector<Vec3d> pixelCentres(int nside);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace plenoscene {
 namespace {
@@ -18,8 +19,9 @@ int samplingNside(std::size_t coefficients) {
   return nside;
 }
 
-// Solves the symmetric positive-definite system A x = b in place (Cholesky, A row-major n × n).
-void solveCholesky(std::vector<double>& A, std::vector<double>& b, std::size_t n) {
+// Factors the symmetric positive-definite A = L Lᵀ in place (Cholesky; A row-major n × n,
+// L left in its lower triangle).
+void factorCholesky(std::vector<double>& A, std::size_t n) {
   for (std::size_t j = 0; j < n; ++j) {
     double d = A[j * n + j];
     for (std::size_t k = 0; k < j; ++k) d -= A[j * n + k] * A[j * n + k];
@@ -31,15 +33,45 @@ void solveCholesky(std::vector<double>& A, std::vector<double>& b, std::size_t n
       A[i * n + j] = s / d;
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {  // L y = b
-    for (std::size_t k = 0; k < i; ++k) b[i] -= A[i * n + k] * b[k];
-    b[i] /= A[i * n + i];
+}
+
+// Solves L Lᵀ X = B in place for every column of B (row-major n × columns), L from
+// factorCholesky; the columns are innermost, so that they go through the substitutions
+// side by side.
+void solveFactored(const std::vector<double>& L, double* B, std::size_t n, std::size_t columns) {
+  for (std::size_t i = 0; i < n; ++i) {  // L Y = B
+    double* b_i = &B[i * columns];
+    for (std::size_t k = 0; k < i; ++k) {
+      const double l = L[i * n + k];
+      const double* b_k = &B[k * columns];
+      for (std::size_t c = 0; c < columns; ++c) b_i[c] -= l * b_k[c];
+    }
+    for (std::size_t c = 0; c < columns; ++c) b_i[c] /= L[i * n + i];
   }
-  for (std::size_t i = n; i-- > 0;) {  // Lᵀ x = y
-    for (std::size_t k = i + 1; k < n; ++k) b[i] -= A[k * n + i] * b[k];
-    b[i] /= A[i * n + i];
+  for (std::size_t i = n; i-- > 0;) {  // Lᵀ X = Y
+    double* b_i = &B[i * columns];
+    for (std::size_t k = i + 1; k < n; ++k) {
+      const double l = L[k * n + i];
+      const double* b_k = &B[k * columns];
+      for (std::size_t c = 0; c < columns; ++c) b_i[c] -= l * b_k[c];
+    }
+    for (std::size_t c = 0; c < columns; ++c) b_i[c] /= L[i * n + i];
   }
 }
+
+// The least-squares fit over one set of used samples: the normal equations
+// (Yᵀ Y + ridge) x_c = Yᵀ v_c, factored, and the projection P = (Yᵀ Y + ridge)⁻¹ Yᵀ that
+// gives x_c = P v_c. Both depend only on which samples a voxel is seen from, and every
+// voxel of a flat ground is seen from the same ones. A few recent sets are kept per thread
+// (the projected-area lobe, which uses every sample, alternates with the radiance lobes).
+struct LeastSquares {
+  int degree = -1;
+  std::vector<std::uint64_t> usedBits;
+  std::vector<std::uint32_t> used;
+  std::vector<double> factor;   // Cholesky factor of the normal equations
+  std::vector<double> columns;  // [i · n + r]: P's column for sample used[i]; empty until formed
+};
+constexpr std::size_t kKeptFits = 4;
 
 }  // namespace
 
@@ -82,22 +114,75 @@ void SphericalHarmonicsBasis::evaluateBasis(const Vec3d& d, double* y) const {
   }
 }
 
-void SphericalHarmonicsBasis::fit(const float* values, const float* weights, float* coefficients) const {
-  const std::size_t n = size();
-  std::vector<double> A(n * n, 0.0), b(n, 0.0);
-  std::size_t used = 0;
-  for (std::size_t j = 0; j < directions_.size(); ++j) {
-    if (!(weights[j] > 0)) continue;
-    ++used;
+// Least squares over the used samples for every channel at once: X = P V as one product,
+// or, for a set of samples not met before, Yᵀ V and the substitutions with all channels side
+// by side. P costs n²·U to form (U samples used) and saves n²·channels per use, so it is
+// formed when a set is met again, or at once when the channels outnumber the samples.
+void SphericalHarmonicsBasis::fit(const float* values, std::size_t channels, const float* weights,
+                                  float* coefficients) const {
+  const std::size_t n = size(), S = directions_.size();
+  std::vector<std::uint64_t> usedBits((S + 63) / 64, 0);
+  for (std::size_t j = 0; j < S; ++j) {
+    if (weights[j] > 0) usedBits[j / 64] |= std::uint64_t{1} << (j % 64);
+  }
+  thread_local std::vector<LeastSquares> kept;  // most recently used first
+  auto found = std::find_if(kept.begin(), kept.end(),
+                            [&](const LeastSquares& f) { return f.degree == degree_ && f.usedBits == usedBits; });
+  const bool metBefore = found != kept.end();
+  if (!metBefore) {
+    if (kept.size() == kKeptFits) kept.pop_back();
+    LeastSquares f{degree_, usedBits, {}, {}, {}};
+    for (std::size_t j = 0; j < S; ++j) {
+      if (weights[j] > 0) f.used.push_back(static_cast<std::uint32_t>(j));
+    }
+    f.factor = normalEquations(f.used);
+    kept.insert(kept.begin(), std::move(f));
+  } else if (found != kept.begin()) {
+    std::rotate(kept.begin(), found, found + 1);
+  }
+  LeastSquares& f = kept.front();
+  const std::size_t U = f.used.size();
+  if (U == 0) {
+    std::fill_n(coefficients, channels * n, 0.f);
+    return;
+  }
+  if (f.columns.empty() && (metBefore || channels >= U)) f.columns = projectionColumns(f.factor, f.used);
+  if (!f.columns.empty()) {
+    std::vector<double> x(channels * n, 0.0);  // [c · n + r]
+    for (std::size_t i = 0; i < U; ++i) {
+      const double* column = &f.columns[i * n];
+      const float* v = &values[f.used[i] * channels];
+      for (std::size_t c = 0; c < channels; ++c) {
+        double* x_c = &x[c * n];
+        for (std::size_t r = 0; r < n; ++r) x_c[r] += column[r] * v[c];
+      }
+    }
+    for (std::size_t k = 0; k < x.size(); ++k) coefficients[k] = static_cast<float>(x[k]);
+    return;
+  }
+  std::vector<double> B(n * channels, 0.0);  // Yᵀ V, [r · channels + c]
+  for (std::uint32_t j : f.used) {
     const double* y = &basisAtSamples_[j * n];
+    const float* v = &values[j * channels];
     for (std::size_t r = 0; r < n; ++r) {
-      b[r] += y[r] * values[j];
-      for (std::size_t c = 0; c <= r; ++c) A[r * n + c] += y[r] * y[c];
+      for (std::size_t c = 0; c < channels; ++c) B[r * channels + c] += y[r] * v[c];
     }
   }
-  if (used == 0) {
-    std::fill_n(coefficients, n, 0.f);
-    return;
+  solveFactored(f.factor, B.data(), n, channels);
+  for (std::size_t c = 0; c < channels; ++c) {
+    for (std::size_t r = 0; r < n; ++r) coefficients[c * n + r] = static_cast<float>(B[r * channels + c]);
+  }
+}
+
+// Yᵀ Y over the used samples, with the ridge, factored.
+std::vector<double> SphericalHarmonicsBasis::normalEquations(const std::vector<std::uint32_t>& used) const {
+  const std::size_t n = size();
+  std::vector<double> A(n * n, 0.0);
+  for (std::uint32_t j : used) {
+    const double* y = &basisAtSamples_[j * n];
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t c = 0; c <= r; ++c) A[r * n + c] += y[r] * y[c];
+    }
   }
   // Ridge: 1e-3 of the mean diagonal on every ℓ ≥ 1 coefficient keeps directions no sample
   // constrains near zero. Y00 is left free, so a lobe constant over the visible directions
@@ -105,26 +190,102 @@ void SphericalHarmonicsBasis::fit(const float* values, const float* weights, flo
   // smaller-norm "constant above the horizon, zero below" and biased such lobes by up to 5 %.
   double trace = 0;
   for (std::size_t r = 0; r < n; ++r) trace += A[r * n + r];
-  for (std::size_t r = 0; r < n; ++r) {
-    if (r > 0) A[r * n + r] += 1e-3 * trace / n;
-    for (std::size_t c = r + 1; c < n; ++c) A[r * n + c] = A[c * n + r];
-  }
-  solveCholesky(A, b, n);
-  for (std::size_t r = 0; r < n; ++r) coefficients[r] = static_cast<float>(b[r]);
+  for (std::size_t r = 1; r < n; ++r) A[r * n + r] += 1e-3 * trace / n;
+  factorCholesky(A, n);
+  return A;
 }
 
-double SphericalHarmonicsBasis::evaluate(const float* coefficients, const float*, const Vec3d& d) const {
-  std::vector<double> y(size());
+// P = (Yᵀ Y + ridge)⁻¹ Yᵀ over the used samples, one column per sample.
+std::vector<double> SphericalHarmonicsBasis::projectionColumns(const std::vector<double>& factor,
+                                                               const std::vector<std::uint32_t>& used) const {
+  const std::size_t n = size(), U = used.size();
+  std::vector<double> Yt(n * U);  // Yᵀ, [r · U + i], solved in place into P
+  for (std::size_t i = 0; i < U; ++i) {
+    for (std::size_t r = 0; r < n; ++r) Yt[r * U + i] = basisAtSamples_[used[i] * n + r];
+  }
+  solveFactored(factor, Yt.data(), n, U);
+  std::vector<double> columns(U * n);
+  for (std::size_t i = 0; i < U; ++i) {
+    for (std::size_t r = 0; r < n; ++r) columns[i * n + r] = Yt[r * U + i];
+  }
+  return columns;
+}
+
+void SphericalHarmonicsBasis::evaluate(const float* coefficients, std::size_t channels, const float*, const Vec3d& d,
+                                       double* out) const {
+  const std::size_t n = size();
+  std::vector<double> y(n);
   evaluateBasis(d, y.data());
-  double sum = 0;
-  for (std::size_t k = 0; k < y.size(); ++k) sum += coefficients[k] * y[k];
-  return sum;
+  for (std::size_t c = 0; c < channels; ++c) {
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k) sum += coefficients[c * n + k] * y[k];
+    out[c] = sum;
+  }
 }
 
 std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {
   if (name == "sh") return std::make_unique<SphericalHarmonicsBasis>(order);
   if (name == "healpix") return std::make_unique<HealpixBasis>(order);
   throw InputError("unknown lobe basis '" + name + "': expected \"sh\" or \"healpix\"");
+}
+
+}  // namespace plenoscene
+
+namespace plenoscene {
+namespace {
+
+// K_ℓm·(√2 for m > 0) for every ℓ, m ≤ 16, computed once.
+const std::vector<double>& harmonicNorms() {
+  static const std::vector<double> norms = [] {
+    std::vector<double> n(17 * 17, 0.0);
+    for (int l = 0; l <= 16; ++l) {
+      for (int m = 0; m <= l; ++m) {
+        double ratio = 1;  // (ℓ − m)! / (ℓ + m)!
+        for (int k = l - m + 1; k <= l + m; ++k) ratio /= k;
+        n[l * 17 + m] = std::sqrt((2 * l + 1) / (4 * kPi) * ratio) * (m > 0 ? std::sqrt(2.0) : 1.0);
+      }
+    }
+    return n;
+  }();
+  return norms;
+}
+
+}  // namespace
+
+// The same harmonics as evaluateBasis, without allocation: cos mφ and sin mφ by the
+// angle-addition recurrence from cos φ = x/s, sin φ = y/s (φ = 0 at the poles, as atan2).
+void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
+  const int L = degree_;
+  const std::vector<double>& norm = harmonicNorms();
+  const double x = std::clamp(d.z, -1.0, 1.0);
+  const double s = std::sqrt(std::max(0.0, 1 - x * x));
+  const double cosPhi = s > 0 ? d.x / s : 1.0, sinPhi = s > 0 ? d.y / s : 0.0;
+  double P[17 * 17];
+  const auto p = [&](int l, int m) -> double& { return P[l * 17 + m]; };
+  p(0, 0) = 1;
+  for (int m = 1; m <= L; ++m) p(m, m) = -(2 * m - 1) * s * p(m - 1, m - 1);
+  for (int m = 0; m < L; ++m) p(m + 1, m) = x * (2 * m + 1) * p(m, m);
+  for (int m = 0; m <= L; ++m) {
+    for (int l = m + 2; l <= L; ++l) p(l, m) = ((2 * l - 1) * x * p(l - 1, m) - (l + m - 1) * p(l - 2, m)) / (l - m);
+  }
+  form.index.resize(size());
+  form.weight.resize(size());
+  double cosM = 1, sinM = 0;
+  for (int m = 0; m <= L; ++m) {
+    for (int l = m; l <= L; ++l) {
+      const double base = norm[l * 17 + m] * p(l, m);
+      if (m == 0) {
+        form.weight[l * (l + 1)] = base;
+      } else {
+        form.weight[l * (l + 1) + m] = base * cosM;
+        form.weight[l * (l + 1) - m] = base * sinM;
+      }
+    }
+    const double nextCos = cosM * cosPhi - sinM * sinPhi;
+    sinM = sinM * cosPhi + cosM * sinPhi;
+    cosM = nextCos;
+  }
+  for (std::size_t k = 0; k < size(); ++k) form.index[k] = static_cast<std::uint32_t>(k);
 }
 
 }  // namespace plenoscene

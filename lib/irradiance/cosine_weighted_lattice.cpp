@@ -1,10 +1,6 @@
-#include "irradiance/cosine_lattice.h"
+#include "irradiance/cosine_weighted_lattice.h"
 
 #include "core/local_frame.h"
-#include "core/units.h"
-
-#include <algorithm>
-#include <cmath>
 
 namespace plenoscene {
 namespace {
@@ -21,15 +17,6 @@ double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11)
 
 }  // namespace
 
-CosineWeightedLattice::CosineWeightedLattice(int K) : K_(K) {
-  constexpr double kInverseGoldenRatio = 0.6180339887498949;
-  for (int k = 0; k < K; ++k) {
-    const double u2 = k * kInverseGoldenRatio - std::floor(k * kInverseGoldenRatio);
-    cos_.push_back(std::cos(2 * kPi * u2));
-    sin_.push_back(std::sin(2 * kPi * u2));
-  }
-}
-
 void CosineWeightedLattice::directionsFor(const Vec3f& normal, std::uint64_t seed, std::size_t facet,
                                           Vec3f* out) const {
   const LocalFrame frame = LocalFrame::fromNormal(Vec3d(normal.x, normal.y, normal.z));
@@ -37,11 +24,7 @@ void CosineWeightedLattice::directionsFor(const Vec3f& normal, std::uint64_t see
   const double s1 = unitInterval(h), shift = 2 * kPi * unitInterval(splitMix64(h));
   const double cosShift = std::cos(shift), sinShift = std::sin(shift);
   for (int k = 0; k < K_; ++k) {
-    double u1 = (k + 0.5) / K_ + s1;
-    u1 -= std::floor(u1);
-    const double r = std::sqrt(u1);
-    const double c = cos_[k] * cosShift - sin_[k] * sinShift, s = sin_[k] * cosShift + cos_[k] * sinShift;
-    const Vec3d d = frame.worldFromLocal(Vec3d(r * c, r * s, std::sqrt(std::max(0.0, 1 - u1))));
+    const Vec3d d = frame.worldFromLocal(direction(k, s1, cosShift, sinShift));
     out[k] = Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z));
   }
 }
