@@ -241,6 +241,17 @@ double growthExponent(const std::vector<double>& x, const std::vector<double>& y
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+// The exponent over the sizes of at least 10⁵ facets, where fixed costs (the atmosphere,
+// previews, the store's per-grid overhead) no longer dominate; NaN with fewer than two.
+constexpr double kLargeFacets = 1e5;
+double largeSizeExponent(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> lx, ly;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] >= kLargeFacets) lx.push_back(x[i]), ly.push_back(y[i]);
+  }
+  return lx.size() >= 2 ? growthExponent(lx, ly) : std::nan("");
+}
+
 double stageSeconds(const nlohmann::json& run, const std::string& name, const char* key = "seconds") {
   for (const auto& s : run["stages"]) {
     if (s["name"] == name) return s.value(key, 0.0);
@@ -265,8 +276,8 @@ const std::vector<std::string> kRayStages{"direct", "sky", "background transport
 void printTables(const std::vector<nlohmann::json>& runs) {
   fmt::print("\n| stage (wall s, lower is better) |");
   for (const auto& r : runs) fmt::print(" {} facets |", r["facets"].get<std::size_t>());
-  fmt::print(" exponent |\n|---|");
-  for (std::size_t i = 0; i <= runs.size(); ++i) fmt::print("---|");
+  fmt::print(" exponent | exponent, >= 1e5 facets |\n|---|");
+  for (std::size_t i = 0; i <= runs.size() + 1; ++i) fmt::print("---|");
   fmt::print("\n");
   std::vector<double> n;
   for (const auto& r : runs) n.push_back(r["facets"].get<double>());
@@ -278,7 +289,9 @@ void printTables(const std::vector<nlohmann::json>& runs) {
       fmt::print(" {:.3g} |", y.back());
     }
     const bool positive = std::all_of(y.begin(), y.end(), [](double v) { return v > 0; });
-    fmt::print(" {} |\n", runs.size() > 1 && positive ? fmt::format("{:.2f}", growthExponent(n, y)) : "-");
+    const double large = positive ? largeSizeExponent(n, y) : std::nan("");
+    fmt::print(" {} | {} |\n", runs.size() > 1 && positive ? fmt::format("{:.2f}", growthExponent(n, y)) : "-",
+               std::isnan(large) ? "-" : fmt::format("{:.2f}", large));
   };
   for (const std::string& s : kStages) row(s, [&](const nlohmann::json& r) { return stageSeconds(r, s); });
   row("**simulate, whole run**", [](const nlohmann::json& r) { return r["simulate_seconds"].get<double>(); });
@@ -352,14 +365,27 @@ void drawPanel(cairo_t* cr, double x0, double y0, double w, double h, const std:
     cairo_move_to(cr, x0 - 46, y0 + h - (e - ymin) / (ymax - ymin) * h + 4);
     cairo_show_text(cr, fmt::format("1e{:g}", e).c_str());
   }
-  const double b = growthExponent(n, y);
-  double a = 0;
-  for (std::size_t i = 0; i < n.size(); ++i) a += std::log(y[i]) - b * std::log(n[i]);
-  a /= static_cast<double>(n.size());
-  cairo_set_source_rgb(cr, 0.2, 0.4, 0.8);
-  cairo_move_to(cr, px(n.front()), py(std::exp(a + b * std::log(n.front()))));
-  cairo_line_to(cr, px(n.back()), py(std::exp(a + b * std::log(n.back()))));
-  cairo_stroke(cr);
+  // Least-squares lines: over every size (solid) and over the sizes of at least 10⁵ facets (dashed).
+  const auto fitLine = [&](double minimum, bool dashed) {
+    std::vector<double> fx, fy;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (n[i] >= minimum) fx.push_back(n[i]), fy.push_back(y[i]);
+    }
+    if (fx.size() < 2) return std::nan("");
+    const double b = growthExponent(fx, fy);
+    double a = 0;
+    for (std::size_t i = 0; i < fx.size(); ++i) a += std::log(fy[i]) - b * std::log(fx[i]);
+    a /= static_cast<double>(fx.size());
+    const double dash = 6;
+    cairo_set_dash(cr, &dash, dashed ? 1 : 0, 0);
+    cairo_set_source_rgb(cr, dashed ? 0.1 : 0.2, dashed ? 0.6 : 0.4, dashed ? 0.3 : 0.8);
+    cairo_move_to(cr, px(fx.front()), py(std::exp(a + b * std::log(fx.front()))));
+    cairo_line_to(cr, px(fx.back()), py(std::exp(a + b * std::log(fx.back()))));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, &dash, 0, 0);
+    return b;
+  };
+  const double b = fitLine(0, false), large = fitLine(kLargeFacets, true);
   cairo_set_source_rgb(cr, 0.8, 0.2, 0.1);
   for (std::size_t i = 0; i < n.size(); ++i) {
     cairo_arc(cr, px(n[i]), py(y[i]), 4, 0, 2 * 3.14159265);
@@ -368,7 +394,14 @@ void drawPanel(cairo_t* cr, double x0, double y0, double w, double h, const std:
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 14);
   cairo_move_to(cr, x0, y0 - 10);
-  cairo_show_text(cr, fmt::format("{} ({}), growth exponent {:.2f}", title, unit, b).c_str());
+  cairo_show_text(cr, fmt::format("{} ({})", title, unit).c_str());
+  cairo_set_font_size(cr, 12);
+  cairo_move_to(cr, x0 + 8, y0 + 18);
+  cairo_show_text(cr, fmt::format("exponent {:.2f} (all sizes, solid)", b).c_str());
+  if (!std::isnan(large)) {
+    cairo_move_to(cr, x0 + 8, y0 + 34);
+    cairo_show_text(cr, fmt::format("exponent {:.2f} (>= 1e5 facets, dashed)", large).c_str());
+  }
   cairo_set_font_size(cr, 12);
   cairo_move_to(cr, x0 + w / 2 - 20, y0 + h + 34);
   cairo_show_text(cr, "facets");
