@@ -132,12 +132,15 @@ TEST_CASE("Planner: an occluder turns shadow, sky-view and gathering rays on onl
   // Shadow rays. Reference: with the sun at the zenith only ground facets whose centroid lies
   // under the sphere's bounding box, |x|, |y| <= 1 m (4 × 4 cells of two facets), can be
   // shadowed; sphere facets see only the ground above their planes, which no upward ray meets.
-  CHECK(automatic.rays("direct") == 32);
-  CHECK(automatic.effect("shadows")["facets_traced"] == 32);
+  // The planner tests the sun ray against the boxes of the sphere's facets, tighter than
+  // the sphere's box: it traces at most those 32 rays and at least every shadowed facet's
+  // (those tracing every ray finds in shadow).
   std::size_t shadowed = 0;
   for (std::size_t f = 0; f < 800; ++f) shadowed += forced.result.E_dir.at(f, 0) == 0;
-  CHECK(shadowed > 0);  // the sphere's shadow (a disc of 1 m radius) lies among those 32 facets
-  CHECK(shadowed <= 32);
+  CHECK(shadowed > 0);  // the sphere's shadow: a disc of 1 m radius
+  CHECK(automatic.rays("direct") >= shadowed);
+  CHECK(automatic.rays("direct") <= 32);
+  CHECK(automatic.effect("shadows")["facets_traced"] == automatic.rays("direct"));
   // Bit-identical to tracing every ray: the rays left out could not be blocked.
   CHECK(automatic.result.E_dir.values == forced.result.E_dir.values);
   CHECK(automatic.result.skyVisibility.bits == forced.result.skyVisibility.bits);

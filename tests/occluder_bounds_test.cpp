@@ -44,16 +44,22 @@ TEST_CASE("Occluder bounds: every facet above a facet's plane lies in its boxes"
   // Reference: brute force over all facets and their vertices; a facet counts as above when
   // a vertex lies 1e-4 m above the plane (the planner's margin is far smaller, so it must
   // keep at least these).
+  // Both the precise search and the coarse one (larger boxes, never fewer facets), and the
+  // exact yes/no search.
+  const int budget = GENERATE(OccluderBounds::kPreciseBudget, OccluderBounds::kCoarseBudget);
+  CAPTURE(budget);
   std::size_t open = 0, checked = 0;
   for (std::size_t f = 0; f < s.facets.size(); ++f) {
-    const OccluderSet set = bounds.above(f);
+    const OccluderSet set = bounds.above(f, budget);
     open += set.empty();
+    if (budget == OccluderBounds::kPreciseBudget) REQUIRE(bounds.anyAbove(f) == !set.empty());
     const Vec3f c = s.facets.centroid_m[f], n = s.facets.normal[f];
     for (std::size_t g = 0; g < s.facets.size(); ++g) {
       bool above = false;
       for (std::uint32_t v : s.mesh.triangles[g]) above = above || ((s.mesh.vertices_m[v] - c) ^ n) > 1e-4f;
       if (!above) continue;
       ++checked;
+      REQUIRE(bounds.anyAbove(f));
       for (std::uint32_t v : s.mesh.triangles[g]) {
         bool contained = false;
         for (int i = 0; i < set.size(); ++i) contained = contained || inside(s.mesh.vertices_m[v], set.box(i));
@@ -64,7 +70,9 @@ TEST_CASE("Occluder bounds: every facet above a facet's plane lies in its boxes"
     REQUIRE(set.size() <= OccluderSet::kMaxBoxes);
   }
   CHECK(checked > 0);
-  CHECK(open > 0);  // the sphere's upper facets: nothing above them
+  // The sphere's upper facets: nothing above them (the coarse search keeps whole straddling
+  // subtrees, so it may find none open).
+  if (budget == OccluderBounds::kPreciseBudget) CHECK(open > 0);
 }
 
 TEST_CASE("Occluder bounds: rays the boxes rule out are unoccluded when traced", "[occluder_bounds]") {
@@ -74,9 +82,12 @@ TEST_CASE("Occluder bounds: rays the boxes rule out are unoccluded when traced",
   // Reference: Embree on the same rays. Random directions of each facet's upper hemisphere.
   std::mt19937 random(7);
   std::normal_distribution<float> gauss;
-  std::size_t ruledOut = 0, blocked = 0;
+  // Three tests: the precise boxes, the coarse ones, and the single-ray descent of the
+  // hierarchy, whose facet boxes lie inside the precise boxes: it rules out at least as
+  // many rays.
+  std::size_t ruledOut = 0, ruledOutCoarse = 0, ruledOutByDescent = 0, blocked = 0;
   for (std::size_t f = 0; f < s.facets.size(); ++f) {
-    const OccluderSet set = bounds.above(f);
+    const OccluderSet set = bounds.above(f), coarse = bounds.above(f, OccluderBounds::kCoarseBudget);
     const Vec3f origin = rayOriginAbove(s.facets, f);
     for (int k = 0; k < 64; ++k) {
       Vec3f d(gauss(random), gauss(random), gauss(random));
@@ -85,13 +96,15 @@ TEST_CASE("Occluder bounds: rays the boxes rule out are unoccluded when traced",
       std::uint8_t occluded = 0;
       tracer.occludedFromPoint(origin, &d, 1, INFINITY, &occluded);
       blocked += occluded;
-      if (set.mayBlock(origin, d)) continue;
-      ++ruledOut;
       CAPTURE(f, d.x, d.y, d.z);
-      REQUIRE(occluded == 0);
+      const bool byBoxes = set.mayBlock(origin, d), byCoarse = coarse.mayBlock(origin, d);
+      const bool byDescent = bounds.mayBlock(f, origin, d);
+      REQUIRE((occluded == 0 || (byBoxes && byCoarse && byDescent)));
+      ruledOut += !byBoxes, ruledOutCoarse += !byCoarse, ruledOutByDescent += !byDescent;
     }
   }
-  CHECK(ruledOut > 0);
+  CHECK(ruledOutCoarse > 0);
+  CHECK(ruledOutByDescent >= ruledOut);
   CHECK(blocked > 0);
 }
 

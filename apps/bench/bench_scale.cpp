@@ -3,8 +3,9 @@
 // simulated with the generated scene's accuracy (Gauss 6 × 30 sky directions, gathering
 // K = 64, one bounce, the SH-4 store, 3 wavelengths, previews), each size in its own child
 // process so that its peak memory (VmHWM) is its own. Then, in the same child, bare loops
-// over the same rays (the RayTracer calls the stages make, on rays generated beforehand and
-// not timed) give each ray stage's throughput ratio (higher is better, target >= 0.7).
+// over the same rays (the rays the effects planner lets each stage trace, generated and
+// filtered beforehand and not timed, traced with the RayTracer calls the stages make) give
+// each ray stage's throughput ratio (higher is better, target >= 0.7).
 // Prints time per stage, peak memory, memory per facet and the fitted growth exponents
 // (log-log least squares), and draws time and memory against facets into a PNG.
 // Not a test: times depend on the machine; compare ratios measured in the same run.
@@ -13,6 +14,7 @@
 #include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/sky_rays.h"
 #include "output/png_writer.h"
+#include "simulate/effects_planner.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"
 
@@ -31,6 +33,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -45,6 +48,7 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 // Wall and processor seconds of the timed parts of a loop.
 struct Cost {
   double wall = 0, cpu = 0;
+  std::uint64_t rays = 0;
   template <class Work>
   void add(Work&& work) {
     const auto t0 = Clock::now();
@@ -53,36 +57,57 @@ struct Cost {
     wall += secondsSince(t0);
     cpu += processCpuSeconds() - c0;
   }
-  nlohmann::json json() const { return {{"wall", wall}, {"cpu", cpu}}; }
+  nlohmann::json json() const { return {{"wall", wall}, {"cpu", cpu}, {"rays", rays}}; }
 };
 
-// A bare loop: facets in chunks; each chunk's rays are generated first (not timed), then
-// traced with the call the stage makes (timed).
+// A bare loop: facets in chunks; each chunk's rays are generated first (not timed; generate
+// returns a facet's ray count), then traced with the call the stage makes (timed).
 template <class Generate, class Trace>
 Cost bareLoop(std::size_t facets, std::size_t chunk, Generate&& generate, Trace&& trace) {
   Cost cost;
+  tbb::enumerable_thread_specific<std::uint64_t> rays(0);
   for (std::size_t first = 0; first < facets; first += chunk) {
     const std::size_t last = std::min(facets, first + chunk);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& r) {
-      for (std::size_t f = r.begin(); f != r.end(); ++f) generate(f, f - first);
+      for (std::size_t f = r.begin(); f != r.end(); ++f) rays.local() += generate(f, f - first);
     });
     cost.add([&] { trace(first, last); });
   }
+  cost.rays = rays.combine(std::plus<>());
   return cost;
 }
 
-// Shadow rays: origins above each facet that faces the sun, in batches of 64 across facets.
-Cost bareDirect(const Scene& scene, const RayTracer& tracer) {
+// Keeps, in place, the first `count` directions that `filter` selects for facet f; returns
+// how many: the rays the stage traces.
+std::size_t keepSelected(const RayFilter& filter, std::size_t f, const Vec3f& origin, Vec3f* directions,
+                         std::size_t count, std::vector<std::uint8_t>& trace) {
+  trace.resize(count);
+  filter.select(f, origin, directions, count, trace.data());
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (trace[k]) directions[kept++] = directions[k];
+  }
+  return kept;
+}
+
+// Shadow rays: origins above each facet that faces the sun and whose ray the planner keeps,
+// in batches of 64 across facets.
+Cost bareDirect(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
   const Vec3d s = scene.sun.towardSun();
   const Vec3f sun(float(s.x), float(s.y), float(s.z));
   std::vector<Vec3f> origins, directions;
+  std::vector<std::uint8_t> trace;
   for (std::size_t f = 0; f < scene.facets.size(); ++f) {
     if (!scene.facets.valid[f] || (scene.facets.normal[f] ^ sun) <= 0) continue;
-    origins.push_back(rayOriginAbove(scene.facets, f));
-    directions.push_back(sun);
+    Vec3f direction = sun;
+    const Vec3f origin = rayOriginAbove(scene.facets, f);
+    if (keepSelected(filter, f, origin, &direction, 1, trace) == 0) continue;
+    origins.push_back(origin);
+    directions.push_back(direction);
   }
   std::vector<std::uint8_t> occluded(origins.size());
   Cost cost;
+  cost.rays = origins.size();
   cost.add([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, origins.size(), 64), [&](const auto& r) {
       enableFlushToZeroForThisThread();
@@ -95,8 +120,9 @@ Cost bareDirect(const Scene& scene, const RayTracer& tracer) {
   return cost;
 }
 
-// Sky rays: each facet's covered quadrature directions from its ray origin, packets of 16.
-Cost bareSky(const Scene& scene, const RayTracer& tracer) {
+// Sky rays: each facet's covered quadrature directions that the planner keeps, from its ray
+// origin, packets of 16.
+Cost bareSky(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
   const SkyQuadrature q = SkyQuadrature::make(scene.sky);
   const SkyRadiance& sky = scene.atmosphere->sky();
   constexpr std::size_t kChunk = 16384;
@@ -105,15 +131,18 @@ Cost bareSky(const Scene& scene, const RayTracer& tracer) {
   std::vector<std::uint32_t> count(kChunk);
   std::vector<std::uint8_t> occluded(kChunk * K);
   tbb::enumerable_thread_specific<FacetSkyRays> scratch([&] { return FacetSkyRays(K); });
+  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> trace;
   return bareLoop(
       scene.facets.size(), kChunk,
-      [&](std::size_t f, std::size_t i) {
+      [&](std::size_t f, std::size_t i) -> std::size_t {
         count[i] = 0;
-        if (!scene.facets.valid[f]) return;
+        if (!scene.facets.valid[f]) return 0;
         FacetSkyRays& rays = scratch.local();
-        count[i] = static_cast<std::uint32_t>(rays.fill(q, sky, scene.facets.normal[f]));
-        std::copy_n(rays.directions.begin(), count[i], &directions[i * K]);
+        const std::size_t n = rays.fill(q, sky, scene.facets.normal[f]);
+        std::copy_n(rays.directions.begin(), n, &directions[i * K]);
         origins[i] = rayOriginAbove(scene.facets, f);
+        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], n, trace.local()));
+        return count[i];
       },
       [&](std::size_t first, std::size_t last) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
@@ -126,27 +155,31 @@ Cost bareSky(const Scene& scene, const RayTracer& tracer) {
       });
 }
 
-// Gathering rays: each facet's K lattice directions, first hits in packets of 16.
-Cost bareGathering(const Scene& scene, const RayTracer& tracer) {
+// Gathering rays: each facet's K lattice directions that the planner keeps, first hits in
+// packets of 16.
+Cost bareGathering(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
   const int K = scene.background.raysPerFacet;
   const CosineWeightedLattice lattice(K);
   constexpr std::size_t kChunk = 16384;
   std::vector<Vec3f> directions(kChunk * K), origins(kChunk);
-  std::vector<std::uint8_t> valid(kChunk);
+  std::vector<std::uint32_t> count(kChunk);
   std::vector<std::int32_t> hits(kChunk * K);
+  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> trace;
   return bareLoop(
       scene.facets.size(), kChunk,
-      [&](std::size_t f, std::size_t i) {
-        valid[i] = scene.facets.valid[f];
-        if (!valid[i]) return;
+      [&](std::size_t f, std::size_t i) -> std::size_t {
+        count[i] = 0;
+        if (!scene.facets.valid[f]) return 0;
         lattice.directionsFor(scene.facets.normal[f], scene.background.seed, f, &directions[i * K]);
         origins[i] = rayOriginAbove(scene.facets, f);
+        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], K, trace.local()));
+        return count[i];
       },
       [&](std::size_t first, std::size_t last) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
           enableFlushToZeroForThisThread();
           for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            if (valid[i]) tracer.firstHitsFromPoint(origins[i], &directions[i * K], K, &hits[i * K]);
+            if (count[i]) tracer.firstHitsFromPoint(origins[i], &directions[i * K], count[i], &hits[i * K]);
           }
         });
       });
@@ -193,9 +226,10 @@ nlohmann::json runOneSize(const Options& options, long facets, const fs::path& f
   fmt::print(stderr, "bench_scale: bare loops over the same rays ({} facets)\n", summary.facets);
   const Scene scene = loadScene(summary.scenePath);
   const RayTracer tracer(scene.mesh, scene.facets);
-  result["bare"] = {{"direct", bareDirect(scene, tracer).json()},
-                    {"sky", bareSky(scene, tracer).json()},
-                    {"background transport (gathering)", bareGathering(scene, tracer).json()}};
+  const EffectsPlanner planner(scene);
+  result["bare"] = {{"direct", bareDirect(scene, tracer, planner.shadowRays()).json()},
+                    {"sky", bareSky(scene, tracer, planner.skyRays()).json()},
+                    {"background transport (gathering)", bareGathering(scene, tracer, planner.gatheringRays()).json()}};
   return result;
 }
 
@@ -317,6 +351,8 @@ void printTables(const std::vector<nlohmann::json>& runs) {
   }
   if (!runs.front().contains("bare")) return;
   for (const std::string& s : kRayStages) {
+    row(fmt::format("{}: bare loop, rays (millions; the stage's above)", s),
+        [&](const nlohmann::json& r) { return r["bare"][s].value("rays", 0.0) / 1e6; });
     row(fmt::format("{}: bare loop, wall s", s), [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>(); });
     row(fmt::format("{}: bare loop, processor s", s), [&](const nlohmann::json& r) { return r["bare"][s]["cpu"].get<double>(); });
     row(fmt::format("**{}: throughput ratio, wall (bare / stage; higher is better, target >= 0.7)**", s),

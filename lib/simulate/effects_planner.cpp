@@ -3,6 +3,7 @@
 #include "core/local_frame.h"
 #include "core/units.h"
 #include "irradiance/bounce_bounds.h"
+#include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/sky_quadrature.h"
 
 #include <fmt/format.h>
@@ -96,11 +97,12 @@ class EffectsPlanner::ShadowFilter : public CountingFilter {
 // empty upper hemisphere; otherwise those that may meet a box of the geometry above it.
 class EffectsPlanner::HemisphereFilter : public CountingFilter {
  public:
-  HemisphereFilter(EffectMode mode, const OccluderBounds& bounds, const std::vector<std::uint8_t>& open)
-      : mode_(mode), bounds_(bounds), open_(open) {}
+  HemisphereFilter(EffectMode mode, const OccluderBounds& bounds, const std::vector<std::uint8_t>& open,
+                   const std::vector<std::uint8_t>& traceAll)
+      : mode_(mode), bounds_(bounds), open_(open), traceAll_(traceAll) {}
   std::size_t select(std::size_t f, const Vec3f& origin, const Vec3f* directions, std::size_t count,
                      std::uint8_t* trace) const override {
-    if (mode_ == EffectMode::On) return counted(all(1, count, trace), count);
+    if (mode_ == EffectMode::On || (mode_ == EffectMode::Auto && traceAll_[f])) return counted(all(1, count, trace), count);
     if (mode_ == EffectMode::Off || open_[f]) return counted(all(0, count, trace), count);
     return counted(bounds_.above(f).mayBlock(origin, directions, count, trace), count);
   }
@@ -109,6 +111,7 @@ class EffectsPlanner::HemisphereFilter : public CountingFilter {
   EffectMode mode_;
   const OccluderBounds& bounds_;
   const std::vector<std::uint8_t>& open_;
+  const std::vector<std::uint8_t>& traceAll_;
 };
 
 EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scene.mesh, scene.facets) {
@@ -116,16 +119,30 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
   const std::size_t n = facets.size();
   open_.assign(n, 1);
   mayBeShadowed_.assign(n, 0);
+  traceAll_.assign(n, 0);
   viewBound_.assign(n, 0.f);
   const bool sunUp = scene.sun.zenith_rad < kPi / 2;
   const Vec3f towardSun = toFloat(scene.sun.towardSun());
+  const CosineWeightedLattice probes(kProbeDirections);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
+    Vec3f directions[kProbeDirections];
+    std::uint8_t blocked[kProbeDirections];
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       if (!facets.valid[f]) continue;
-      const OccluderSet set = bounds_.above(f);
+      // A quick, loose search first: a superset of the boxes. When even it leaves the
+      // hemisphere empty the facet is open; when it may block most of the probes, every ray
+      // is traced and its view bound will do; otherwise the precise boxes filter the rays.
+      OccluderSet set = bounds_.above(f, OccluderBounds::kCoarseBudget);
       if (set.empty()) continue;
+      const Vec3f origin = rayOriginAbove(facets, f);
+      probes.directionsFor(facets.normal[f], 0, f, directions);
+      traceAll_[f] = set.mayBlock(origin, directions, kProbeDirections, blocked) > kTraceAllAbove;
+      if (traceAll_[f] ? !bounds_.anyAbove(f) : (set = bounds_.above(f)).empty()) {
+        traceAll_[f] = 0;
+        continue;
+      }
       open_[f] = 0;
-      mayBeShadowed_[f] = sunUp && (facets.normal[f] ^ towardSun) > 0 && set.mayBlock(rayOriginAbove(facets, f), towardSun);
+      mayBeShadowed_[f] = sunUp && (facets.normal[f] ^ towardSun) > 0 && bounds_.mayBlock(f, origin, towardSun);
       const double bound = set.projectedSolidAngleBound(toDouble(facets.centroid_m[f]), toDouble(facets.normal[f]));
       viewBound_[f] = std::nextafter(static_cast<float>(bound), std::numeric_limits<float>::infinity());
     }
@@ -133,16 +150,16 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
   for (std::size_t f = 0; f < n; ++f) openCount_ += facets.valid[f] && open_[f];
   const EffectsSettings& e = scene.effects;
   shadowFilter_ = std::make_unique<ShadowFilter>(e.shadows, mayBeShadowed_);
-  skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_);
+  skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_, traceAll_);
   // Forcing the background off skips the stage; "on" traces every gathering ray.
   gatheringFilter_ = std::make_unique<HemisphereFilter>(e.background == EffectMode::On ? EffectMode::On : EffectMode::Auto,
-                                                        bounds_, open_);
+                                                        bounds_, open_, traceAll_);
 }
 
 EffectsPlanner::~EffectsPlanner() = default;
 
 std::size_t EffectsPlanner::bytes() const {
-  return bounds_.bytes() + open_.size() + mayBeShadowed_.size() + viewBound_.size() * sizeof(float);
+  return bounds_.bytes() + open_.size() + mayBeShadowed_.size() + traceAll_.size() + viewBound_.size() * sizeof(float);
 }
 
 const RayFilter& EffectsPlanner::shadowRays() const { return *shadowFilter_; }

@@ -79,6 +79,13 @@ class EffectsPlanner {
   OccluderBounds bounds_;
   std::vector<std::uint8_t> open_;          // per facet: nothing above its plane
   std::vector<std::uint8_t> mayBeShadowed_;  // per facet: faces the sun and its sun ray may be blocked
+  // Per facet: the coarse boxes above it may block more than kTraceAllAbove of
+  // kProbeDirections cosine-weighted directions, so its sky and gathering rays are all traced
+  // without asking the boxes (filtering would skip few rays and cost more than it saves),
+  // and the precise search is not made; its view bound comes from the coarse boxes.
+  std::vector<std::uint8_t> traceAll_;
+  static constexpr int kProbeDirections = 16;
+  static constexpr int kTraceAllAbove = 8;
   std::vector<float> viewBound_;            // per facet: projected solid angle bound of the geometry above (sr)
   std::size_t openCount_ = 0;
   std::unique_ptr<ShadowFilter> shadowFilter_;

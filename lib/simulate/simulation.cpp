@@ -22,6 +22,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 namespace plenoscene {
 namespace {
@@ -156,8 +157,10 @@ nlohmann::json writeStore(const Scene& scene, const OutgoingRadiance& radiance, 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
   IrradianceResult result;
   const auto planningStart = Clock::now();
-  const EffectsPlanner planner(scene);
   StageStats planning;
+  std::unique_ptr<const EffectsPlanner> plan;
+  measured(planning, [&] { plan = std::make_unique<const EffectsPlanner>(scene); });
+  const EffectsPlanner& planner = *plan;
   planning.name = "effects planner";
   planning.method = fmt::format("occluder bounds ({:.1f} MiB), {} of {} facets with no geometry above their plane",
                                 planner.bytes() / 1048576.0, planner.openFacets(),

@@ -11,7 +11,6 @@ namespace plenoscene {
 namespace {
 
 constexpr std::uint32_t kLeafSize = 4;
-constexpr int kVisitBudget = 256;  // node visits per query before straddling subtrees count whole
 constexpr int kStackDepth = 128;
 
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
@@ -58,6 +57,39 @@ double capProjectedSolidAngleBound(double sinAlpha, double cosBeta) {
   if (beta + alpha <= kPi / 2) return kPi * sinAlpha * sinAlpha * cosBeta;
   if (beta - alpha >= kPi / 2) return 0;
   return 2 * kPi * (1 - std::cos(alpha)) * std::cos(std::max(0.0, beta - alpha));
+}
+
+// Facet f's plane, raised by the margin: a point counts as above it beyond the margin.
+struct RaisedPlane {
+  Vec3d point, normal;
+  double margin;
+
+  RaisedPlane(const FacetTable& facets, std::size_t f)
+      : point(toDouble(facets.centroid_m[f])), normal(toDouble(facets.normal[f])) {
+    // δ: the height of the facet's ray origin above its plane; a quarter of it is the margin.
+    margin = 0.25 * ((toDouble(rayOriginAbove(facets, f)) - point) ^ normal);
+  }
+  bool above(const Vec3f& p) const { return ((toDouble(p) - point) ^ normal) > margin; }
+  // -1: the box lies wholly on or below the plane; 1: wholly above; 0: it straddles.
+  int side(const Box3f& box) const {
+    const Vec3d lo = toDouble(box.lo), hi = toDouble(box.hi);
+    const Vec3d half = 0.5 * (hi - lo);
+    const double centre = (0.5 * (lo + hi) - point) ^ normal;
+    const double reach = std::abs(normal.x) * half.x + std::abs(normal.y) * half.y + std::abs(normal.z) * half.z;
+    if (centre + reach <= margin) return -1;
+    return centre - reach > margin ? 1 : 0;
+  }
+};
+
+// Whether a triangle has a vertex above the plane; if so, its box is added to *box.
+bool triangleAbove(const RaisedPlane& plane, const LocalMesh& mesh, std::uint32_t facet, Box3f* box) {
+  const auto& triangle = mesh.triangles[facet];
+  const Vec3f& a = mesh.vertices_m[triangle[0]];
+  const Vec3f& b = mesh.vertices_m[triangle[1]];
+  const Vec3f& d = mesh.vertices_m[triangle[2]];
+  if (!plane.above(a) && !plane.above(b) && !plane.above(d)) return false;
+  box->extend(a), box->extend(b), box->extend(d);
+  return true;
 }
 
 }  // namespace
@@ -176,24 +208,18 @@ std::size_t OccluderBounds::bytes() const {
   return nodes_.size() * sizeof(Node) + facetOrder_.size() * sizeof(std::uint32_t);
 }
 
-OccluderSet OccluderBounds::above(std::size_t f) const {
+OccluderSet OccluderBounds::above(std::size_t f, int visitBudget) const {
   OccluderSet set;
   if (!facets_.valid[f] || nodes_.empty()) return set;
-  const Vec3d c = toDouble(facets_.centroid_m[f]), n = toDouble(facets_.normal[f]);
-  // δ: the height of the facet's ray origin above its plane; a quarter of it is the margin.
-  const double margin = 0.25 * ((toDouble(rayOriginAbove(facets_, f)) - c) ^ n);
-  const auto height = [&](const Vec3f& p) { return (toDouble(p) - c) ^ n; };
+  const RaisedPlane plane(facets_, f);
   std::uint32_t stack[kStackDepth];
   int depth = 0, visits = 0;
   stack[depth++] = 0;
   while (depth > 0) {
     const Node& node = nodes_[stack[--depth]];
-    const Vec3d lo = toDouble(node.box.lo), hi = toDouble(node.box.hi);
-    const Vec3d half = 0.5 * (hi - lo);
-    const double centre = (0.5 * (lo + hi) - c) ^ n;
-    const double reach = std::abs(n.x) * half.x + std::abs(n.y) * half.y + std::abs(n.z) * half.z;
-    if (centre + reach <= margin) continue;  // wholly on or below the plane
-    if (centre - reach > margin || ++visits > kVisitBudget || (node.count == 0 && depth + 2 > kStackDepth)) {
+    const int side = plane.side(node.box);
+    if (side < 0) continue;
+    if (side > 0 || ++visits > visitBudget || (node.count == 0 && depth + 2 > kStackDepth)) {
       set.add(node.box);  // wholly above, or opened no further: the whole box counts
       continue;
     }
@@ -203,17 +229,59 @@ OccluderSet OccluderBounds::above(std::size_t f) const {
       continue;
     }
     Box3f part;
-    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-      const auto& triangle = mesh_.triangles[facetOrder_[i]];
-      const Vec3f& a = mesh_.vertices_m[triangle[0]];
-      const Vec3f& b = mesh_.vertices_m[triangle[1]];
-      const Vec3f& d = mesh_.vertices_m[triangle[2]];
-      if (std::max({height(a), height(b), height(d)}) <= margin) continue;
-      part.extend(a), part.extend(b), part.extend(d);
-    }
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) triangleAbove(plane, mesh_, facetOrder_[i], &part);
     if (!part.empty()) set.add(part);
   }
   return set;
+}
+
+bool OccluderBounds::anyAbove(std::size_t f) const {
+  if (!facets_.valid[f] || nodes_.empty()) return false;
+  const RaisedPlane plane(facets_, f);
+  std::vector<std::uint32_t> stack{0};
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.back()];
+    stack.pop_back();
+    const int side = plane.side(node.box);
+    if (side > 0) return true;
+    if (side < 0) continue;
+    if (node.count == 0) {
+      stack.push_back(node.first);
+      stack.push_back(node.first + 1);
+      continue;
+    }
+    Box3f box;
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      if (triangleAbove(plane, mesh_, facetOrder_[i], &box)) return true;
+    }
+  }
+  return false;
+}
+
+bool OccluderBounds::mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction) const {
+  if (!facets_.valid[f] || nodes_.empty()) return false;
+  const RaisedPlane plane(facets_, f);
+  float inverse[3];
+  for (int a = 0; a < 3; ++a) inverse[a] = 1.f / (direction[a] != 0 ? direction[a] : 1e-30f);
+  const auto meetsRay = [&](const Box3f& box) { return meets(relativeTo(origin, box), inverse); };
+  std::uint32_t stack[kStackDepth];
+  int depth = 0, visits = 0;
+  stack[depth++] = 0;
+  while (depth > 0) {
+    const Node& node = nodes_[stack[--depth]];
+    if (plane.side(node.box) < 0 || !meetsRay(node.box)) continue;
+    if (++visits > kPreciseBudget || (node.count == 0 && depth + 2 > kStackDepth)) return true;
+    if (node.count == 0) {
+      stack[depth++] = node.first;
+      stack[depth++] = node.first + 1;
+      continue;
+    }
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      Box3f box;
+      if (triangleAbove(plane, mesh_, facetOrder_[i], &box) && meetsRay(box)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace plenoscene

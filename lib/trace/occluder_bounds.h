@@ -13,7 +13,8 @@
 // The boxes come from a bounding-volume hierarchy over the facets (midpoint splits, four
 // facets a leaf): subtrees wholly above the plane count as one box, subtrees wholly on or
 // below it are skipped, straddling ones are opened down to their facets, within a budget
-// of node visits past which a straddling subtree counts whole. At most kMaxBoxes are kept;
+// of node visits past which a straddling subtree counts whole. A single ray (the sun's)
+// is tested against the hierarchy itself, which is tighter than the merged boxes. At most kMaxBoxes are kept;
 // a further box merges into the one it enlarges least. Everything errs on the side of
 // "may block": boxes are padded for float rounding.
 #pragma once
@@ -45,6 +46,9 @@ class OccluderSet {
   const Box3f& box(int i) const { return boxes_[i]; }
   void add(const Box3f& box);
 
+  // Whether any facet lies above f's plane (exact, no budget; stops at the first found).
+  bool anyAbove(std::size_t f) const;
+
   // False only when the ray from `origin` along `direction` (t > 0) meets none of the boxes.
   bool mayBlock(const Vec3f& origin, const Vec3f& direction) const {
     std::uint8_t blocked = 0;
@@ -70,8 +74,22 @@ class OccluderBounds {
  public:
   OccluderBounds(const LocalMesh& mesh, const FacetTable& facets);
 
-  // The boxes of the facets above facet f's plane; empty for a degenerate facet.
-  OccluderSet above(std::size_t f) const;
+  // Node visits of a search before straddling subtrees count whole: the default resolves
+  // a sphere's sides against the ground; a coarse search is a quick, looser superset.
+  static constexpr int kPreciseBudget = 256;
+  static constexpr int kCoarseBudget = 16;
+
+  // The boxes of the facets above facet f's plane; empty for a degenerate facet. A smaller
+  // budget gives larger boxes (a superset of the same facets), never fewer.
+  OccluderSet above(std::size_t f, int visitBudget = kPreciseBudget) const;
+
+  // Whether any facet lies above f's plane (exact, no budget; stops at the first found).
+  bool anyAbove(std::size_t f) const;
+
+  // False only when the ray from `origin` along `direction` (t > 0) meets the box of no
+  // facet above f's plane: the hierarchy is descended along the ray down to each facet's
+  // own box, within kPreciseBudget visits past which the answer is true.
+  bool mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction) const;
 
   std::size_t nodes() const { return nodes_.size(); }
   std::size_t bytes() const;
