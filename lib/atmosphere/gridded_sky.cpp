@@ -1,6 +1,7 @@
 #include "atmosphere/gridded_sky.h"
 
 #include "core/error.h"
+#include "core/polynomial_angles.h"
 #include "core/units.h"
 
 #include <fmt/format.h>
@@ -138,8 +139,8 @@ GriddedSky::GriddedSky(std::vector<double> zenith_rad, std::vector<double> azimu
 }
 
 GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
-  const double zenith = std::acos(std::clamp(d.z, -1.0, 1.0));
-  double azimuth = std::atan2(d.y, d.x);
+  const double zenith = polynomialAcos(d.z);
+  double azimuth = polynomialAtan2(d.y, d.x);
   if (azimuth < 0) azimuth += 2 * kPi;
   const auto [iz, tz] = bracket(zenith_rad_, zenithBins_, zenithBinScale_, zenith);
   const std::size_t nz = zenith_rad_.size(), na = azimuth_rad_.size();
