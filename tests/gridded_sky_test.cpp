@@ -50,17 +50,19 @@ SpectralField skyIrradiance(const json& skyRadiance, int zenithSamples, int azim
 }  // namespace
 
 TEST_CASE("GriddedSky: bilinear inside a cell, node values at nodes", "[gridded_sky]") {
-  // Reference: bilinear interpolation in (θ, φ) by hand.
+  // Reference: bilinear interpolation in (θ, φ) by hand. The sky finds θ and φ with the
+  // polynomial acos and atan2 (2.5e-8 rad, core/polynomial_angles.h): values between nodes
+  // agree to 1e-7 relative, not to the last bit.
   GriddedSky sky({0, deg(30), deg(90)}, {0, deg(120), deg(240)},
                  {{1}, {1}, {1}, {2}, {3}, {4}, {5}, {6}, {7}});
   CHECK(sky.radiance(directionFromAngles(deg(30), deg(120)))[0] == Approx(3));
   CHECK(sky.radiance(directionFromAngles(deg(90), deg(240)))[0] == Approx(7));
   // θ = 60° is halfway between rows 30° (2, 3, 4) and 90° (5, 6, 7); φ = 60° halfway
   // between columns 0° and 120°: ((2 + 3)/2 + (5 + 6)/2)/2 = 4.
-  CHECK(sky.radiance(directionFromAngles(deg(60), deg(60)))[0] == Approx(4).epsilon(1e-12));
+  CHECK(sky.radiance(directionFromAngles(deg(60), deg(60)))[0] == Approx(4).epsilon(1e-7));
   // θ = 15°, φ = 180°: rows 0° (1, 1, 1) and 30° (2, 3, 4), azimuth halfway 120°..240°:
   // row 0° → 1, row 30° → 3.5, half-way in θ → 2.25.
-  CHECK(sky.radiance(directionFromAngles(deg(15), deg(180)))[0] == Approx(2.25).epsilon(1e-12));
+  CHECK(sky.radiance(directionFromAngles(deg(15), deg(180)))[0] == Approx(2.25).epsilon(1e-7));
   // The weights of one direction sum to 1 (partition of unity).
   const auto w = sky.interpolationWeights(directionFromAngles(deg(47), deg(311)));
   CHECK(w.weight[0] + w.weight[1] + w.weight[2] + w.weight[3] == Approx(1).epsilon(1e-14));
@@ -74,24 +76,25 @@ TEST_CASE("GriddedSky: bilinear inside a cell, node values at nodes", "[gridded_
 TEST_CASE("GriddedSky: azimuth wraps continuously through 360 degrees", "[gridded_sky]") {
   // Reference: periodic linear interpolation; with azimuth nodes 10°, 100°, 190°, 280° the
   // wrap cell runs from 280° to 370° (= 10°), 90° wide. Row θ = 0° holds 1, 2, 3, 4 and
-  // row θ = 90° holds 5, 6, 7, 8; at θ = 45° both rows count half.
+  // row θ = 90° holds 5, 6, 7, 8; at θ = 45° both rows count half. Angles from the
+  // polynomial acos and atan2: 1e-7 relative.
   GriddedSky sky({0, deg(90)}, {deg(10), deg(100), deg(190), deg(280)},
                  {{1}, {2}, {3}, {4}, {5}, {6}, {7}, {8}});
   const auto L = [&](double azimuth_deg) { return sky.radiance(directionFromAngles(deg(45), deg(azimuth_deg)))[0]; };
   const auto expected = [](double t) {  // t: fraction of the way from 280° to 370°
     return 0.5 * ((4 + (1 - 4) * t) + (8 + (5 - 8) * t));
   };
-  CHECK(L(325) == Approx(expected(0.5)).epsilon(1e-12));
-  CHECK(L(0) == Approx(expected(80.0 / 90)).epsilon(1e-12));
-  CHECK(L(5) == Approx(expected(85.0 / 90)).epsilon(1e-12));
-  CHECK(L(359.999) == Approx(expected(79.999 / 90)).epsilon(1e-10));
-  CHECK(L(0.001) == Approx(expected(80.001 / 90)).epsilon(1e-10));
+  CHECK(L(325) == Approx(expected(0.5)).epsilon(1e-7));
+  CHECK(L(0) == Approx(expected(80.0 / 90)).epsilon(1e-7));
+  CHECK(L(5) == Approx(expected(85.0 / 90)).epsilon(1e-7));
+  CHECK(L(359.999) == Approx(expected(79.999 / 90)).epsilon(1e-7));
+  CHECK(L(0.001) == Approx(expected(80.001 / 90)).epsilon(1e-7));
   // Continuity across 0°/360° and across the first and last nodes: the jump over 0.002°
   // is the slope (3 per 90°) times 0.002°, nothing more.
   CHECK(std::abs(L(0.001) - L(359.999)) == Approx(3 * 0.002 / 90).epsilon(1e-6));
   CHECK(std::abs(L(10.001) - L(9.999)) < 1e-4);
   CHECK(std::abs(L(280.001) - L(279.999)) < 1e-4);
-  CHECK(L(10) == Approx(0.5 * (1 + 5)).epsilon(1e-12));
+  CHECK(L(10) == Approx(0.5 * (1 + 5)).epsilon(1e-7));
 }
 
 TEST_CASE("GriddedSky: a constant grid gives the isotropic result", "[gridded_sky]") {
