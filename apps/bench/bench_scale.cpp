@@ -295,6 +295,7 @@ double stageSeconds(const nlohmann::json& run, const std::string& name, const ch
 
 const std::vector<std::string> kStages{"read scene",
                                        "build Embree scene",
+                                       "effects planner",
                                        "direct",
                                        "sky",
                                        "background transport (gathering)",
