@@ -1,53 +1,52 @@
 #include "study/background_comparison.h"
 
+#include "core/wall_clock.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
+#include <functional>
 
 namespace plenoscene {
+
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// The matrix `build` returns, with its wall time and rays.
+BackgroundReference timedBuild(std::string method, const std::function<TransportMatrix(StageStats&)>& build) {
+  BackgroundReference r;
+  r.method = std::move(method);
+  StageStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  r.matrix = build(stats);
+  r.buildSeconds = secondsSince(start);
+  r.rays = stats.rays;
+  return r;
 }
 
 }  // namespace
 
 BackgroundReference buildBackgroundReference(const StudyContext& context) {
   const Scene& scene = context.scene;
-  BackgroundReference r;
-  StageStats stats;
-  const auto start = std::chrono::steady_clock::now();
+  const bool progress = context.options.showProgress;
   if (scene.facets.size() <= kExactReferenceFacets) {
-    r.method = "exact pair sum";
-    r.matrix = buildExactTransport(scene, context.tracer, scene.background.nearFieldRatio, stats,
-                                   context.options.showProgress);
-  } else {
-    const int K = 4096;
-    r.method = "gathering, K = " + std::to_string(K);
-    r.matrix = buildGatheringTransport(scene, context.tracer, K, scene.background.seed + 1, stats,
-                                       context.options.showProgress);
+    return timedBuild("exact pair sum", [&](StageStats& stats) {
+      return buildExactTransport(scene, context.tracer, scene.background.nearFieldRatio, stats, progress);
+    });
   }
-  r.buildSeconds = secondsSince(start);
-  r.rays = stats.rays;
-  return r;
+  const int K = 4096;
+  return timedBuild("gathering, K = " + std::to_string(K), [&](StageStats& stats) {
+    return buildGatheringTransport(scene, context.tracer, K, scene.background.seed + 1, stats, progress);
+  });
 }
 
 BackgroundReference buildSceneGathering(const StudyContext& context) {
   const Scene& scene = context.scene;
-  BackgroundReference r;
-  StageStats stats;
   const int K = scene.background.raysPerFacet;
-  r.method = fmt::format("gathering, K = {} (the scene's)", K);
-  const auto start = std::chrono::steady_clock::now();
-  r.matrix = buildGatheringTransport(scene, context.tracer, K, scene.background.seed, stats, false);
-  r.buildSeconds = secondsSince(start);
-  r.rays = stats.rays;
-  return r;
+  return timedBuild(fmt::format("gathering, K = {} (the scene's)", K), [&](StageStats& stats) {
+    return buildGatheringTransport(scene, context.tracer, K, scene.background.seed, stats, false);
+  });
 }
 
 OneBounce bounceOnce(const Scene& scene, const TransportMatrix& matrix, const SpectralField& E_dir,

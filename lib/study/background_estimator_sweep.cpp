@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
-
 namespace plenoscene {
 
 BackgroundEstimatorSweep runBackgroundEstimatorSweep(const StudyContext& context, const BackgroundReference& reference,
@@ -23,16 +21,12 @@ BackgroundEstimatorSweep runBackgroundEstimatorSweep(const StudyContext& context
 
   const auto addRow = [&](BackgroundEstimatorRow row, const OneBounce& b) {
     row.scene = errorAgainst(scene, b.total, referenceBounce.total, &b.stderr_, c);
-    for (std::size_t i = 0; i < context.probes.size(); ++i) {
-      const double v = b.total.at(context.probes[i].facet, c), r = sweep.reference[i];
-      row.value.push_back(v);
-      row.error.push_back(r > 0 ? v / r - 1 : (self.largest > 0 ? v / self.largest : 0.0));
-    }
+    row.atProbes =
+        valuesAtProbes(context.probes, [&](std::size_t f) { return b.total.at(f, c); }, sweep.reference, self.largest);
     sweep.rows.push_back(row);
   };
   addRow({reference.method,
           0,
-          {},
           {},
           {},
           reference.rays,
@@ -47,7 +41,7 @@ BackgroundEstimatorSweep runBackgroundEstimatorSweep(const StudyContext& context
     StageStats stats;
     const TransportMatrix m = buildGatheringTransport(scene, context.tracer, K, scene.background.seed, stats, false);
     const OneBounce b = bounceOnce(scene, m, light.E_dir, &light.E_sky);
-    addRow({"gathering", K, {}, {}, {}, stats.rays, m.entries(), stats.seconds + b.seconds}, b);
+    addRow({"gathering", K, {}, {}, stats.rays, m.entries(), stats.seconds + b.seconds}, b);
     progress.add(1);
   }
   return sweep;
@@ -57,22 +51,19 @@ StudySection BackgroundEstimatorSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Background estimator (formulas 6–12, one bounce)";
-  std::vector<std::string> headers{"estimator", "K"};
-  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_relative_error"});
-  headers.insert(headers.end(), {"rms_error_over_max", "total_error", "mean_stated_stderr_over_max", "rays",
-                                 "matrix_entries", "wall_seconds"});
-  StudyTable csv(headers);
-  std::vector<std::string> shownHeaders{"estimator", "K"};
-  for (const Probe& p : probes) shownHeaders.push_back("E_bkg " + p.label + " (error)");
-  shownHeaders.insert(shownHeaders.end(), {"RMS error / max E_bkg", "error of the scene total",
-                                           "stated standard error / max", "rays", "time (s)"});
-  StudyTable shown(shownHeaders);
+  SweepTables tables{
+      StudyTable(csvHeadersPerProbe({"estimator", "K"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
+                                    {"rms_error_over_max", "total_error", "mean_stated_stderr_over_max", "rays",
+                                     "matrix_entries", "wall_seconds"})),
+      StudyTable(shownHeadersPerProbe({"estimator", "K"}, probes, "E_bkg ", " (error)",
+                                      {"RMS error / max E_bkg", "error of the scene total",
+                                       "stated standard error / max", "rays", "time (s)"}))};
   for (const BackgroundEstimatorRow& r : rows) {
     std::vector<T::Cell> full{T::text(r.estimator), T::number(r.raysPerFacet, "{:.0f}")};
     std::vector<T::Cell> brief{T::text(r.estimator), T::text(r.raysPerFacet ? std::to_string(r.raysPerFacet) : "-")};
     for (std::size_t i = 0; i < probes.size(); ++i) {
-      full.insert(full.end(), {T::number(r.value[i], "{:.5g}"), T::number(r.error[i], "{:+.2e}")});
-      brief.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", r.value[i], r.error[i])));
+      full.insert(full.end(), {T::number(r.atProbes.value[i], "{:.5g}"), T::number(r.atProbes.error[i], "{:+.2e}")});
+      brief.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", r.atProbes.value[i], r.atProbes.error[i])));
     }
     full.insert(full.end(), {T::number(r.scene.rms, "{:.3e}"), T::number(r.scene.total, "{:+.2e}"),
                              T::number(r.scene.meanStderr, "{:.3e}"), T::number(double(r.rays), "{:.0f}"),
@@ -80,10 +71,9 @@ StudySection BackgroundEstimatorSweep::section() const {
     brief.insert(brief.end(), {T::number(r.scene.rms, "{:.2e}"), T::number(r.scene.total, "{:+.1e}"),
                                T::number(r.scene.meanStderr, "{:.2e}"), T::number(double(r.rays), "{:.3g}"),
                                T::number(r.seconds, "{:.3f}")});
-    csv.addRow(full);
-    shown.addRow(brief);
+    tables.addRow(full, brief);
   }
-  section.csvFiles.emplace_back("background_estimator.csv", csv);
+  section.csvFiles.emplace_back("background_estimator.csv", tables.csv);
 
   LogLogPlot plot{"background_estimator_time.png",
                   "E_bkg by gathering against the " + referenceMethod + ", " + channelLabel,
@@ -91,16 +81,15 @@ StudySection BackgroundEstimatorSweep::section() const {
                   "error",
                   {}};
   PlotSeries rms{"RMS over facets / max E_bkg", {}}, stated{"stated standard error / max", {}};
-  std::vector<PlotSeries> atProbes;
-  for (const Probe& p : probes) atProbes.push_back({"|error| " + p.label, {}});
+  std::vector<PlotSeries> probeSeries = probeErrorSeries(probes);
   for (const BackgroundEstimatorRow& r : rows) {
     if (r.raysPerFacet == 0) continue;
     rms.points.emplace_back(r.seconds, r.scene.rms);
     stated.points.emplace_back(r.seconds, r.scene.meanStderr);
-    for (std::size_t i = 0; i < probes.size(); ++i) atProbes[i].points.emplace_back(r.seconds, std::abs(r.error[i]));
+    addProbeErrors(probeSeries, r.seconds, r.atProbes.error);
   }
   plot.series = {rms, stated};
-  plot.series.insert(plot.series.end(), atProbes.begin(), atProbes.end());
+  plot.series.insert(plot.series.end(), probeSeries.begin(), probeSeries.end());
   section.plots.push_back(plot);
 
   const double exactSeconds = rows.front().seconds;
@@ -108,7 +97,7 @@ StudySection BackgroundEstimatorSweep::section() const {
       "E_bkg after one bounce (sun and sky parts of formula 6) at {}, against the {} in the same run ({:.3g} s). "
       "Gathering errors are random (one seed); the RMS over all facets is the steadier figure. Probe errors "
       "are relative to the probe's reference (to the scene's largest E_bkg where the probe's is 0).\n\n{}",
-      channelLabel, referenceMethod, exactSeconds, shown.markdown());
+      channelLabel, referenceMethod, exactSeconds, tables.shown.markdown());
   return section;
 }
 

@@ -7,13 +7,14 @@
 
 #include "study/background_comparison.h"
 #include "study/study_section.h"
+#include "study/sweep_rows.h"
 
 namespace plenoscene {
 
 struct BackgroundEstimatorRow {
   std::string estimator;
   int raysPerFacet = 0;              // K; 0 for the exact pair sum
-  std::vector<double> value, error;  // per probe: E_bkg (W m-2 nm-1), error relative to the reference
+  ProbeValues atProbes;              // E_bkg (W m-2 nm-1), error relative to the reference
   FieldError scene;                  // over all facets
   std::uint64_t rays = 0;
   std::size_t entries = 0;

@@ -1,21 +1,17 @@
 #include "study/bounce_sweep.h"
 
 #include "core/progress.h"
+#include "core/wall_clock.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 
 namespace plenoscene {
 namespace {
 
 constexpr double kConverged = 1e-9;
 constexpr int kMostBounces = 60;
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // One bounce's sun and sky parts from the previous bounce's (formula 6 for bounce 1).
 struct Bounce {
@@ -82,11 +78,7 @@ BounceSweep runBounceSweep(const StudyContext& context, const BackgroundReferenc
     BounceRow row;
     row.bounces = b;
     const std::vector<double>& E = bkgAfter[b - 1];
-    for (std::size_t i = 0; i < context.probes.size(); ++i) {
-      const double v = E[context.probes[i].facet], r = sweep.converged[i];
-      row.value.push_back(v);
-      row.error.push_back(r > 0 ? v / r - 1 : (largest > 0 ? v / largest : 0.0));
-    }
+    row.atProbes = valuesAtProbes(context.probes, [&](std::size_t f) { return E[f]; }, sweep.converged, largest);
     for (std::size_t f = 0; f < n; ++f) {
       if (E_in[f * C + c] > 0)
         row.largestMissing = std::max(row.largestMissing, (converged[f] - E[f]) / E_in[f * C + c]);
@@ -104,50 +96,45 @@ StudySection BounceSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Background bounces";
-  std::vector<std::string> headers{"bounces"};
-  for (const Probe& p : probes) headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_relative_error"});
-  headers.insert(headers.end(),
-                 {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here", "wall_seconds"});
-  StudyTable csv(headers);
-  std::vector<std::string> shownHeaders{"bounces"};
-  for (const Probe& p : probes) shownHeaders.push_back("E_bkg " + p.label + " (error)");
-  shownHeaders.insert(shownHeaders.end(), {"largest missing share of E_in", "last bounce's largest share",
-                                           fmt::format("auto (tolerance {:g}) stops", tolerance), "time (s)"});
-  StudyTable table(shownHeaders);
+  SweepTables tables{
+      StudyTable(csvHeadersPerProbe(
+          {"bounces"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
+          {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here", "wall_seconds"})),
+      StudyTable(shownHeadersPerProbe({"bounces"}, probes, "E_bkg ", " (error)",
+                                      {"largest missing share of E_in", "last bounce's largest share",
+                                       fmt::format("auto (tolerance {:g}) stops", tolerance), "time (s)"}))};
   for (const BounceRow& r : rows) {
     std::vector<T::Cell> full{T::number(r.bounces, "{:.0f}")}, brief{T::number(r.bounces, "{:.0f}")};
     for (std::size_t i = 0; i < probes.size(); ++i) {
-      full.insert(full.end(), {T::number(r.value[i], "{:.6g}"), T::number(r.error[i], "{:+.2e}")});
-      brief.push_back(T::text(fmt::format("{:.5g} ({:+.1e})", r.value[i], r.error[i])));
+      full.insert(full.end(), {T::number(r.atProbes.value[i], "{:.6g}"), T::number(r.atProbes.error[i], "{:+.2e}")});
+      brief.push_back(T::text(fmt::format("{:.5g} ({:+.1e})", r.atProbes.value[i], r.atProbes.error[i])));
     }
     full.insert(full.end(), {T::number(r.largestMissing, "{:.2e}"), T::number(r.lastBounceShare, "{:.2e}"),
                              T::text(r.autoStopsHere ? "yes" : "no"), T::number(r.seconds, "{:.3f}")});
     brief.insert(brief.end(), {T::number(r.largestMissing, "{:.2e}"), T::number(r.lastBounceShare, "{:.2e}"),
                                T::text(r.autoStopsHere ? "here" : ""), T::number(r.seconds, "{:.3f}")});
-    csv.addRow(full);
-    table.addRow(brief);
+    tables.addRow(full, brief);
   }
-  section.csvFiles.emplace_back("bounces.csv", csv);
+  section.csvFiles.emplace_back("bounces.csv", tables.csv);
   LogLogPlot plot{"bounces_time.png",
                   "Background bounces, " + referenceMethod + ", " + channelLabel,
                   "wall time of the bounces (s)",
                   "error",
                   {}};
   PlotSeries missing{"largest missing share of E_in", {}};
-  std::vector<PlotSeries> atProbes;
-  for (const Probe& p : probes) atProbes.push_back({"|error| " + p.label, {}});
+  std::vector<PlotSeries> probeSeries = probeErrorSeries(probes);
   for (const BounceRow& r : rows) {
     missing.points.emplace_back(r.seconds, r.largestMissing);
-    for (std::size_t i = 0; i < probes.size(); ++i) atProbes[i].points.emplace_back(r.seconds, std::abs(r.error[i]));
+    addProbeErrors(probeSeries, r.seconds, r.atProbes.error);
   }
   plot.series.push_back(missing);
-  plot.series.insert(plot.series.end(), atProbes.begin(), atProbes.end());
+  plot.series.insert(plot.series.end(), probeSeries.begin(), probeSeries.end());
   section.plots.push_back(plot);
   section.markdown = fmt::format(
       "E_bkg (sun and sky parts) after b bounces through the matrix of the {} at {}, against the bounces run to "
       "convergence in the same run ({} bounces, until a bounce added less than {:g} of any facet's E_in). "
       "\"Largest missing share\" is max over facets of (converged − b bounces) / E_in.\n\n{}",
-      referenceMethod, channelLabel, convergedBounces, kConverged, table.markdown());
+      referenceMethod, channelLabel, convergedBounces, kConverged, tables.shown.markdown());
   return section;
 }
 

@@ -7,12 +7,13 @@
 
 #include "study/background_comparison.h"
 #include "study/study_section.h"
+#include "study/sweep_rows.h"
 
 namespace plenoscene {
 
 struct BounceRow {
   int bounces = 0;
-  std::vector<double> value, error;  // per probe: E_bkg after `bounces`, relative to the converged one
+  ProbeValues atProbes;              // E_bkg after `bounces`, relative to the converged one
   double largestMissing = 0;         // max over facets of (converged − this) E_bkg / converged E_in
   double lastBounceShare = 0;        // max over facets of this bounce / E_in so far
   bool autoStopsHere = false;        // the scene's tolerance would stop the auto mode after this bounce

@@ -33,23 +33,9 @@ StudySection LobeSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Lobe basis and order (light-field store)";
-  std::vector<std::string> headers{"basis", "order"};
-  const std::vector<std::string> storeHeaders = storeCsvHeaders(probes);
-  headers.insert(headers.end(), storeHeaders.begin(), storeHeaders.end());
-  StudyTable csv(headers);
-  std::vector<std::string> shownHeaders{"basis", "order"};
-  const std::vector<std::string> shownStore = storeShownHeaders(probes);
-  shownHeaders.insert(shownHeaders.end(), shownStore.begin(), shownStore.end());
-  StudyTable shown(shownHeaders);
-  for (const LobeRow& r : rows) {
-    std::vector<T::Cell> full{T::text(r.basis), T::number(r.order, "{:.0f}")}, brief = full;
-    const auto cells = storeCsvCells(r.store), shownCells = storeShownCells(r.store);
-    full.insert(full.end(), cells.begin(), cells.end());
-    brief.insert(brief.end(), shownCells.begin(), shownCells.end());
-    csv.addRow(full);
-    shown.addRow(brief);
-  }
-  section.csvFiles.emplace_back("lobes.csv", csv);
+  SweepTables tables = storeSweepTables({"basis", "order"}, {"basis", "order"}, probes);
+  for (const LobeRow& r : rows) addStoreRow(tables, {T::text(r.basis), T::number(r.order, "{:.0f}")}, r.store);
+  section.csvFiles.emplace_back("lobes.csv", tables.csv);
 
   const auto seriesOf = [&](const std::string& basis, bool query, bool againstTime) {
     PlotSeries s{fmt::format("{} {}", basis == "sh" ? "SH degree 1.." : "HEALPix N_side 1..",
@@ -57,8 +43,7 @@ StudySection LobeSweep::section() const {
                  {}};
     for (const LobeRow& r : rows) {
       if (r.basis != basis) continue;
-      const double x = againstTime ? r.store.buildSeconds + r.store.writeSeconds
-                                   : r.store.fileBytes / double(std::max<std::size_t>(1, r.store.voxels));
+      const double x = againstTime ? r.store.fitAndWriteSeconds() : r.store.fileBytesPerVoxel();
       s.points.emplace_back(x, query ? r.store.queryRms : r.store.lobeError.rms);
     }
     return s;
@@ -81,7 +66,7 @@ StudySection LobeSweep::section() const {
       "lightfield.vdb) at {} facet centres toward random directions from which the facet is visible, against "
       "formula (13) on the facet itself, relative to the RMS radiance; it includes the voxel's mixing of "
       "facets. Probe values: toward the probe's normal. At {}.\n\n{}",
-      voxelSize_m, querySamples, channelLabel, shown.markdown());
+      voxelSize_m, querySamples, channelLabel, tables.shown.markdown());
   return section;
 }
 

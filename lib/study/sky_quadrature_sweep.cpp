@@ -6,6 +6,7 @@
 #include "irradiance/sky_irradiance.h"
 #include "irradiance/sky_lattice.h"
 #include "study/observed_order.h"
+#include "study/sweep_rows.h"
 
 #include <fmt/format.h>
 
@@ -170,20 +171,13 @@ StudySection SkyQuadratureSweep::section() const {
   section.title = "Sky quadrature (formula 5; the paper's Table 1)";
   const std::string openLabel = probes.front().label + ", V = 1";
 
-  // Full rows for tools.
-  std::vector<std::string> headers{"rule", "samples", "layout", "zenith_nodes"};
-  for (const Probe& p : probes) {
-    for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "rays"})
-      headers.push_back(fmt::format("{}_{}", p.key, what));
-  }
-  for (const char* what : {"E_sky_W_m-2_nm-1", "relative_error", "directions"})
-    headers.push_back(fmt::format("open_v1_{}", what));
-  headers.insert(headers.end(), {"mean_rays_per_facet", "wall_seconds_all_facets"});
-  StudyTable csv(headers);
-  std::vector<std::string> shortHeaders{"rule", "N", "layout"};
-  for (const Probe& p : probes) shortHeaders.push_back("error: " + p.label + " (rays)");
-  shortHeaders.insert(shortHeaders.end(), {"error: " + openLabel, "mean rays per facet", "time, all facets (s)"});
-  StudyTable shown(shortHeaders);
+  SweepTables tables{
+      StudyTable(csvHeadersPerProbe({"rule", "samples", "layout", "zenith_nodes"}, probes,
+                                    {"_E_sky_W_m-2_nm-1", "_relative_error", "_rays"},
+                                    {"open_v1_E_sky_W_m-2_nm-1", "open_v1_relative_error", "open_v1_directions",
+                                     "mean_rays_per_facet", "wall_seconds_all_facets"})),
+      StudyTable(shownHeadersPerProbe({"rule", "N", "layout"}, probes, "error: ", " (rays)",
+                                      {"error: " + openLabel, "mean rays per facet", "time, all facets (s)"}))};
   using T = StudyTable;
   for (const SkySweepRow& r : rows) {
     std::vector<T::Cell> full{T::text(r.series), T::number(double(r.samples), "{:.0f}"), T::text(r.layout),
@@ -199,10 +193,9 @@ StudySection SkyQuadratureSweep::section() const {
                              T::number(r.seconds, "{:.3f}")});
     brief.insert(brief.end(), {T::number(r.open.error, "{:+.2e}"), T::number(r.meanRaysPerFacet, "{:.0f}"),
                                T::number(r.seconds, "{:.3f}")});
-    csv.addRow(full);
-    shown.addRow(brief);
+    tables.addRow(full, brief);
   }
-  section.csvFiles.emplace_back("sky_quadrature.csv", csv);
+  section.csvFiles.emplace_back("sky_quadrature.csv", tables.csv);
 
   StudyTable references({"probe", "facet", "reference E_sky (W m-2 nm-1)", "method", "check (W m-2 nm-1)",
                          "check method", "relative difference"});
@@ -278,7 +271,7 @@ StudySection SkyQuadratureSweep::section() const {
       "whose corner visibilities differ (`lib/irradiance/adaptive_sky_irradiance.h`); at depth 0 it refines "
       "nothing.\n\nReferences (same run):\n\n{}\nRows (time: the sky stage on every facet):\n\n{}\n"
       "Observed order p (error ∝ rays^-p, least squares over the rows with at least {} rays at the probe):\n\n{}",
-      channelLabel, probes.front().label, references.markdown(), shown.markdown(), kOrderFitRays, orders.markdown());
+      channelLabel, probes.front().label, references.markdown(), tables.shown.markdown(), kOrderFitRays, orders.markdown());
   return section;
 }
 

@@ -1,5 +1,7 @@
 #include "study/sky_via_background_sweep.h"
 
+#include "study/sweep_rows.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,7 +33,7 @@ SkyViaBackgroundSweep runSkyViaBackgroundSweep(const StudyContext& context, cons
       withSky.error.push_back(0);
       without.value.push_back(sunOnly);
       without.skyShare.push_back(0);
-      without.error.push_back(total > 0 ? sunOnly / total - 1 : 0.0);
+      without.error.push_back(errorAgainstReference(sunOnly, total, 0));
     }
     sweep.rows.push_back(withSky);
     sweep.rows.push_back(without);
@@ -61,17 +63,12 @@ StudySection SkyViaBackgroundSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Sky via background";
-  std::vector<std::string> headers{"estimator", "sky_via_background"};
-  for (const Probe& p : probes) {
-    headers.insert(headers.end(), {p.key + "_E_bkg_W_m-2_nm-1", p.key + "_sky_share", p.key + "_relative_error"});
-  }
-  headers.insert(headers.end(),
-                 {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"});
-  StudyTable csv(headers);
-  std::vector<std::string> shownHeaders{"estimator", "sky via background"};
-  for (const Probe& p : probes) shownHeaders.push_back("E_bkg " + p.label + " (sky share, or error)");
-  shownHeaders.insert(shownHeaders.end(), {"bounce (s)", "stage (s)", "time on / off: bounce, stage"});
-  StudyTable shown(shownHeaders);
+  SweepTables tables{
+      StudyTable(csvHeadersPerProbe(
+          {"estimator", "sky_via_background"}, probes, {"_E_bkg_W_m-2_nm-1", "_sky_share", "_relative_error"},
+          {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"})),
+      StudyTable(shownHeadersPerProbe({"estimator", "sky via background"}, probes, "E_bkg ", " (sky share, or error)",
+                                      {"bounce (s)", "stage (s)", "time on / off: bounce, stage"}))};
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SkyViaBackgroundRow& r = rows[k];
     const SkyViaBackgroundRow& on = rows[k - k % 2];
@@ -96,10 +93,9 @@ StudySection SkyViaBackgroundSweep::section() const {
                  {timed ? T::number(r.bounceSeconds, "{:.4f}") : T::text("-"),
                   timed ? T::number(r.stageSeconds, "{:.3f}") : T::text("-"),
                   T::text(timed && r.skyViaBackground ? fmt::format("{:.2f}, {:.3f}", bounceRatio, stageRatio) : "")});
-    csv.addRow(full);
-    shown.addRow(brief);
+    tables.addRow(full, brief);
   }
-  section.csvFiles.emplace_back("sky_via_background.csv", csv);
+  section.csvFiles.emplace_back("sky_via_background.csv", tables.csv);
   StudyTable shares({"estimator", "material", "sky share of E_bkg (area-weighted)"});
   for (const MaterialShare& m : materials) {
     shares.addRow({T::text(m.estimator), T::text(m.material), T::number(m.skyShare, "{:.4f}")});
@@ -111,7 +107,7 @@ StudySection SkyViaBackgroundSweep::section() const {
       "matrix, which both share: with the transport stored, the sky part costs one more spectrum per entry "
       "instead of tracing the sky again from every background facet as the paper did. Bounce times are the "
       "fastest of three.\n\n{}\nShare of the sky part in E_bkg per material:\n\n{}",
-      channelLabel, shown.markdown(), shares.markdown());
+      channelLabel, tables.shown.markdown(), shares.markdown());
   return section;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/local_frame.h"
 #include "core/units.h"
+#include "core/wall_clock.h"
 #include "store/lightfield_file.h"
 #include "store/lightfield_store.h"
 #include "store/voxel_lobes.h"
@@ -9,7 +10,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -18,16 +18,44 @@
 namespace plenoscene {
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 double directRadiance(const StudyContext& context, std::size_t f, const Vec3d& toViewer) {
   std::vector<float> L(context.scene.grid.size());
   context.radiance.toward(f, {toViewer}, L.data());  // (13)
   return L[context.channel];
+}
+
+// `cells` followed by every figure of the measurement (the CSV row).
+std::vector<StudyTable::Cell> withCsvCells(std::vector<StudyTable::Cell> cells, const StoreMeasurement& m) {
+  using T = StudyTable;
+  cells.insert(cells.end(), {T::number(double(m.voxels)), T::number(double(m.coefficients)),
+                             T::number(m.valueBytesPerVoxel), T::number(m.fileBytes),
+                             T::number(m.fileBytesPerVoxel()), T::number(m.lobeError.rms),
+                             T::number(m.lobeError.largest), T::number(m.queryRms), T::number(m.query95),
+                             T::number(double(m.queryMisses))});
+  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
+    cells.insert(cells.end(), {T::number(m.probeValue[i]), T::number(m.probeError[i])});
+  }
+  cells.insert(cells.end(), {T::number(m.buildSeconds), T::number(m.writeSeconds)});
+  return cells;
+}
+
+// `cells` followed by the measurement's columns in markdown.
+std::vector<StudyTable::Cell> withShownCells(std::vector<StudyTable::Cell> cells, const StoreMeasurement& m) {
+  using T = StudyTable;
+  cells.insert(cells.end(),
+               {T::number(double(m.voxels), "{:.0f}"), T::number(double(m.coefficients), "{:.0f}"),
+                T::text(fmt::format("{:.0f}, {:.0f}", m.valueBytesPerVoxel, m.fileBytesPerVoxel())),
+                T::number(m.fileBytes / 1e6, "{:.2f}"),
+                T::text(fmt::format("{:.2f} % ({:.0f} %)", 100 * m.lobeError.rms, 100 * m.lobeError.largest)),
+                T::text(fmt::format("{:.2f} % ({:.1f} %)", 100 * m.queryRms, 100 * m.query95)),
+                T::number(double(m.queryMisses), "{:.0f}")});
+  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
+    cells.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", m.probeValue[i], m.probeError[i])));
+  }
+  cells.push_back(T::number(m.fitAndWriteSeconds(), "{:.2f}"));
+  return cells;
 }
 
 }  // namespace
@@ -120,7 +148,7 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
     for (const QuerySample& s : queries.probes) {
       const double L = query(s).value_or(0.0);
       m.probeValue.push_back(L);
-      m.probeError.push_back(s.direct > 0 ? L / s.direct - 1 : (rmsDirect > 0 ? L / rmsDirect : 0.0));
+      m.probeError.push_back(errorAgainstReference(L, s.direct, rmsDirect));
     }
   }
   std::filesystem::remove(path);
@@ -131,63 +159,21 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
   return m;
 }
 
-std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes) {
-  std::vector<std::string> h{"active_voxels",        "coefficients",   "value_bytes_per_voxel", "file_bytes",
-                             "file_bytes_per_voxel", "lobe_rms_error", "lobe_largest_error",    "query_rms_error",
-                             "query_p95_error",      "query_misses"};
-  for (const Probe& p : probes) h.insert(h.end(), {p.key + "_L_W_m-2_sr-1_nm-1", p.key + "_relative_error"});
-  h.insert(h.end(), {"build_seconds", "write_seconds"});
-  return h;
+SweepTables storeSweepTables(std::vector<std::string> csvSetting, std::vector<std::string> shownSetting,
+                             const std::vector<Probe>& probes) {
+  csvSetting.insert(csvSetting.end(), {"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes",
+                                       "file_bytes_per_voxel", "lobe_rms_error", "lobe_largest_error",
+                                       "query_rms_error", "query_p95_error", "query_misses"});
+  shownSetting.insert(shownSetting.end(),
+                      {"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
+                       "lobe RMS error (largest)", "query RMS error (95 %)", "misses"});
+  return {StudyTable(csvHeadersPerProbe(std::move(csvSetting), probes, {"_L_W_m-2_sr-1_nm-1", "_relative_error"},
+                                        {"build_seconds", "write_seconds"})),
+          StudyTable(shownHeadersPerProbe(std::move(shownSetting), probes, "L ", " (error)", {"fit + write (s)"}))};
 }
 
-std::vector<StudyTable::Cell> storeCsvCells(const StoreMeasurement& m) {
-  using T = StudyTable;
-  std::vector<T::Cell> cells{T::number(double(m.voxels)),
-                             T::number(double(m.coefficients)),
-                             T::number(m.valueBytesPerVoxel),
-                             T::number(m.fileBytes),
-                             T::number(m.fileBytes / double(std::max<std::size_t>(1, m.voxels))),
-                             T::number(m.lobeError.rms),
-                             T::number(m.lobeError.largest),
-                             T::number(m.queryRms),
-                             T::number(m.query95),
-                             T::number(double(m.queryMisses))};
-  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
-    cells.insert(cells.end(), {T::number(m.probeValue[i]), T::number(m.probeError[i])});
-  }
-  cells.insert(cells.end(), {T::number(m.buildSeconds), T::number(m.writeSeconds)});
-  return cells;
-}
-
-std::vector<std::string> storeShownHeaders(const std::vector<Probe>& probes) {
-  std::vector<std::string> h{"voxels",
-                             "coefficients",
-                             "bytes per voxel: values, file",
-                             "file (MB)",
-                             "lobe RMS error (largest)",
-                             "query RMS error (95 %)",
-                             "misses"};
-  for (const Probe& p : probes) h.push_back("L " + p.label + " (error)");
-  h.push_back("fit + write (s)");
-  return h;
-}
-
-std::vector<StudyTable::Cell> storeShownCells(const StoreMeasurement& m) {
-  using T = StudyTable;
-  const double perVoxel = m.fileBytes / double(std::max<std::size_t>(1, m.voxels));
-  std::vector<T::Cell> cells{
-      T::number(double(m.voxels), "{:.0f}"),
-      T::number(double(m.coefficients), "{:.0f}"),
-      T::text(fmt::format("{:.0f}, {:.0f}", m.valueBytesPerVoxel, perVoxel)),
-      T::number(m.fileBytes / 1e6, "{:.2f}"),
-      T::text(fmt::format("{:.2f} % ({:.0f} %)", 100 * m.lobeError.rms, 100 * m.lobeError.largest)),
-      T::text(fmt::format("{:.2f} % ({:.1f} %)", 100 * m.queryRms, 100 * m.query95)),
-      T::number(double(m.queryMisses), "{:.0f}")};
-  for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
-    cells.push_back(T::text(fmt::format("{:.4g} ({:+.1e})", m.probeValue[i], m.probeError[i])));
-  }
-  cells.push_back(T::number(m.buildSeconds + m.writeSeconds, "{:.2f}"));
-  return cells;
+void addStoreRow(SweepTables& tables, const std::vector<StudyTable::Cell>& setting, const StoreMeasurement& m) {
+  tables.addRow(withCsvCells(setting, m), withShownCells(setting, m));
 }
 
 }  // namespace plenoscene

@@ -8,8 +8,9 @@
 #include "store/lobe_basis.h"
 #include "store/lobe_error.h"
 #include "study/study_context.h"
-#include "study/study_table.h"
+#include "study/sweep_rows.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -40,15 +41,19 @@ struct StoreMeasurement {
   std::size_t queryMisses = 0;                 // samples the store had no answer for (counted as 0)
   std::vector<double> probeValue, probeError;  // store's L toward each probe's normal, relative error
   LobeError lobeError;                         // the lobes against L_vox (store/lobe_error.h)
+
+  double fileBytesPerVoxel() const { return fileBytes / double(std::max<std::size_t>(1, voxels)); }
+  double fitAndWriteSeconds() const { return buildSeconds + writeSeconds; }
 };
 
 StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basis, double voxelSize_m,
                               const QuerySamples& queries);
 
-// The columns both store sweeps show for a measurement: CSV (every figure) and markdown.
-std::vector<std::string> storeCsvHeaders(const std::vector<Probe>& probes);
-std::vector<StudyTable::Cell> storeCsvCells(const StoreMeasurement& m);
-std::vector<std::string> storeShownHeaders(const std::vector<Probe>& probes);
-std::vector<StudyTable::Cell> storeShownCells(const StoreMeasurement& m);
+// The tables of a store sweep: the setting's own columns, then the measurement's, every
+// figure in the CSV file and fewer in markdown.
+SweepTables storeSweepTables(std::vector<std::string> csvSetting, std::vector<std::string> shownSetting,
+                             const std::vector<Probe>& probes);
+// A row of them: the setting's cells (the same in both tables), then the measurement's.
+void addStoreRow(SweepTables& tables, const std::vector<StudyTable::Cell>& setting, const StoreMeasurement& m);
 
 }  // namespace plenoscene

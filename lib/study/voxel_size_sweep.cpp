@@ -35,23 +35,11 @@ StudySection VoxelSizeSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Voxel size (light-field store)";
-  std::vector<std::string> headers{"voxel_size_m", "factor"};
-  const std::vector<std::string> storeHeaders = storeCsvHeaders(probes);
-  headers.insert(headers.end(), storeHeaders.begin(), storeHeaders.end());
-  StudyTable csv(headers);
-  std::vector<std::string> shownHeaders{"voxel size (m)", "of the scene's"};
-  const std::vector<std::string> shownStore = storeShownHeaders(probes);
-  shownHeaders.insert(shownHeaders.end(), shownStore.begin(), shownStore.end());
-  StudyTable shown(shownHeaders);
+  SweepTables tables = storeSweepTables({"voxel_size_m", "factor"}, {"voxel size (m)", "of the scene's"}, probes);
   for (const VoxelSizeRow& r : rows) {
-    std::vector<T::Cell> full{T::number(r.voxelSize_m, "{:.4g}"), T::number(r.factor, "{:g}")}, brief = full;
-    const auto cells = storeCsvCells(r.store), shownCells = storeShownCells(r.store);
-    full.insert(full.end(), cells.begin(), cells.end());
-    brief.insert(brief.end(), shownCells.begin(), shownCells.end());
-    csv.addRow(full);
-    shown.addRow(brief);
+    addStoreRow(tables, {T::number(r.voxelSize_m, "{:.4g}"), T::number(r.factor, "{:g}")}, r.store);
   }
-  section.csvFiles.emplace_back("voxel_size.csv", csv);
+  section.csvFiles.emplace_back("voxel_size.csv", tables.csv);
   for (bool againstTime : {false, true}) {
     LogLogPlot plot{againstTime ? "voxel_size_time.png" : "voxel_size_bytes.png",
                     "Voxel size (" + basis + "), " + channelLabel,
@@ -60,7 +48,7 @@ StudySection VoxelSizeSweep::section() const {
                     {}};
     PlotSeries query{"query vs (13) at facet centres", {}}, lobe{"lobe vs L_vox", {}};
     for (const VoxelSizeRow& r : rows) {
-      const double x = againstTime ? r.store.buildSeconds + r.store.writeSeconds : r.store.fileBytes;
+      const double x = againstTime ? r.store.fitAndWriteSeconds() : r.store.fileBytes;
       query.points.emplace_back(x, r.store.queryRms);
       lobe.points.emplace_back(x, r.store.lobeError.rms);
     }
@@ -71,7 +59,7 @@ StudySection VoxelSizeSweep::section() const {
       "Basis {} (the scene's); the scene's voxel size is {:g} m. The store's radiance at {} facet centres toward "
       "random visible directions against formula (13) on the facet (errors as in the lobe sweep), against the "
       "size of lightfield.vdb. At {}.\n\n{}",
-      basis, sceneVoxelSize_m, querySamples, channelLabel, shown.markdown());
+      basis, sceneVoxelSize_m, querySamples, channelLabel, tables.shown.markdown());
   return section;
 }
 
