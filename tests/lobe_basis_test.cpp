@@ -230,6 +230,45 @@ TEST_CASE("lobe bases: the lobe form toward a direction evaluates every lobe as 
   }
 }
 
+TEST_CASE("lobe basis: the SH form toward a direction holds the real harmonics, as evaluateBasis gives them", "[lobe]") {
+  // Reference: Sloan (2008), appendix A2 (Condon–Shortley phase), the closed forms of every
+  // real harmonic of degree ℓ ≤ 2 — Y00 = 1/(2√π); Y1,−1 = −√(3/4π)·y, Y10 = √(3/4π)·z,
+  // Y11 = −√(3/4π)·x; Y2,−2 = √(15/4π)·xy, Y2,−1 = −√(15/4π)·yz, Y20 = √(5/16π)·(3z² − 1),
+  // Y21 = −√(15/4π)·xz, Y22 = √(15/16π)·(x² − y²) — at the poles (where the azimuth
+  // recurrence starts from φ = 0), the equator and random directions; and the harmonics of
+  // every degree to ℓ = 11 as evaluateBasis writes them.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<Vec3d> directions{{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, Vec3d(-1, 1, 0).normalized()};
+  for (int i = 0; i < 20; ++i) directions.push_back(Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
+  const SphericalHarmonicsBasis low(2), high(11);
+  LobeForm form;
+  std::vector<double> y(high.size());
+  for (const Vec3d& d : directions) {
+    CAPTURE(d.x, d.y, d.z);
+    low.formToward(d, form);
+    REQUIRE(form.weight.size() == 9);
+    for (std::size_t k = 0; k < form.index.size(); ++k) CHECK(form.index[k] == k);
+    const double c1 = std::sqrt(3 / (4 * kPi)), c2 = std::sqrt(15 / (4 * kPi));
+    const double closed[9] = {0.5 / std::sqrt(kPi),
+                              -c1 * d.y,
+                              c1 * d.z,
+                              -c1 * d.x,
+                              c2 * d.x * d.y,
+                              -c2 * d.y * d.z,
+                              std::sqrt(5 / (16 * kPi)) * (3 * d.z * d.z - 1),
+                              -c2 * d.x * d.z,
+                              std::sqrt(15 / (16 * kPi)) * (d.x * d.x - d.y * d.y)};
+    for (std::size_t k = 0; k < 9; ++k) {
+      CAPTURE(k);
+      CHECK(form.weight[k] == Approx(closed[k]).margin(1e-13));
+    }
+    high.formToward(d, form);
+    high.evaluateBasis(d, y.data());
+    CHECK(form.weight == y);
+  }
+}
+
 TEST_CASE("lobe basis: fitting several channels at once gives each channel's least-squares fit", "[lobe]") {
   // Reference: the documented SH fit solved here independently — the normal equations
   // (Yᵀ Y + ridge) x = Yᵀ v over the samples of positive weight, ridge 1e-3 of the mean

@@ -73,11 +73,32 @@ struct LeastSquares {
 };
 constexpr std::size_t kKeptFits = 4;
 
+constexpr int kHighestDegree = 16;
+constexpr std::size_t kMostCoefficients = (kHighestDegree + 1) * (kHighestDegree + 1);
+
+// K_ℓm·(√2 for m > 0) for every ℓ, m ≤ kHighestDegree, computed once: the factors that make
+// the real harmonics orthonormal.
+const std::vector<double>& harmonicNorms() {
+  static const std::vector<double> norms = [] {
+    std::vector<double> n(kMostCoefficients, 0.0);
+    for (int l = 0; l <= kHighestDegree; ++l) {
+      for (int m = 0; m <= l; ++m) {
+        double ratio = 1;  // (ℓ − m)! / (ℓ + m)!
+        for (int k = l - m + 1; k <= l + m; ++k) ratio /= k;
+        n[l * (kHighestDegree + 1) + m] = std::sqrt((2 * l + 1) / (4 * kPi) * ratio) * (m > 0 ? std::sqrt(2.0) : 1.0);
+      }
+    }
+    return n;
+  }();
+  return norms;
+}
+
 }  // namespace
 
 SphericalHarmonicsBasis::SphericalHarmonicsBasis(int degree) : degree_(degree) {
-  if (degree < 0 || degree > 16) {
-    throw InputError("spherical-harmonic lobes need a degree in [0, 16], got " + std::to_string(degree));
+  if (degree < 0 || degree > kHighestDegree) {
+    throw InputError("spherical-harmonic lobes need a degree in [0, " + std::to_string(kHighestDegree) + "], got " +
+                     std::to_string(degree));
   }
   directions_ = HealpixBasis::pixelCentres(samplingNside(size()));
   basisAtSamples_.resize(directions_.size() * size());
@@ -85,32 +106,38 @@ SphericalHarmonicsBasis::SphericalHarmonicsBasis(int degree) : degree_(degree) {
 }
 
 // Associated Legendre functions by the standard recurrences (Press et al., Numerical
-// Recipes §6.7), normalised so that Y_ℓm are orthonormal real harmonics.
+// Recipes §6.7), normalised so that Y_ℓm are orthonormal real harmonics; cos mφ and sin mφ
+// by the angle-addition recurrence from cos φ = x/s, sin φ = y/s (φ = 0 at the poles, as
+// atan2 gives). No allocation: the store's queries evaluate it per ray (formToward).
 void SphericalHarmonicsBasis::evaluateBasis(const Vec3d& d, double* y) const {
+  constexpr int stride = kHighestDegree + 1;
+  const int L = degree_;
+  const std::vector<double>& norm = harmonicNorms();
   const double x = std::clamp(d.z, -1.0, 1.0);
   const double s = std::sqrt(std::max(0.0, 1 - x * x));
-  const double phi = std::atan2(d.y, d.x);
-  const int L = degree_;
-  std::vector<double> P((L + 1) * (L + 1), 0.0);  // P[ℓ(ℓ+1)/... ] stored as [ℓ * (L+1) + m]
-  const auto p = [&](int l, int m) -> double& { return P[l * (L + 1) + m]; };
+  const double cosPhi = s > 0 ? d.x / s : 1.0, sinPhi = s > 0 ? d.y / s : 0.0;
+  double P[kMostCoefficients];  // P_ℓm at [ℓ · stride + m]
+  const auto p = [&](int l, int m) -> double& { return P[l * stride + m]; };
   p(0, 0) = 1;
   for (int m = 1; m <= L; ++m) p(m, m) = -(2 * m - 1) * s * p(m - 1, m - 1);
   for (int m = 0; m < L; ++m) p(m + 1, m) = x * (2 * m + 1) * p(m, m);
   for (int m = 0; m <= L; ++m) {
     for (int l = m + 2; l <= L; ++l) p(l, m) = ((2 * l - 1) * x * p(l - 1, m) - (l + m - 1) * p(l - 2, m)) / (l - m);
   }
-  for (int l = 0; l <= L; ++l) {
-    for (int m = 0; m <= l; ++m) {
-      double ratio = 1;  // (ℓ − m)! / (ℓ + m)!
-      for (int k = l - m + 1; k <= l + m; ++k) ratio /= k;
-      const double K = std::sqrt((2 * l + 1) / (4 * kPi) * ratio);
+  double cosM = 1, sinM = 0;
+  for (int m = 0; m <= L; ++m) {
+    for (int l = m; l <= L; ++l) {
+      const double base = norm[l * stride + m] * p(l, m);
       if (m == 0) {
-        y[l * (l + 1)] = K * p(l, 0);
+        y[l * (l + 1)] = base;
       } else {
-        y[l * (l + 1) + m] = std::sqrt(2.0) * K * std::cos(m * phi) * p(l, m);
-        y[l * (l + 1) - m] = std::sqrt(2.0) * K * std::sin(m * phi) * p(l, m);
+        y[l * (l + 1) + m] = base * cosM;
+        y[l * (l + 1) - m] = base * sinM;
       }
     }
+    const double nextCos = cosM * cosPhi - sinM * sinPhi;
+    sinM = sinM * cosPhi + cosM * sinPhi;
+    cosM = nextCos;
   }
 }
 
@@ -214,13 +241,20 @@ std::vector<double> SphericalHarmonicsBasis::projectionColumns(const std::vector
 void SphericalHarmonicsBasis::evaluate(const float* coefficients, std::size_t channels, const float*, const Vec3d& d,
                                        double* out) const {
   const std::size_t n = size();
-  std::vector<double> y(n);
-  evaluateBasis(d, y.data());
+  double y[kMostCoefficients];
+  evaluateBasis(d, y);
   for (std::size_t c = 0; c < channels; ++c) {
     double sum = 0;
     for (std::size_t k = 0; k < n; ++k) sum += coefficients[c * n + k] * y[k];
     out[c] = sum;
   }
+}
+
+void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
+  form.index.resize(size());
+  form.weight.resize(size());
+  evaluateBasis(d, form.weight.data());
+  for (std::size_t k = 0; k < size(); ++k) form.index[k] = static_cast<std::uint32_t>(k);
 }
 
 std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {
@@ -231,61 +265,3 @@ std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {
 
 }  // namespace plenoscene
 
-namespace plenoscene {
-namespace {
-
-// K_ℓm·(√2 for m > 0) for every ℓ, m ≤ 16, computed once.
-const std::vector<double>& harmonicNorms() {
-  static const std::vector<double> norms = [] {
-    std::vector<double> n(17 * 17, 0.0);
-    for (int l = 0; l <= 16; ++l) {
-      for (int m = 0; m <= l; ++m) {
-        double ratio = 1;  // (ℓ − m)! / (ℓ + m)!
-        for (int k = l - m + 1; k <= l + m; ++k) ratio /= k;
-        n[l * 17 + m] = std::sqrt((2 * l + 1) / (4 * kPi) * ratio) * (m > 0 ? std::sqrt(2.0) : 1.0);
-      }
-    }
-    return n;
-  }();
-  return norms;
-}
-
-}  // namespace
-
-// The same harmonics as evaluateBasis, without allocation: cos mφ and sin mφ by the
-// angle-addition recurrence from cos φ = x/s, sin φ = y/s (φ = 0 at the poles, as atan2).
-void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
-  const int L = degree_;
-  const std::vector<double>& norm = harmonicNorms();
-  const double x = std::clamp(d.z, -1.0, 1.0);
-  const double s = std::sqrt(std::max(0.0, 1 - x * x));
-  const double cosPhi = s > 0 ? d.x / s : 1.0, sinPhi = s > 0 ? d.y / s : 0.0;
-  double P[17 * 17];
-  const auto p = [&](int l, int m) -> double& { return P[l * 17 + m]; };
-  p(0, 0) = 1;
-  for (int m = 1; m <= L; ++m) p(m, m) = -(2 * m - 1) * s * p(m - 1, m - 1);
-  for (int m = 0; m < L; ++m) p(m + 1, m) = x * (2 * m + 1) * p(m, m);
-  for (int m = 0; m <= L; ++m) {
-    for (int l = m + 2; l <= L; ++l) p(l, m) = ((2 * l - 1) * x * p(l - 1, m) - (l + m - 1) * p(l - 2, m)) / (l - m);
-  }
-  form.index.resize(size());
-  form.weight.resize(size());
-  double cosM = 1, sinM = 0;
-  for (int m = 0; m <= L; ++m) {
-    for (int l = m; l <= L; ++l) {
-      const double base = norm[l * 17 + m] * p(l, m);
-      if (m == 0) {
-        form.weight[l * (l + 1)] = base;
-      } else {
-        form.weight[l * (l + 1) + m] = base * cosM;
-        form.weight[l * (l + 1) - m] = base * sinM;
-      }
-    }
-    const double nextCos = cosM * cosPhi - sinM * sinPhi;
-    sinM = sinM * cosPhi + cosM * sinPhi;
-    cosM = nextCos;
-  }
-  for (std::size_t k = 0; k < size(); ++k) form.index[k] = static_cast<std::uint32_t>(k);
-}
-
-}  // namespace plenoscene

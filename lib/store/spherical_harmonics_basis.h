@@ -26,7 +26,8 @@ class SphericalHarmonicsBasis final : public LobeBasis {
   void formToward(const Vec3d& direction, LobeForm& form) const override;  // Y_k for every k
   bool weightsByArea() const override { return false; }
 
-  // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m.
+  // Y_ℓm at a unit direction, all ℓ ≤ ℓ_max, index ℓ(ℓ + 1) + m, to y[0 .. size()); the one
+  // evaluation of the harmonics (fit, evaluate and formToward all use it); allocates nothing.
   void evaluateBasis(const Vec3d& direction, double* y) const;
 
  private:
