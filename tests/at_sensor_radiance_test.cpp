@@ -33,12 +33,6 @@ OrthographicCamera atSurface(double zenith_deg, double azimuth_deg, double gsd_m
   return OrthographicCamera(s, 20);
 }
 
-// Built once: simulating the scene is the slow part of these tests.
-const QueryFixture& sharedFixture() {
-  static const QueryFixture fixture;
-  return fixture;
-}
-
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
@@ -51,7 +45,7 @@ TEST_CASE("at-sensor radiance: a nadir view at zero distance returns each voxel'
   // toward the zenith that the lobe was fitted to; tolerance: the lobe error the store
   // measured (measureLobeError, relative to the largest radiance). At zero distance
   // τu = 1 and L_path = 0 exactly (Atmosphere::path's contract), so L_sensor = Lo.
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const double h = QueryFixture::kVoxelSize_m;
   const OrthographicCamera camera = atSurface(0, 0, h);
   RayRadiance out;
@@ -101,7 +95,7 @@ TEST_CASE("at-sensor radiance: a sensor moved away follows Lo·τu + L_path of t
   // (Accessor::radiance) toward the sensor. 60 sensors at 5 m to 500 m, within 25° of
   // zenith 30°, azimuth 120°, looking at ground points: the query tabulates the path
   // terms; its error must stay well below 1e-3 (the table's own tolerance is 1e-4).
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const Atmosphere& atmosphere = *f.atmosphere.atmosphere;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -152,7 +146,7 @@ TEST_CASE("at-sensor radiance: a sensor placed along a facet's normal sees that 
   // of the voxel before it (at most √3·h), when no other surface comes near the line of
   // sight: the ray tracer on the mesh finds nothing before the facet's plane on rays
   // 0.45 m around it (a voxel widens a surface by up to √3·h/2 = 0.22 m).
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const Scene& scene = f.simulated->scene;
   const double h = QueryFixture::kVoxelSize_m;
   std::vector<SensorRay> rays;
@@ -201,7 +195,7 @@ TEST_CASE("at-sensor radiance: the paper's three view directions reproduce simul
   // toward the view direction from OutgoingRadiance (what facets.ply and the previews of
   // simulate hold, Fig. 8). The store averages a voxel's facets, so pixels on shading
   // edges differ; the bulk must agree to the lobe error.
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const Scene& scene = f.simulated->scene;
   const std::size_t C = scene.grid.size();
   for (const auto& [zenith_deg, azimuth_deg] : std::vector<std::pair<double, double>>{{0, 0}, {30, 120}, {60, 240}}) {
@@ -243,7 +237,7 @@ TEST_CASE("at-sensor radiance: the paper's three view directions reproduce simul
 }
 
 TEST_CASE("at-sensor radiance: odd sensors give documented results, never NaN", "[sensor]") {
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const Atmosphere& atmosphere = *f.atmosphere.atmosphere;
   const std::size_t C = f.store->description().grid.size();
   const auto finite = [](const std::vector<float>& v) {

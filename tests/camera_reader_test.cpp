@@ -1,7 +1,7 @@
 // Camera files (sensor/camera_reader.h): the three models from JSON, the orthographic
 // pixel grid's geo-reference, and errors that name the file and key. References: the
 // footprint and sample distance written in the file, and the store's origin and bounds.
-#include "core/error.h"
+#include "input_error_message.h"
 #include "query_fixture.h"
 #include "sensor/camera_reader.h"
 
@@ -13,24 +13,14 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const QueryFixture& sharedFixture() {
-  static const QueryFixture fixture;
-  return fixture;
-}
-
 std::string errorOf(const json& camera) {
-  try {
-    cameraFromJson(camera, "camera.json", *sharedFixture().store);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return inputErrorOf([&] { cameraFromJson(camera, "camera.json", *sharedQueryFixture().store); });
 }
 
 }  // namespace
 
 TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint, geo-referenced", "[sensor]") {
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const CameraFile c = cameraFromJson({{"model", "orthographic"}, {"view_zenith_deg", 20}, {"view_azimuth_deg", 90},
                                        {"footprint_m", {-2, -1, 2, 1}}, {"ground_sample_distance_m", 0.5},
                                        {"sensor_altitude_m", 800}},
@@ -55,7 +45,7 @@ TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint
 }
 
 TEST_CASE("camera file: pinhole and pushbroom rays", "[sensor]") {
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const CameraFile pinhole = cameraFromJson({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}},
                                              {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}},
                                             "camera.json", *f.store);

@@ -76,6 +76,20 @@ std::pair<double, double> difference(const SpectralField& a, const SpectralField
   return {absolute, relative};
 }
 
+// Runs `document` with `effect` forced on and checks that E_in moves, and by no more than the
+// cost bound that `skipped` (the run of `document` that skipped the effect) reported.
+void checkForcingOnStaysWithinBound(const json& document, const Run& skipped, const std::string& effect) {
+  const json& e = skipped.effect(effect);
+  json on = document;
+  on["effects"][effect] = "on";
+  const Run forced = run(on);
+  const auto [absolute, relative] = difference(forced.result.E_in, skipped.result.E_in);
+  CAPTURE(effect, e.dump(), absolute, relative);
+  CHECK(absolute > 0);
+  CHECK(absolute <= e["cost_bound"]["W_m-2_nm-1"].get<double>());
+  CHECK(relative <= e["cost_bound"]["relative"].get<double>());
+}
+
 json occluderScene() {
   // Ground 10 × 10 m of 800 facets (0.5 m cells), a sphere of radius 1 m centred 5 m up;
   // three bounces, so that runs with different effects bounce alike.
@@ -253,16 +267,9 @@ TEST_CASE("Planner: sky via background and the whole background are skipped by t
     const Run automatic = run(d);
     const json& e = automatic.effect("sky_via_background");
     REQUIRE(e["decision"] == "skipped");
-    json on = d;
-    on["effects"]["sky_via_background"] = "on";
-    const Run forced = run(on);
-    // Reference: the same transport with the sky part propagated.
-    const auto [absolute, relative] = difference(forced.result.E_in, automatic.result.E_in);
-    CAPTURE(e.dump(), absolute, relative);
-    CHECK(absolute > 0);
-    CHECK(absolute <= e["cost_bound"]["W_m-2_nm-1"].get<double>());
-    CHECK(relative <= e["cost_bound"]["relative"].get<double>());
     CHECK(e["cost_bound"]["relative"].get<double>() < 1e-2);
+    // Reference: the same transport with the sky part propagated.
+    checkForcingOnStaysWithinBound(d, automatic, "sky_via_background");
   }
   SECTION("the whole background") {
     d["effects"]["tolerance"] = 0.05;
@@ -271,15 +278,8 @@ TEST_CASE("Planner: sky via background and the whole background are skipped by t
     CAPTURE(e.dump());
     REQUIRE(e["decision"] == "skipped");
     CHECK(e["cost_bound"]["rigorous"] == true);  // Lambertian materials only
-    json on = d;
-    on["effects"]["background"] = "on";
-    const Run forced = run(on);
     // Reference: gathering with 256 rays per facet; the bound is on the exact E_bkg, which
     // the estimate matches within a few standard errors (E_bkg_stderr), far below the bound.
-    const auto [absolute, relative] = difference(forced.result.E_in, automatic.result.E_in);
-    CAPTURE(e.dump(), absolute, relative);
-    CHECK(absolute > 0);
-    CHECK(absolute <= e["cost_bound"]["W_m-2_nm-1"].get<double>());
-    CHECK(relative <= e["cost_bound"]["relative"].get<double>());
+    checkForcingOnStaysWithinBound(d, automatic, "background");
   }
 }

@@ -2,7 +2,7 @@
 // a write → read round trip is bit-identical; damaged or foreign files give an InputError
 // naming the file, never a crash; a geo-referenced scene stores the same lobes as the
 // centred one. References: the values written (round trip), translation invariance (offset).
-#include "core/error.h"
+#include "input_error_message.h"
 #include "radiance/outgoing_radiance.h"
 #include "simulated_scene.h"
 #include "simulate/simulation.h"
@@ -94,12 +94,7 @@ void rewrite(const std::string& from, const std::string& to,
 
 // The message of the InputError that opening `path` throws ("" if it opens).
 std::string openError(const std::string& path) {
-  try {
-    LightFieldStore::open(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return inputErrorOf([&] { LightFieldStore::open(path); });
 }
 
 }  // namespace

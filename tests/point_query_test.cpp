@@ -3,8 +3,8 @@
 // the atmosphere and the mesh), the input values written back, and the messages' contract
 // (file, line, column).
 #include "atmosphere/csv_table.h"
-#include "core/error.h"
 #include "core/units.h"
+#include "input_error_message.h"
 #include "query_fixture.h"
 #include "sensor/point_query.h"
 
@@ -15,28 +15,10 @@ using namespace plenoscene;
 using namespace plenoscene::test;
 using Catch::Matchers::Contains;
 
-namespace {
-
-const QueryFixture& sharedFixture() {
-  static const QueryFixture fixture;
-  return fixture;
-}
-
-std::string errorOf(const std::function<void()>& run) {
-  try {
-    run();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
-
 TEST_CASE("points query: targets and view directions give the same radiance for the same line of sight", "[sensor]") {
   // Reference: one line of sight written two ways — toward a target point, and as the view
   // direction (zenith, azimuth of the direction toward the sensor) — must give one result.
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const TempDirectory dir;
   const Vec3d target(1.5, -1.5, 0);
   const double zenith = 40, azimuth = 300;
@@ -75,11 +57,11 @@ TEST_CASE("points query: targets and view directions give the same radiance for 
 }
 
 TEST_CASE("points query: bad input names the file, line and column", "[sensor]") {
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const TempDirectory dir;
   const auto read = [&](const std::string& name, const std::string& text) {
     const std::string path = dir.write(name, text).string();
-    return errorOf([&] { readSensorPoints(path, *f.store); });
+    return inputErrorOf([&] { readSensorPoints(path, *f.store); });
   };
   CHECK_THAT(read("header.csv", "x,y,z\n1,2,3\n"), Contains("header.csv") && Contains("x_m,y_m,z_m,tx_m,ty_m,tz_m"));
   CHECK_THAT(read("number.csv", "x_m,y_m,z_m,tx_m,ty_m,tz_m\n0,0,10,0,0,0\n0,0,ten,0,0,0\n"),
@@ -90,17 +72,17 @@ TEST_CASE("points query: bad input names the file, line and column", "[sensor]")
   // Below the ground: under the lowest voxel layer (the plate's, z ≥ −h/2).
   CHECK_THAT(read("below.csv", "x_m,y_m,z_m,tx_m,ty_m,tz_m\n0,0,-1,0,0,0\n"),
              Contains("below.csv:2") && Contains("z_m") && Contains("below the store's lowest surface"));
-  CHECK_THAT(errorOf([&] { f.store->channelOf(500); }), Contains("500") && Contains("450, 650"));
+  CHECK_THAT(inputErrorOf([&] { f.store->channelOf(500); }), Contains("500") && Contains("450, 650"));
 }
 
 TEST_CASE("points query: a store without an atmosphere model cannot be queried, and says why", "[sensor]") {
   // A store whose description carries no atmosphere model (as format-1 stores).
-  const QueryFixture& f = sharedFixture();
+  const QueryFixture& f = sharedQueryFixture();
   const TempDirectory dir;
   StoreDescription d = f.store->description();
   d.atmosphereModel = nullptr;
   const std::string path = (dir.path() / "bare.vdb").string();
   writeLightField(path, f.written, d);
   const LightFieldStore bare = LightFieldStore::open(path);
-  CHECK_THAT(errorOf([&] { atmosphereOfStore(bare, path); }), Contains(path) && Contains("no atmosphere model"));
+  CHECK_THAT(inputErrorOf([&] { atmosphereOfStore(bare, path); }), Contains(path) && Contains("no atmosphere model"));
 }

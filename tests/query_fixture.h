@@ -68,6 +68,13 @@ struct QueryFixture {
   }
 };
 
+// The default QueryFixture, built once for the whole test binary: simulating the scene is
+// the slow part of the sensor tests.
+inline const QueryFixture& sharedQueryFixture() {
+  static const QueryFixture fixture;
+  return fixture;
+}
+
 // A ray set given as a list, sensor at each ray's origin.
 class RayList final : public RaySet {
  public:
