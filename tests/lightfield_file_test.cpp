@@ -2,16 +2,10 @@
 // the grids in parallel and appends them with their stream offsets moved. Reference:
 // OpenVDB's own writer — the same grids, read back and written again by io::File::write,
 // give the same bytes apart from the file's random UUID.
+#include "openvdb_direct.h"
 #include "simulated_scene.h"
 #include "store/lightfield_file.h"
 #include "store/voxel_lobes.h"
-
-// The library is built with delayed loading on (OpenVDB's CMake target defines it), which
-// changes LeafBuffer's layout: match it here, where OpenVDB is used directly.
-#ifndef OPENVDB_USE_DELAYED_LOADING
-#define OPENVDB_USE_DELAYED_LOADING
-#endif
-#include <openvdb/openvdb.h>
 
 #include <catch2/catch.hpp>
 

@@ -3,18 +3,12 @@
 // naming the file, never a crash; a geo-referenced scene stores the same lobes as the
 // centred one. References: the values written (round trip), translation invariance (offset).
 #include "input_error_message.h"
+#include "openvdb_direct.h"
 #include "radiance/outgoing_radiance.h"
-#include "simulated_scene.h"
 #include "simulate/simulation.h"
+#include "simulated_scene.h"
 #include "store/lightfield_store.h"
 #include "store/voxel_lobes.h"
-
-// The library is built with delayed loading on (OpenVDB's CMake target defines it), which
-// changes LeafBuffer's layout: match it here, where OpenVDB is used to forge damaged files.
-#ifndef OPENVDB_USE_DELAYED_LOADING
-#define OPENVDB_USE_DELAYED_LOADING
-#endif
-#include <openvdb/openvdb.h>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
