@@ -230,7 +230,8 @@ TEST_CASE("lobe bases: the lobe form toward a direction evaluates every lobe as 
   }
 }
 
-TEST_CASE("lobe basis: the SH form toward a direction holds the real harmonics, as evaluateBasis gives them", "[lobe]") {
+TEST_CASE("lobe basis: the SH form toward a direction holds the real harmonics, as evaluateBasis gives them",
+          "[lobe]") {
   // Reference: Sloan (2008), appendix A2 (Condon–Shortley phase), the closed forms of every
   // real harmonic of degree ℓ ≤ 2 — Y00 = 1/(2√π); Y1,−1 = −√(3/4π)·y, Y10 = √(3/4π)·z,
   // Y11 = −√(3/4π)·x; Y2,−2 = √(15/4π)·xy, Y2,−1 = −√(15/4π)·yz, Y20 = √(5/16π)·(3z² − 1),
@@ -240,7 +241,9 @@ TEST_CASE("lobe basis: the SH form toward a direction holds the real harmonics, 
   std::mt19937 random(5);
   std::uniform_real_distribution<double> uniform(-1, 1);
   std::vector<Vec3d> directions{{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, Vec3d(-1, 1, 0).normalized()};
-  for (int i = 0; i < 20; ++i) directions.push_back(Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
+  for (int i = 0; i < 20; ++i) {
+    directions.push_back(Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
+  }
   const SphericalHarmonicsBasis low(2), high(11);
   LobeForm form;
   std::vector<double> y(high.size());

@@ -51,13 +51,12 @@ StudySection BackgroundEstimatorSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Background estimator (formulas 6–12, one bounce)";
-  SweepTables tables{
-      StudyTable(csvHeadersPerProbe({"estimator", "K"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
-                                    {"rms_error_over_max", "total_error", "mean_stated_stderr_over_max", "rays",
-                                     "matrix_entries", "wall_seconds"})),
-      StudyTable(shownHeadersPerProbe({"estimator", "K"}, probes, "E_bkg ", " (error)",
-                                      {"RMS error / max E_bkg", "error of the scene total",
-                                       "stated standard error / max", "rays", "time (s)"}))};
+  SweepTables tables(csvHeadersPerProbe({"estimator", "K"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
+                                        {"rms_error_over_max", "total_error", "mean_stated_stderr_over_max", "rays",
+                                         "matrix_entries", "wall_seconds"}),
+                     shownHeadersPerProbe({"estimator", "K"}, probes, "E_bkg ", " (error)",
+                                          {"RMS error / max E_bkg", "error of the scene total",
+                                           "stated standard error / max", "rays", "time (s)"}));
   for (const BackgroundEstimatorRow& r : rows) {
     std::vector<T::Cell> full{T::text(r.estimator), T::number(r.raysPerFacet, "{:.0f}")};
     std::vector<T::Cell> brief{T::text(r.estimator), T::text(r.raysPerFacet ? std::to_string(r.raysPerFacet) : "-")};

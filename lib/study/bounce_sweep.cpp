@@ -96,13 +96,12 @@ StudySection BounceSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Background bounces";
-  SweepTables tables{
-      StudyTable(csvHeadersPerProbe(
-          {"bounces"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
-          {"largest_missing_share_of_E_in", "last_bounce_largest_share", "auto_stops_here", "wall_seconds"})),
-      StudyTable(shownHeadersPerProbe({"bounces"}, probes, "E_bkg ", " (error)",
-                                      {"largest missing share of E_in", "last bounce's largest share",
-                                       fmt::format("auto (tolerance {:g}) stops", tolerance), "time (s)"}))};
+  SweepTables tables(csvHeadersPerProbe({"bounces"}, probes, {"_E_bkg_W_m-2_nm-1", "_relative_error"},
+                                        {"largest_missing_share_of_E_in", "last_bounce_largest_share",
+                                         "auto_stops_here", "wall_seconds"}),
+                     shownHeadersPerProbe({"bounces"}, probes, "E_bkg ", " (error)",
+                                          {"largest missing share of E_in", "last bounce's largest share",
+                                           fmt::format("auto (tolerance {:g}) stops", tolerance), "time (s)"}));
   for (const BounceRow& r : rows) {
     std::vector<T::Cell> full{T::number(r.bounces, "{:.0f}")}, brief{T::number(r.bounces, "{:.0f}")};
     for (std::size_t i = 0; i < probes.size(); ++i) {

@@ -171,13 +171,12 @@ StudySection SkyQuadratureSweep::section() const {
   section.title = "Sky quadrature (formula 5; the paper's Table 1)";
   const std::string openLabel = probes.front().label + ", V = 1";
 
-  SweepTables tables{
-      StudyTable(csvHeadersPerProbe({"rule", "samples", "layout", "zenith_nodes"}, probes,
-                                    {"_E_sky_W_m-2_nm-1", "_relative_error", "_rays"},
-                                    {"open_v1_E_sky_W_m-2_nm-1", "open_v1_relative_error", "open_v1_directions",
-                                     "mean_rays_per_facet", "wall_seconds_all_facets"})),
-      StudyTable(shownHeadersPerProbe({"rule", "N", "layout"}, probes, "error: ", " (rays)",
-                                      {"error: " + openLabel, "mean rays per facet", "time, all facets (s)"}))};
+  SweepTables tables(csvHeadersPerProbe({"rule", "samples", "layout", "zenith_nodes"}, probes,
+                                        {"_E_sky_W_m-2_nm-1", "_relative_error", "_rays"},
+                                        {"open_v1_E_sky_W_m-2_nm-1", "open_v1_relative_error", "open_v1_directions",
+                                         "mean_rays_per_facet", "wall_seconds_all_facets"}),
+                     shownHeadersPerProbe({"rule", "N", "layout"}, probes, "error: ", " (rays)",
+                                          {"error: " + openLabel, "mean rays per facet", "time, all facets (s)"}));
   using T = StudyTable;
   for (const SkySweepRow& r : rows) {
     std::vector<T::Cell> full{T::text(r.series), T::number(double(r.samples), "{:.0f}"), T::text(r.layout),
@@ -271,7 +270,8 @@ StudySection SkyQuadratureSweep::section() const {
       "whose corner visibilities differ (`lib/irradiance/adaptive_sky_irradiance.h`); at depth 0 it refines "
       "nothing.\n\nReferences (same run):\n\n{}\nRows (time: the sky stage on every facet):\n\n{}\n"
       "Observed order p (error ∝ rays^-p, least squares over the rows with at least {} rays at the probe):\n\n{}",
-      channelLabel, probes.front().label, references.markdown(), tables.shown.markdown(), kOrderFitRays, orders.markdown());
+      channelLabel, probes.front().label, references.markdown(), tables.shown.markdown(), kOrderFitRays,
+      orders.markdown());
   return section;
 }
 

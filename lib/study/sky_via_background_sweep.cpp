@@ -63,12 +63,12 @@ StudySection SkyViaBackgroundSweep::section() const {
   using T = StudyTable;
   StudySection section;
   section.title = "Sky via background";
-  SweepTables tables{
-      StudyTable(csvHeadersPerProbe(
-          {"estimator", "sky_via_background"}, probes, {"_E_bkg_W_m-2_nm-1", "_sky_share", "_relative_error"},
-          {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"})),
-      StudyTable(shownHeadersPerProbe({"estimator", "sky via background"}, probes, "E_bkg ", " (sky share, or error)",
-                                      {"bounce (s)", "stage (s)", "time on / off: bounce, stage"}))};
+  SweepTables tables(
+      csvHeadersPerProbe({"estimator", "sky_via_background"}, probes,
+                         {"_E_bkg_W_m-2_nm-1", "_sky_share", "_relative_error"},
+                         {"bounce_seconds", "stage_seconds", "bounce_time_ratio_on_off", "stage_time_ratio_on_off"}),
+      shownHeadersPerProbe({"estimator", "sky via background"}, probes, "E_bkg ", " (sky share, or error)",
+                           {"bounce (s)", "stage (s)", "time on / off: bounce, stage"}));
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SkyViaBackgroundRow& r = rows[k];
     const SkyViaBackgroundRow& on = rows[k - k % 2];

@@ -167,9 +167,9 @@ SweepTables storeSweepTables(std::vector<std::string> csvSetting, std::vector<st
   shownSetting.insert(shownSetting.end(),
                       {"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
                        "lobe RMS error (largest)", "query RMS error (95 %)", "misses"});
-  return {StudyTable(csvHeadersPerProbe(std::move(csvSetting), probes, {"_L_W_m-2_sr-1_nm-1", "_relative_error"},
-                                        {"build_seconds", "write_seconds"})),
-          StudyTable(shownHeadersPerProbe(std::move(shownSetting), probes, "L ", " (error)", {"fit + write (s)"}))};
+  return {csvHeadersPerProbe(std::move(csvSetting), probes, {"_L_W_m-2_sr-1_nm-1", "_relative_error"},
+                             {"build_seconds", "write_seconds"}),
+          shownHeadersPerProbe(std::move(shownSetting), probes, "L ", " (error)", {"fit + write (s)"})};
 }
 
 void addStoreRow(SweepTables& tables, const std::vector<StudyTable::Cell>& setting, const StoreMeasurement& m) {

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace plenoscene {
@@ -37,9 +38,11 @@ std::vector<std::string> shownHeadersPerProbe(std::vector<std::string> leading, 
 
 // A sweep's rows twice: every figure (the CSV file) and the columns shown in study.md.
 struct SweepTables {
-  StudyTable csv, shown;
-
+  SweepTables(std::vector<std::string> csvHeaders, std::vector<std::string> shownHeaders)
+      : csv(std::move(csvHeaders)), shown(std::move(shownHeaders)) {}
   void addRow(std::vector<StudyTable::Cell> full, std::vector<StudyTable::Cell> brief);
+
+  StudyTable csv, shown;
 };
 
 // One series per probe, "|error| <label>", to which each row adds its point.
