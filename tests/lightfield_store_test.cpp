@@ -2,19 +2,13 @@
 // a write → read round trip is bit-identical; damaged or foreign files give an InputError
 // naming the file, never a crash; a geo-referenced scene stores the same lobes as the
 // centred one. References: the values written (round trip), translation invariance (offset).
-#include "core/error.h"
+#include "input_error_message.h"
+#include "openvdb_direct.h"
 #include "radiance/outgoing_radiance.h"
-#include "simulated_scene.h"
 #include "simulate/simulation.h"
+#include "simulated_scene.h"
 #include "store/lightfield_store.h"
 #include "store/voxel_lobes.h"
-
-// The library is built with delayed loading on (OpenVDB's CMake target defines it), which
-// changes LeafBuffer's layout: match it here, where OpenVDB is used to forge damaged files.
-#ifndef OPENVDB_USE_DELAYED_LOADING
-#define OPENVDB_USE_DELAYED_LOADING
-#endif
-#include <openvdb/openvdb.h>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -94,12 +88,7 @@ void rewrite(const std::string& from, const std::string& to,
 
 // The message of the InputError that opening `path` throws ("" if it opens).
 std::string openError(const std::string& path) {
-  try {
-    LightFieldStore::open(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return inputErrorOf([&] { LightFieldStore::open(path); });
 }
 
 }  // namespace
