@@ -64,6 +64,8 @@ ClearSkyAtmosphere::ClearSkyAtmosphere(const ClearSkyParameters& parameters, con
             grid[c].centre_nm, grid[c].fwhm_nm, wavelength, kMinWavelength_nm, kMaxWavelength_nm));
       }
       channel.push_back({weight, solar.at(wavelength) * distanceFactor_, coefficientsAt(wavelength)});
+      const clearsky::SpectralCoefficients& k = channel.back().k;
+      bandForms_ = bandForms_ || (k.aw > 0 && p_.column.water_cm > 0) || (k.au > 0 && p_.column.pressureRatio > 0);
     }
     nodes_.push_back(std::move(channel));
   }
@@ -109,7 +111,8 @@ double ClearSkyAtmosphere::gasTransmittance(const clearsky::SpectralCoefficients
 
 // (14) τu by Beer–Lambert (band forms for water and mixed gases), L_path by single scattering:
 // L_path = ∫ E0 T_sun(s) [σR(s) P_R(Θ) + ω σa(s) P_HG(Θ)] / 4π · T(s → sensor) ds.
-PathTerms ClearSkyAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) const {
+PathTerms ClearSkyAtmosphere::integratePath(const Vec3d& surface, const Vec3d& sensor, const PathSpacing& spacing,
+                                            const SunwardColumns* sunward) const {
   PathTerms terms;
   terms.transmittance.assign(nodes_.size(), 1.0);
   terms.radiance.assign(nodes_.size(), 0.0);
@@ -117,7 +120,7 @@ PathTerms ClearSkyAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) co
   const double length = along.length();
   if (!(length > 0)) return terms;
   const Vec3d u = along / length;
-  const Columns total = slant_.columns(surface, u, length, nullptr);
+  const Columns total = slant_.columns(surface, u, length, nullptr, spacing);
   for (std::size_t c = 0; c < nodes_.size(); ++c) {
     double tau = 0;
     for (const SpectralNode& n : nodes_[c]) tau += n.weight * gasTransmittance(n.k, total);
@@ -128,11 +131,14 @@ PathTerms ClearSkyAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) co
   const double cosTheta = -(toSun ^ u);  // scattering angle between the sun's beam and the path toward the sensor
   const double P_R = clearsky::rayleighPhase(cosTheta);
   const double P_HG = clearsky::henyeyGreensteinPhase(cosTheta, p_.column.asymmetry);
-  for (const SlantPath::Node& node : slant_.quadrature(surface, u, length)) {
+  for (const SlantPath::Node& node : slant_.quadrature(surface, u, length, spacing)) {
     const Vec3d x = surface + u * node.s_m;
-    bool blocked = false;
-    const Columns toward = slant_.columns(x, toSun, std::numeric_limits<double>::infinity(), &blocked);
-    if (blocked) continue;
+    Columns toward;
+    if (!sunward || !sunward->at(x, toward)) {
+      bool blocked = false;
+      toward = slant_.columns(x, toSun, std::numeric_limits<double>::infinity(), &blocked);
+      if (blocked) continue;
+    }
     const Columns density = slant_.density(slant_.altitude_m(x));
     Columns remaining = total;
     remaining.air -= node.fromStart.air, remaining.aerosol -= node.fromStart.aerosol;
@@ -149,6 +155,21 @@ PathTerms ClearSkyAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) co
     }
   }
   return terms;
+}
+
+const SunwardColumns& ClearSkyAtmosphere::sunward() const {
+  std::call_once(sunwardBuilt_, [this] { sunward_ = std::make_unique<SunwardColumns>(slant_, sun_.towardSun()); });
+  return *sunward_;
+}
+
+PathTerms ClearSkyAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) const {
+  const SunwardColumns& table = sunward();
+  if (table.empty()) return pathByNestedIntegrals(surface, sensor);
+  return integratePath(surface, sensor, bandForms_ ? kFineSpacing : kCoarseSpacing, &table);
+}
+
+PathTerms ClearSkyAtmosphere::pathByNestedIntegrals(const Vec3d& surface, const Vec3d& sensor) const {
+  return integratePath(surface, sensor, kFineSpacing, nullptr);
 }
 
 std::string ClearSkyAtmosphere::description() const {

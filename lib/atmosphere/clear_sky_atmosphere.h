@@ -8,6 +8,12 @@
 //   τu, L_path (14): Beer–Lambert and single scattering (Rayleigh + Henyey–Greenstein) along
 //       the straight path through exponential profiles (slant_path.h), the sun attenuated
 //       to each scattering point. Multiple scattering is not included in L_path.
+//       path() reads the sun-ward attenuation from a table by altitude (sunward_columns.h,
+//       built at the first call), on the coarse path rule when every channel's absorption is
+//       Beer's law (no water or mixed-gas band), else on the fine one: the band forms
+//       T(x) ∝ exp(−c x/(1 + b x)^0.45) are singular at x = −1/b, just beyond the sensor's end
+//       of the path, where the graded rule is needed. pathByNestedIntegrals() integrates toward
+//       the sun from every node of the fine rule (the reference, and the low-sun case).
 #pragma once
 
 #include "atmosphere/atmosphere.h"
@@ -15,9 +21,11 @@
 #include "atmosphere/gridded_sky.h"
 #include "atmosphere/slant_path.h"
 #include "atmosphere/sun.h"
+#include "atmosphere/sunward_columns.h"
 #include "core/spectral_grid.h"
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace plenoscene {
@@ -49,6 +57,10 @@ class ClearSkyAtmosphere final : public Atmosphere {
   std::vector<double> directTransmittance(double sunZenith_rad) const override;
   const SkyRadiance& sky() const override { return *sky_; }
   PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const override;
+  // The same integrals with a sun-ward column integral at every node of the path's
+  // 5 m-graded rule (SlantPath kFineSpacing): path() when the sun is lower than
+  // SunwardColumns::kLowestSunZenith_rad, and the reference path() is tested against.
+  PathTerms pathByNestedIntegrals(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const;
   std::string description() const override;
 
   // Diffuse horizontal irradiance for the scene's sun, W m⁻² nm⁻¹ per channel.
@@ -65,6 +77,11 @@ class ClearSkyAtmosphere final : public Atmosphere {
     clearsky::SpectralCoefficients k;
   };
   double gasTransmittance(const clearsky::SpectralCoefficients& k, const Columns& c) const;
+  // (14) on the path rule `spacing`; the sun-ward columns from `sunward` where it covers the
+  // node (nullptr: everywhere by SlantPath::columns).
+  PathTerms integratePath(const Vec3d& surface, const Vec3d& sensor, const PathSpacing& spacing,
+                          const SunwardColumns* sunward) const;
+  const SunwardColumns& sunward() const;
 
   ClearSkyParameters p_;
   Sun sun_;
@@ -72,7 +89,10 @@ class ClearSkyAtmosphere final : public Atmosphere {
   double distanceFactor_;
   std::vector<std::vector<SpectralNode>> nodes_;  // per channel
   std::vector<double> E0_, Ed_;
+  bool bandForms_ = false;  // some channel's node sees water or mixed-gas band absorption
   std::unique_ptr<GriddedSky> sky_;
+  mutable std::once_flag sunwardBuilt_;
+  mutable std::unique_ptr<SunwardColumns> sunward_;
 };
 
 }  // namespace plenoscene

@@ -46,11 +46,13 @@ double ozoneAirMass(double zenith_rad) {
 
 double waterTransmittance(const SpectralCoefficients& k, const ColumnState& s, double waterColumns) {
   const double x = k.aw * s.water_cm * waterColumns;
+  if (x == 0) return 1.0;  // outside the bands: exactly what the formula gives, without exp and pow
   return std::exp(-0.2385 * x / std::pow(1 + 20.07 * x, 0.45));  // (2-8)
 }
 
 double mixedGasTransmittance(const SpectralCoefficients& k, const ColumnState& s, double airColumns) {
   const double x = k.au * airColumns * s.pressureRatio;
+  if (x == 0) return 1.0;
   return std::exp(-1.41 * x / std::pow(1 + 118.3 * x, 0.45));  // (2-11), NREL constant 118.3
 }
 

@@ -15,13 +15,12 @@ constexpr double kX[6] = {-0.9324695142031521, -0.6612093864662645, -0.238619186
 constexpr double kW[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
                           0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
 
-constexpr double kFirstStep_m = 5.0;
 constexpr double kGrowth = 1.3;
 
-void addGeometric(std::vector<double>& b, double from, double to, double direction) {
+void addGeometric(std::vector<double>& b, double from, double to, double direction, const PathSpacing& spacing) {
   // Breakpoints from `from` toward `to` with steps growing by kGrowth.
   const double span = std::abs(to - from);
-  double step = std::min(kFirstStep_m, span / 8);
+  double step = std::min(spacing.firstStep_m, span / spacing.minimumPieces);
   for (double d = step; d < span; d += step, step *= kGrowth) b.push_back(from + direction * d);
 }
 
@@ -51,7 +50,8 @@ Columns SlantPath::density(double h) const {
   return c;
 }
 
-std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, double length) const {
+std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, double length,
+                                          const PathSpacing& spacing) const {
   const double R = kEarthRadius_m + p_.surfaceAltitude_m;
   const Vec3d r0(start.x, start.y, start.z + R);  // from the Earth's centre
   const double b = r0 ^ d;
@@ -63,13 +63,13 @@ std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, d
   if (disc > 0) sEnd = std::min(sEnd, -b + std::sqrt(disc));
   if (!(sEnd > 0)) return {0.0};  // starts above the top, going up: nothing to count
   std::vector<double> s{0.0, sEnd};
-  addGeometric(s, 0.0, sEnd, +1);
-  if (std::isfinite(length) && length <= sEnd) addGeometric(s, sEnd, 0.0, -1);
+  addGeometric(s, 0.0, sEnd, +1, spacing);
+  if (std::isfinite(length) && length <= sEnd) addGeometric(s, sEnd, 0.0, -1, spacing);
   const double sLow = -b;  // closest approach to the centre
   if (sLow > 0 && sLow < sEnd) {
     s.push_back(sLow);
-    addGeometric(s, sLow, 0.0, -1);
-    addGeometric(s, sLow, sEnd, +1);
+    addGeometric(s, sLow, 0.0, -1, spacing);
+    addGeometric(s, sLow, sEnd, +1, spacing);
   }
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end(), [](double a, double c) { return c - a < 1e-9; }), s.end());
@@ -87,7 +87,8 @@ std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, d
   return out;
 }
 
-Columns SlantPath::columns(const Vec3d& start, const Vec3d& d, double length, bool* blocked) const {
+Columns SlantPath::columns(const Vec3d& start, const Vec3d& d, double length, bool* blocked,
+                           const PathSpacing& spacing) const {
   const double R = kEarthRadius_m + p_.surfaceAltitude_m;
   const Vec3d r0(start.x, start.y, start.z + R);
   const double b = r0 ^ d;
@@ -98,7 +99,7 @@ Columns SlantPath::columns(const Vec3d& start, const Vec3d& d, double length, bo
     *blocked = sLow > 0 && sLow < length && closest2 < R * R * (1 - 1e-12);
   }
   Columns total;
-  const std::vector<double> s = breakpoints(start, d, length);
+  const std::vector<double> s = breakpoints(start, d, length, spacing);
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     const double half = 0.5 * (s[i + 1] - s[i]), mid = 0.5 * (s[i + 1] + s[i]);
     for (int k = 0; k < 6; ++k) {
@@ -110,9 +111,10 @@ Columns SlantPath::columns(const Vec3d& start, const Vec3d& d, double length, bo
   return total;
 }
 
-std::vector<SlantPath::Node> SlantPath::quadrature(const Vec3d& start, const Vec3d& d, double length) const {
+std::vector<SlantPath::Node> SlantPath::quadrature(const Vec3d& start, const Vec3d& d, double length,
+                                                   const PathSpacing& spacing) const {
   std::vector<Node> nodes;
-  const std::vector<double> s = breakpoints(start, d, length);
+  const std::vector<double> s = breakpoints(start, d, length, spacing);
   Columns before;  // columns from 0 to the current segment's start
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     const double a = s[i], half = 0.5 * (s[i + 1] - s[i]), mid = 0.5 * (s[i + 1] + s[i]);

@@ -7,7 +7,8 @@
 // The scene's local frame is tangent to the Earth (radius 6371 km) at the world origin:
 // a world point p has altitude |p − c| − R with c = (0, 0, −(R + surface altitude)).
 // Integrals are composite 6-point Gauss–Legendre on breakpoints spaced geometrically from
-// each end of the path and from its lowest point, with extra splits across the ozone layer.
+// each end of the path and from its lowest point, with extra splits across the ozone layer;
+// the first spacing is a choice (PathSpacing).
 #pragma once
 
 #include "core/direction.h"
@@ -34,6 +35,19 @@ struct Columns {
   }
 };
 
+// The breakpoints nearest each end and the lowest point lie min(firstStep_m, span /
+// minimumPieces) from it; the steps then grow by 30 %.
+struct PathSpacing {
+  double firstStep_m;
+  double minimumPieces;
+};
+// 5 m steps, at least 8 pieces per span: the nested-integral reference (ClearSkyAtmosphere).
+inline constexpr PathSpacing kFineSpacing{5.0, 8.0};
+// 250 m steps, one piece for a short path: the profiles' shortest scale is 1 500 m (aerosol)
+// and the paths' extinction lengths are kilometres, and 6-point Gauss–Legendre integrates
+// e^{s/λ} over a piece of length ℓ ≤ 2λ with a relative error below 1e-12.
+inline constexpr PathSpacing kCoarseSpacing{250.0, 1.0};
+
 class SlantPath {
  public:
   static constexpr double kEarthRadius_m = 6371e3;
@@ -48,7 +62,8 @@ class SlantPath {
   // Columns along start + s·direction for s in [0, length_m]; length_m = infinity runs to
   // the top of the atmosphere. `blocked` is set when the ray meets the ground sphere first
   // (e.g. the sun seen from below the horizon); the columns are then meaningless.
-  Columns columns(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m, bool* blocked) const;
+  Columns columns(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m, bool* blocked,
+                  const PathSpacing& spacing = kFineSpacing) const;
 
   // Nodes and weights of the path quadrature on [0, length_m], with the columns from s = 0
   // to each node (for the attenuation between a scattering point and the path's ends).
@@ -56,10 +71,15 @@ class SlantPath {
     double s_m, weight_m;
     Columns fromStart;
   };
-  std::vector<Node> quadrature(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m) const;
+  std::vector<Node> quadrature(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m,
+                               const PathSpacing& spacing = kFineSpacing) const;
+
+  const VerticalProfiles& profiles() const { return p_; }
+  double top_m() const { return top_m_; }
 
  private:
-  std::vector<double> breakpoints(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m) const;
+  std::vector<double> breakpoints(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m,
+                                  const PathSpacing& spacing) const;
 
   VerticalProfiles p_;
   double ozoneNorm_;  // ∫ from the surface up of the unnormalised ozone profile, m
