@@ -3,7 +3,7 @@
 // < 0.2 s) — a flight line (sensors 300 m up along 200 m, looking at ground and sphere
 // points) and a hemisphere of view directions (sensors 30–60 m away, view zenith 0–60°,
 // every azimuth) — each split into marching, lobe evaluation, path-term tabulation and
-// application; plus the cost of one direct Atmosphere::path call and the first-surface
+// application; plus the cost of the first direct Atmosphere::path call and of later ones, and the first-surface
 // rate; the points again with the path tolerance at 1e-3 instead of 1e-4. Median of 3 runs, side by side in one process. Not a test: times depend on the
 // machine. Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
 #include "core/units.h"
@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 
@@ -89,10 +90,17 @@ int main(int argc, char** argv) {
   query.atmosphere = rebuilt.atmosphere.get();
   for (std::size_t c = 0; c < std::min<std::size_t>(3, store.description().grid.size()); ++c) query.channels.push_back(c);
 
-  // One direct call, as the path table makes them (a 40 m path).
+  // The first direct call (the clear sky builds its sun-ward column table there), then one
+  // call as the path table makes them (a 40 m path and a 300 m one).
   t = Clock::now();
-  for (int i = 0; i < 20; ++i) rebuilt.atmosphere->path(Vec3d(0, 0, 0), Vec3d(25, -25, 20 + 0.01 * i));
-  const double call_ms = secondsSince(t) / 20 * 1e3;
+  rebuilt.atmosphere->path(Vec3d(0, 0, 0), Vec3d(25, -25, 20));
+  const double first_ms = secondsSince(t) * 1e3;
+  const auto callCost_ms = [&](const Vec3d& sensor) {
+    const auto t0 = Clock::now();
+    for (int i = 0; i < 200; ++i) rebuilt.atmosphere->path(Vec3d(0, 0, 0), sensor + Vec3d(0, 0, 0.01 * i));
+    return secondsSince(t0) / 200 * 1e3;
+  };
+  const double call_ms = callCost_ms(Vec3d(25, -25, 20)), longCall_ms = callCost_ms(Vec3d(-60, 30, 300));
 
   PinholeSettings s;
   s.position_m = Vec3d(18, -18, 16);
@@ -102,33 +110,40 @@ int main(int argc, char** argv) {
   const PinholeCamera camera(s);
   const std::string flight = writePoints(folder / "flight_line.csv", true);
   const std::string hemisphere = writePoints(folder / "hemisphere.csv", false);
-  SensorQuery loose = query;
-  loose.pathTolerance = 1e-3;
+  // Each run gets an atmosphere rebuilt from the store, as a `plenoscene query` process does,
+  // so that what the atmosphere prepares at its first path call is inside the run's time.
+  const auto timed = [&](double pathTolerance, const std::function<QueryTimes(const SensorQuery&)>& run) {
+    const RebuiltAtmosphere fresh = atmosphereOfStore(store, storePath);
+    SensorQuery q = query;
+    q.atmosphere = fresh.atmosphere.get();
+    q.pathTolerance = pathTolerance;
+    const auto t0 = Clock::now();
+    const QueryTimes times = run(q);
+    return Run{secondsSince(t0), times};
+  };
+  const auto points = [&](const std::string& in, const std::string& out) {
+    return [&folder, in, out](const SensorQuery& q) { return runPointQuery(q, in, (folder / out).string()); };
+  };
+  const double tight = query.pathTolerance, loose = 1e-3;
   std::vector<Run> image, line, wide, lineLoose, wideLoose;
   for (int repeat = 0; repeat < 3; ++repeat) {
-    t = Clock::now();
-    QueryTimes times;
-    const SpectralImage picture = renderSensorImage(query, camera, std::nullopt, &times);
-    image.push_back({secondsSince(t), times});
-    t = Clock::now();
-    times = runPointQuery(query, flight, (folder / "flight_line_out.csv").string());
-    line.push_back({secondsSince(t), times});
-    t = Clock::now();
-    times = runPointQuery(query, hemisphere, (folder / "hemisphere_out.csv").string());
-    wide.push_back({secondsSince(t), times});
-    t = Clock::now();
-    times = runPointQuery(loose, flight, (folder / "flight_line_out.csv").string());
-    lineLoose.push_back({secondsSince(t), times});
-    t = Clock::now();
-    times = runPointQuery(loose, hemisphere, (folder / "hemisphere_out.csv").string());
-    wideLoose.push_back({secondsSince(t), times});
+    image.push_back(timed(tight, [&](const SensorQuery& q) {
+      QueryTimes times;
+      renderSensorImage(q, camera, std::nullopt, &times);
+      return times;
+    }));
+    line.push_back(timed(tight, points(flight, "flight_line_out.csv")));
+    wide.push_back(timed(tight, points(hemisphere, "hemisphere_out.csv")));
+    lineLoose.push_back(timed(loose, points(flight, "flight_line_out.csv")));
+    wideLoose.push_back(timed(loose, points(hemisphere, "hemisphere_out.csv")));
   }
   const Run img = medianOf(image);
   fmt::print("Query on {} ({} voxels of {} m, {} {} lobes, {} channels queried); open {:.3f} s, atmosphere rebuilt "
-             "in {:.3f} s; one Atmosphere::path call {:.2f} ms; first surface voxel {:.2f} Mrays/s (2 threads, "
-             "pinhole rays). Median of 3 runs.\n\n",
+             "in {:.3f} s; first Atmosphere::path call {:.2f} ms, then {:.3f} ms per call (40 m path), {:.3f} ms "
+             "(300 m); first surface voxel {:.2f} Mrays/s (2 threads, pinhole rays). Median of 3 runs.\n\n",
              storePath, store.activeVoxels(), store.voxelSize_m(), store.basis().name(), store.basis().order(),
-             query.channels.size(), open_s, atmosphere_s, call_ms, 1e-6 * img.times.rays / img.times.marching_s);
+             query.channels.size(), open_s, atmosphere_s, first_ms, call_ms, longCall_ms,
+             1e-6 * img.times.rays / img.times.marching_s);
   fmt::print("| query | total (s, lower is better) | marching (s) | lobes (s) | path table (s) | path terms (s) | "
              "table error τu / L_path (relative, at its check paths) | target |\n|---|---|---|---|---|---|---|---|\n");
   printRow("pinhole 1024 × 1024, 3 wavelengths", img, 1.0);
