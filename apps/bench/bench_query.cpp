@@ -3,9 +3,11 @@
 // < 0.2 s) — a flight line (sensors 300 m up along 200 m, looking at ground and sphere
 // points) and a hemisphere of view directions (sensors 30–60 m away, view zenith 0–60°,
 // every azimuth) — each split into marching, lobe evaluation, path-term tabulation and
-// application; plus the cost of the first direct Atmosphere::path call and of later ones, and the first-surface
-// rate; the points again with the path tolerance at 1e-3 instead of 1e-4. Median of 3 runs, side by side in one process. Not a test: times depend on the
-// machine. Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
+// application; plus the cost of the first direct Atmosphere::path call and of later ones,
+// and the first-surface rate; the points again with the path tolerance at 1e-3 instead of
+// 1e-4. Each run rebuilds the atmosphere from the store (as a query process does). Median
+// of 3 runs, side by side in one process. Not a test: times depend on the machine.
+// Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
 #include "core/units.h"
 #include "sensor/image_query.h"
 #include "sensor/pinhole_camera.h"

@@ -43,12 +43,13 @@ SunwardColumns::SunwardColumns(const SlantPath& slant, const Vec3d& towardSun_wo
   if (centreAngle_rad_ + kAngleStep_rad > kLowestSunZenith_rad) return;
   const VerticalProfiles& p = slant.profiles();
   const double lowest = p.surfaceAltitude_m - kBelowSurface_m;
-  const double highest = p.surfaceAltitude_m + kScaleHeightsAbove * std::max({p.airScaleHeight_m, p.aerosolScaleHeight_m,
-                                                                             p.waterScaleHeight_m});
+  const double largestScaleHeight_m = std::max({p.airScaleHeight_m, p.aerosolScaleHeight_m, p.waterScaleHeight_m});
+  const double highest = p.surfaceAltitude_m + kScaleHeightsAbove * largestScaleHeight_m;
   const double ozoneTop = p.ozonePeakAltitude_m + 4 * p.ozoneLayerWidth_m;
-  for (double h = lowest, step = kFirstStep_m; h < highest; h += step) {
+  for (double h = lowest, step = kFirstStep_m;; h += step) {
     altitude_m_.push_back(h);
     step = h < ozoneTop ? std::min(step * kStepGrowth, kLargestStepInOzone_m) : step * kStepGrowth;
+    if (h + 1.5 * step > highest) break;  // the last interval: from half a step to 1.5 steps
   }
   altitude_m_.push_back(highest);
   // Directions at the three angles, in the vertical plane of the sun (any plane at the zenith).
@@ -82,7 +83,7 @@ bool SunwardColumns::at(const Vec3d& world_m, Columns& out) const {
   if (!(h >= altitude_m_.front() && h <= altitude_m_.back())) return false;
   const double R = SlantPath::kEarthRadius_m + slant_.profiles().surfaceAltitude_m;
   const Vec3d up = Vec3d(world_m.x, world_m.y, world_m.z + R).normalized();
-  const double lnCosine = std::log(up ^ towardSun_);  // falls as the angle grows
+  const double lnCosine = std::log(std::min(1.0, up ^ towardSun_));  // falls as the angle grows
   if (!(lnCosine <= lnCosine_[0] && lnCosine >= lnCosine_[2])) return false;
   double wAngle[3];
   lagrangeWeights<3>(lnCosine_, lnCosine, wAngle);
