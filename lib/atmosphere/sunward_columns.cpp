@@ -15,7 +15,7 @@ constexpr double kBelowSurface_m = 1000;
 constexpr double kScaleHeightsAbove = 30;  // the air column left above is e^-30 of the whole
 constexpr double kFirstStep_m = 50;
 constexpr double kStepGrowth = 1.04;
-constexpr double kLargestStepInOzone_m = 200;  // up to 4 widths above the ozone peak, where ln of its column bends
+constexpr double kLargestStepInOzone_m = 200;  // below 4 widths above the ozone peak (its column bends)
 constexpr double kSmallestColumn = 1e-300;  // ln is taken of max(column, this)
 
 // Weights of the polynomial through x[0..n) at `at` (Lagrange).

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "atmosphere/slant_path.h"
+#include "core/units.h"
 
 #include <memory>
 #include <vector>
@@ -28,7 +29,7 @@ class SunwardColumns {
   static constexpr double kAngleStep_rad = 2e-3;
   // The table is made when the sun stands at most this far from the zenith (θc + Δ): lower
   // suns graze the ground sphere, and the columns vary too fast with θ for three angles.
-  static constexpr double kLowestSunZenith_rad = 85.0 * 3.14159265358979323846 / 180.0;
+  static constexpr double kLowestSunZenith_rad = 85.0 * kPi / 180.0;
 
   // `towardSun_world`: unit vector toward the sun; the table is empty (covers() false) when
   // the sun is lower than kLowestSunZenith_rad.
