@@ -38,7 +38,10 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
                              scene.sky.zenithSamples, scene.sky.azimuthSamples, quadrature.size());
 
   tbb::enumerable_thread_specific<FacetScratch> scratch(
-      [&] { return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()), sky.makeAccumulator()}; });
+      [&] {
+        return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()),
+                            sky.makeAccumulator(), FilteredRays{}};
+      });
   if (visibility) visibility->resize(facets.size(), quadrature.size());
   tbb::combinable<std::uint64_t> rays([] { return std::uint64_t{0}; });
   Progress progress("sky", facets.size(), showProgress);
