@@ -9,6 +9,7 @@
 // of 3 runs, side by side in one process. Not a test: times depend on the machine.
 // Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
 #include "core/units.h"
+#include "core/wall_clock.h"
 #include "sensor/image_query.h"
 #include "sensor/pinhole_camera.h"
 #include "sensor/point_query.h"
@@ -29,7 +30,6 @@ using namespace plenoscene;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct Run {
   double total_s;

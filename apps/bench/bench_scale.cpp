@@ -10,6 +10,7 @@
 // (log-log least squares), and draws time and memory against facets into a PNG.
 // Not a test: times depend on the machine; compare ratios measured in the same run.
 #include "core/process_usage.h"
+#include "core/wall_clock.h"
 #include "generate/town_scene.h"
 #include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/sky_rays.h"
@@ -43,7 +44,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Wall and processor seconds of the timed parts of a loop.
 struct Cost {

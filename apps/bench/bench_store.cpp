@@ -5,6 +5,7 @@
 // largest radiance in the channel) — and the default settings' write against the targets
 // (< 1 s for lobes and file together, < 50 MB). Prints a markdown table; wall and CPU times
 // are the fastest of --repeat runs. Not a test: times depend on the machine.
+#include "core/wall_clock.h"
 #include "simulate/simulation.h"
 #include "store/lightfield_file.h"
 #include "store/lightfield_store.h"
@@ -24,7 +25,6 @@ using namespace plenoscene;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 // CPU time of the process, all threads: less sensitive than wall time to the other users of
 // a shared machine.
 double cpuSecondsSince(std::clock_t c0) { return double(std::clock() - c0) / CLOCKS_PER_SEC; }

@@ -1,6 +1,7 @@
 #include "sensor/at_sensor_radiance.h"
 
 #include "core/progress.h"
+#include "core/wall_clock.h"
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -13,7 +14,6 @@ namespace plenoscene {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Runs work(index) for every ray, in tiles of 16 rows × 16 columns of the ray set.
 template <class Work>

@@ -2,6 +2,7 @@
 
 #include "atmosphere/embedded_atmosphere.h"
 #include "core/json_reader.h"
+#include "core/wall_clock.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "output/atomic_file.h"
@@ -28,8 +29,6 @@ namespace plenoscene {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Runs a stage that times itself and adds its processor time and the memory left after it.
 template <class Work>
