@@ -1,11 +1,15 @@
 // Camera files (sensor/camera_reader.h): the three models from JSON, the orthographic
-// pixel grid's geo-reference, and errors that name the file and key. References: the
-// footprint and sample distance written in the file, and the store's origin and bounds.
+// pixel grid's geo-reference, the pushbroom's pointing keys, and errors that name the file
+// and key. References: the footprint and sample distance written in the file, the store's
+// origin and bounds, and flat-ground trigonometry for the pointed pushbroom.
+#include "core/units.h"
 #include "input_error_message.h"
 #include "query_fixture.h"
 #include "sensor/camera_reader.h"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace plenoscene;
 using namespace plenoscene::test;
@@ -66,6 +70,28 @@ TEST_CASE("camera file: pinhole and pushbroom rays", "[sensor]") {
   CHECK(ground.y == Approx(-2.5));
 }
 
+TEST_CASE("camera file: a pushbroom's roll_deg and pitch_deg point its line of sight", "[sensor]") {
+  // Flying North at 100 m over z = 0: right is East. Reference: the centre ray meets the
+  // ground H·tan r East of the platform and H·tan p / cos r North of it (pitch, then roll).
+  const QueryFixture& f = sharedQueryFixture();
+  json broom = {{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}}, {"altitude_m", 100},
+                {"swath_m", 4}, {"pixels", 3}, {"lines", 6}};
+  const CameraFile nadir = cameraFromJson(broom, "camera.json", *f.store);
+  broom["roll_deg"] = 20;
+  broom["pitch_deg"] = -10;
+  const CameraFile pointed = cameraFromJson(broom, "camera.json", *f.store);
+  CHECK(!pointed.geo);  // not a north-up grid: no geo-transform for the raster writers
+  const SensorRay centre = pointed.camera->ray(1);
+  CHECK(centre.origin_m == nadir.camera->ray(1).origin_m);
+  const Vec3d ground = centre.origin_m + centre.direction * (100 / -centre.direction.z);
+  const double r = radiansFromDegrees(20), p = radiansFromDegrees(-10);
+  CHECK(ground.x - centre.origin_m.x == Approx(100 * std::tan(r)).epsilon(1e-12));
+  CHECK(ground.y - centre.origin_m.y == Approx(100 * std::tan(p) / std::cos(r)).epsilon(1e-12));
+  const json described = pointed.camera->describe();
+  CHECK(described["roll_deg"].get<double>() == Approx(20).epsilon(1e-12));
+  CHECK(described["pitch_deg"].get<double>() == Approx(-10).epsilon(1e-12));
+}
+
 TEST_CASE("camera file: errors name the file and key", "[sensor]") {
   CHECK_THAT(errorOf({{"model", "fisheye"}}), Contains("camera.json: /model"));
   CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, -5}}, {"look_at_m", {0, 0, 0}},
@@ -82,6 +108,24 @@ TEST_CASE("camera file: errors name the file and key", "[sensor]") {
   CHECK_THAT(errorOf({{"model", "pushbroom"}, {"track_start_m", {0, 0}}, {"track_end_m", {0, 0}}, {"altitude_m", 100},
                       {"swath_m", 4}, {"pixels", 4}, {"lines", 6}}),
              Contains("camera.json") && Contains("coincide"));
+  const json broom = {{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}}, {"altitude_m", 100},
+                      {"swath_m", 4}, {"pixels", 3}, {"lines", 6}};
+  json rolled = broom;
+  rolled["roll_deg"] = 90;
+  CHECK_THAT(errorOf(rolled), Contains("camera.json: /roll_deg") && Contains("between -90 and 90"));
+  rolled["roll_deg"] = -120.5;
+  CHECK_THAT(errorOf(rolled), Contains("camera.json: /roll_deg"));
+  json pitched = broom;
+  pitched["pitch_deg"] = "ten";
+  CHECK_THAT(errorOf(pitched), Contains("camera.json: /pitch_deg") && Contains("ten"));
+  json wide = broom;  // a 400 m swath at 100 m spans ±63.4°: a roll of 30° lifts its right edge above the horizon
+  wide["swath_m"] = 400;
+  wide["roll_deg"] = 30;
+  CHECK_THAT(errorOf(wide), Contains("camera.json") && Contains("roll_deg = 30") && Contains("right edge") &&
+                                Contains("horizon"));
+  json yawed = broom;
+  yawed["yaw_deg"] = 5;
+  CHECK_THAT(errorOf(yawed), Contains("yaw_deg"));
   CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}}, {"fov", 3},
                       {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
              Contains("fov"));

@@ -1,6 +1,6 @@
 // An at-sensor image as `plenoscene query` produces it and the image writers take it:
-// radiance per pixel and wavelength, which pixels saw a surface, and, for views
-// projected on the ground (orthographic, pushbroom), the geo-reference of the pixel grid.
+// radiance per pixel and wavelength, which pixels saw a surface, and, for north-up grids
+// on the ground (orthographic views only), the geo-reference of the pixel grid.
 #pragma once
 
 #include "core/spectral_grid.h"

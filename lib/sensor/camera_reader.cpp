@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace plenoscene {
 namespace {
 
@@ -87,6 +89,13 @@ CameraFile orthographic(const JsonReader& r, const LightFieldStore& store, const
   return file;
 }
 
+// A pushbroom's pointing angle: optional (0: nadir), strictly inside (−90, 90) degrees.
+double offNadirAngle(const JsonReader& r, const std::string& key) {
+  const double angle = r.number(key, 0);
+  if (!(std::abs(angle) < 90)) r.fail(key, "an angle in degrees strictly between -90 and 90");
+  return angle;
+}
+
 CameraFile pushbroom(const JsonReader& r, const LightFieldStore& store, const Vec3d& origin) {
   PushbroomSettings s;
   const std::vector<double> a = r.numbers("track_start_m", 2), b = r.numbers("track_end_m", 2);
@@ -96,6 +105,8 @@ CameraFile pushbroom(const JsonReader& r, const LightFieldStore& store, const Ve
   s.swath_m = r.numberInRange("swath_m", 1e-6, 1e7);
   s.pixels = static_cast<int>(r.integer("pixels", 1, 100'000));
   s.lines = static_cast<int>(r.integer("lines", 1, 1'000'000));
+  s.roll_rad = radiansFromDegrees(offNadirAngle(r, "roll_deg"));
+  s.pitch_rad = radiansFromDegrees(offNadirAngle(r, "pitch_deg"));
   requireAboveGround(r, "altitude_m", s.altitude_m, store);
   r.finish();
   return {built(r, [&] { return std::make_unique<PushbroomCamera>(s); }), std::nullopt};
