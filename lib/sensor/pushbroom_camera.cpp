@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace plenoscene {
@@ -24,9 +25,9 @@ PushbroomCamera::PushbroomCamera(const PushbroomSettings& s) : s_(s) {
   if (!(s.altitude_m > s.groundZ_m)) throw InputError("pushbroom camera: the platform must fly above ground_z_m");
   if (!(s.swath_m > 0)) throw InputError("pushbroom camera: the swath must be > 0");
   if (s.pixels < 1 || s.lines < 1) throw InputError("pushbroom camera: it needs at least one pixel and one line");
-  const double right = kPi / 2;
-  if (!(std::abs(s.roll_rad) < right)) throw InputError("pushbroom camera: roll_deg must be in (-90, 90) degrees");
-  if (!(std::abs(s.pitch_rad) < right)) throw InputError("pushbroom camera: pitch_deg must be in (-90, 90) degrees");
+  const double quarterTurn = kPi / 2;
+  if (!(std::abs(s.roll_rad) < quarterTurn)) throw InputError("pushbroom camera: roll_deg must be in (-90, 90) degrees");
+  if (!(std::abs(s.pitch_rad) < quarterTurn)) throw InputError("pushbroom camera: pitch_deg must be in (-90, 90) degrees");
   along_ = track.normalized();
   right_ = along_ % Vec3d(0, 0, 1);
   cosRoll_ = std::cos(s.roll_rad), sinRoll_ = std::sin(s.roll_rad);
