@@ -149,30 +149,67 @@ double DirectionalModel::diffuseFactorByQuadrature(double zenithOut, std::size_t
   return hemisphericalIntegral(zenithOut, false, channel);
 }
 
+DirectionalModel::TableGroups DirectionalModel::tableGroups() const {
+  // Channels with the same parameters share one computation (constant spectra are common).
+  TableGroups groups;
+  std::map<std::vector<double>, std::size_t> groupOfKey;
+  for (std::size_t c = 0; c < channels_; ++c) {
+    const auto [it, inserted] = groupOfKey.emplace(parameterKey(c), groups.representative.size());
+    if (inserted) groups.representative.push_back(c);
+    groups.groupOfChannel.push_back(it->second);
+  }
+  groups.weights.assign(channels_, 1.0);
+  return groups;
+}
+
+void DirectionalModel::evaluateComponents(const BrfGeometry& g, std::size_t representative, double* components) const {
+  components[0] = brf(g, representative);
+}
+
+// The integrals of hemisphericalIntegral() for every component of every group at once: the
+// same nodes, weights and order of summation, with each geometry built once for all groups.
 void DirectionalModel::tabulate() {
   const std::size_t nodes = kTableIntervals + 1;
+  const TableGroups groups = tableGroups();
+  const std::size_t perGroup = groups.componentsPerGroup;
+  const std::size_t components = groups.representative.size() * perGroup;
+  std::vector<double> albedoOfComponent(nodes * components), diffuseOfComponent(nodes * components);
+  const Quadrature1D& mu = cosineQuadrature();
+  const Quadrature1D& phi = azimuthQuadrature();
+  tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
+    const double fixedZenith = 0.5 * kPi * double(node) / kTableIntervals;
+    double* albedoSum = &albedoOfComponent[node * components];
+    double* diffuseSum = &diffuseOfComponent[node * components];
+    std::vector<double> value(perGroup);
+    for (std::size_t a = 0; a < mu.nodes.size(); ++a) {
+      const double freeZenith = std::acos(mu.nodes[a]);
+      for (std::size_t b = 0; b < phi.nodes.size(); ++b) {
+        const double weight = mu.weights[a] * phi.weights[b] * mu.nodes[a];
+        const BrfGeometry incidenceFixed = brfGeometryFromAngles(fixedZenith, freeZenith, phi.nodes[b]);
+        const BrfGeometry viewFixed = brfGeometryFromAngles(freeZenith, fixedZenith, phi.nodes[b]);
+        for (std::size_t group = 0; group < groups.representative.size(); ++group) {
+          evaluateComponents(incidenceFixed, groups.representative[group], value.data());
+          for (std::size_t j = 0; j < perGroup; ++j) albedoSum[group * perGroup + j] += weight * value[j];
+          evaluateComponents(viewFixed, groups.representative[group], value.data());
+          for (std::size_t j = 0; j < perGroup; ++j) diffuseSum[group * perGroup + j] += weight * value[j];
+        }
+      }
+    }
+  });
   albedo_.assign(nodes * channels_, 0.0f);
   diffuseOverPi_.assign(nodes * channels_, 0.0f);
   largestAlbedo_.assign(channels_, 0.0);
-  // Channels with the same parameters share one computation (constant spectra are common).
-  std::map<std::vector<double>, std::size_t> firstWithKey;
-  std::vector<std::size_t> source(channels_);
-  std::vector<std::size_t> distinct;
   for (std::size_t c = 0; c < channels_; ++c) {
-    const auto [it, inserted] = firstWithKey.emplace(parameterKey(c), c);
-    source[c] = it->second;
-    if (inserted) distinct.push_back(c);
-  }
-  tbb::parallel_for(std::size_t{0}, nodes * distinct.size(), [&](std::size_t k) {
-    const std::size_t node = k % nodes, c = distinct[k / nodes];
-    const double zenith = 0.5 * kPi * double(node) / kTableIntervals;
-    albedo_[node * channels_ + c] = static_cast<float>(albedoByQuadrature(zenith, c));
-    diffuseOverPi_[node * channels_ + c] = static_cast<float>(diffuseFactorByQuadrature(zenith, c) / kPi);
-  });
-  for (std::size_t c = 0; c < channels_; ++c) {
+    const std::size_t first = groups.groupOfChannel[c] * perGroup;
+    const double* w = &groups.weights[c * perGroup];
     for (std::size_t node = 0; node < nodes; ++node) {
-      albedo_[node * channels_ + c] = albedo_[node * channels_ + source[c]];
-      diffuseOverPi_[node * channels_ + c] = diffuseOverPi_[node * channels_ + source[c]];
+      double albedo = 0, diffuse = 0;
+      for (std::size_t j = 0; j < perGroup; ++j) {
+        albedo += w[j] * albedoOfComponent[node * components + first + j];
+        diffuse += w[j] * diffuseOfComponent[node * components + first + j];
+      }
+      albedo_[node * channels_ + c] = static_cast<float>(albedo / kPi);
+      diffuseOverPi_[node * channels_ + c] = static_cast<float>(diffuse / kPi / kPi);
       largestAlbedo_[c] = std::max(largestAlbedo_[c], double(albedo_[node * channels_ + c]));
     }
   }

@@ -14,6 +14,7 @@
 
 #include "reflectance/reflectance_model.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace plenoscene {
@@ -78,6 +79,21 @@ class DirectionalModel : public ReflectanceModel {
 
   // The model's parameters of a channel: channels with equal keys share their tables.
   virtual std::vector<double> parameterKey(std::size_t channel) const = 0;
+
+  // The tables are built from shared components: channel c's ρ is Σ_j w_cj·b_j(g) over the
+  // components b_j of its group, so the integrals of the b_j are computed once per group
+  // and each channel's tables are the w-weighted sums of them. The default makes every
+  // set of equal parameterKey()s a group with one component, the clipped ρ itself
+  // (weight 1); a model whose ρ is linear in some parameters overrides both methods.
+  struct TableGroups {
+    std::size_t componentsPerGroup = 1;
+    std::vector<std::size_t> representative;    // a channel of each group
+    std::vector<std::size_t> groupOfChannel;    // [channel]
+    std::vector<double> weights;                // [channel * componentsPerGroup + j]: w_cj
+  };
+  virtual TableGroups tableGroups() const;
+  // The components b_j(g) of the group of `representative` (componentsPerGroup values).
+  virtual void evaluateComponents(const BrfGeometry& g, std::size_t representative, double* components) const;
 
   // Fills the tables; every derived constructor calls it last.
   void tabulate();

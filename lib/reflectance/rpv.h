@@ -30,6 +30,10 @@ class Rpv final : public DirectionalModel {
  protected:
   double evaluate(const BrfGeometry& g, std::size_t channel) const override;
   std::vector<double> parameterKey(std::size_t channel) const override;
+  // ρ = ρ0·M·F + ρ0(1 − ρ_c)·M·F/(1 + G): the tables are shared by every channel with the
+  // same k and Θ (components M·F and M·F/(1 + G), weights ρ0 and ρ0(1 − ρ_c)).
+  TableGroups tableGroups() const override;
+  void evaluateComponents(const BrfGeometry& g, std::size_t representative, double* components) const override;
 
  private:
   std::vector<RpvParameters> parameters_;
