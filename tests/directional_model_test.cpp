@@ -56,7 +56,7 @@ TEST_CASE("RPV tables from shared components equal the direct quadrature of ever
                {0.183, 0.780, -0.1, 2.5}});
   // Reference: the same Gauss–Legendre × periodic quadrature of ρ itself per channel; the
   // tables hold floats (relative rounding 6e-8) and the components are summed in another
-  // order, so allow 1e-6 (measured at most 6e-8 on 2026-12-14).
+  // order, so allow 1e-6 (measured at most 5.5e-8).
   for (std::size_t c = 0; c < m.channels(); ++c) {
     INFO("channel " << c);
     CHECK(largestRelativeDifference(m, c) < 1e-6);
@@ -73,7 +73,7 @@ TEST_CASE("Ross-Li tables equal the direct quadrature of every channel", "[ross_
   }
 }
 
-TEST_CASE("Channels with equal parameters get equal tables; RPV tables scale with rho0", "[rpv][ross_li][tables]") {
+TEST_CASE("Channels with equal parameters get equal tables, and RPV tables scale with rho0", "[rpv][ross_li][tables]") {
   // Reference: a table is a function of the channel's parameters alone, so equal parameters
   // give bit-equal tables; and for a fixed ρ_c, ρ is ρ0 times a function of the geometry
   // (Rahman et al. 1993, eq. 4), so doubling ρ0 doubles both tables (to float rounding).
