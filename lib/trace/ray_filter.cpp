@@ -3,11 +3,13 @@
 namespace plenoscene {
 namespace {
 
-// Gathers the selected directions into scratch.directions; returns how many.
+// Asks the filter which rays to trace; returns how many. When that is some but not all,
+// the selected directions are gathered into scratch.directions.
 std::size_t selectRays(const RayFilter& filter, std::size_t f, const Vec3f& origin, const Vec3f* directions,
                        std::size_t count, FilteredRays& scratch) {
   scratch.trace.resize(count);
   const std::size_t selected = filter.select(f, origin, directions, count, scratch.trace.data());
+  if (selected == count) return selected;
   scratch.directions.clear();
   for (std::size_t k = 0; k < count; ++k) {
     if (scratch.trace[k]) scratch.directions.push_back(directions[k]);
