@@ -241,7 +241,7 @@ StoreSettings readStore(const JsonReader& s) {
   store.enabled = s.boolean("enabled", store.enabled);
   store.basis = s.string("basis", store.basis);
   if (store.basis != "sh" && store.basis != "healpix") s.fail("basis", "\"sh\" or \"healpix\"");
-  store.order = static_cast<int>(s.integer("order", 0, 64, store.basis == "sh" ? 4 : 4));
+  store.order = static_cast<int>(s.integer("order", 0, 64, store.order));
   if (store.basis == "healpix" && (store.order < 1 || (store.order & (store.order - 1)) != 0)) {
     s.fail("order", "a power of two (HEALPix N_side) for the healpix basis");
   }
