@@ -3,7 +3,8 @@
 namespace plenoscene {
 namespace {
 
-const std::vector<double> kLoamWavelengths_nm{
+// Feister & Grewe (1995) tabulate loam and grass on the same 10 nm grid.
+const std::vector<double> kFeisterGreweWavelengths_nm{
     290, 300, 310, 320, 330, 340, 350, 360, 370, 380, 390, 400, 410, 420, 430, 440, 450, 460, 470, 480, 490,
     500, 510, 520, 530, 540, 550, 560, 570, 580, 590, 600, 610, 620, 630, 640, 650, 660, 670, 680, 690, 700,
     710, 720, 730, 740, 750, 760, 770, 780, 790, 800};
@@ -12,10 +13,6 @@ const std::vector<double> kLoamAlbedo{
     0.103, 0.108, 0.113, 0.116, 0.120, 0.124, 0.130, 0.135, 0.141, 0.147, 0.153, 0.158, 0.164, 0.169, 0.174,
     0.178, 0.182, 0.186, 0.189, 0.193, 0.197, 0.200, 0.204, 0.208, 0.211, 0.214, 0.221, 0.226, 0.232, 0.239,
     0.246, 0.252, 0.260, 0.261, 0.265, 0.268, 0.269};
-const std::vector<double> kGrassWavelengths_nm{
-    290, 300, 310, 320, 330, 340, 350, 360, 370, 380, 390, 400, 410, 420, 430, 440, 450, 460, 470, 480, 490,
-    500, 510, 520, 530, 540, 550, 560, 570, 580, 590, 600, 610, 620, 630, 640, 650, 660, 670, 680, 690, 700,
-    710, 720, 730, 740, 750, 760, 770, 780, 790, 800};
 const std::vector<double> kGrassAlbedo{
     0.016, 0.016, 0.017, 0.017, 0.017, 0.018, 0.018, 0.018, 0.019, 0.019, 0.020, 0.022, 0.024, 0.027, 0.029,
     0.030, 0.031, 0.032, 0.032, 0.032, 0.033, 0.035, 0.040, 0.055, 0.073, 0.084, 0.089, 0.089, 0.079, 0.069,
@@ -40,12 +37,12 @@ const std::vector<double> kBluegrassAlbedo{
 
 AlbedoTable loamAlbedo() {
   return {"loam albedo, Feister & Grewe (1995), Photochem. Photobiol. 62:736; libRadtran data/albedo/loam.dat",
-          kLoamWavelengths_nm, kLoamAlbedo};
+          kFeisterGreweWavelengths_nm, kLoamAlbedo};
 }
 
 AlbedoTable grassAlbedo() {
   return {"grass albedo, Feister & Grewe (1995), Photochem. Photobiol. 62:736; libRadtran data/albedo/gras.dat",
-          kGrassWavelengths_nm, kGrassAlbedo};
+          kFeisterGreweWavelengths_nm, kGrassAlbedo};
 }
 
 AlbedoTable bluegrassAlbedo() {
