@@ -30,6 +30,10 @@ list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion)
+# Loops over sqrt and over selects between floating-point values vectorize: sqrt sets no
+# errno (nothing reads it) and floating-point operations raise no traps (none is enabled).
+# Neither option changes a result.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 add_subdirectory(lib)
 add_subdirectory(apps)

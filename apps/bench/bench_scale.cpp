@@ -13,6 +13,7 @@
 #include "core/wall_clock.h"
 #include "generate/town_scene.h"
 #include "irradiance/cosine_weighted_lattice.h"
+#include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_rays.h"
 #include "output/png_writer.h"
 #include "simulate/effects_planner.h"
@@ -90,20 +91,18 @@ std::size_t keepSelected(const RayFilter& filter, std::size_t f, const Vec3f& or
   return kept;
 }
 
-// Shadow rays: origins above each facet that faces the sun and whose ray the planner keeps,
-// in batches of 64 across facets.
-Cost bareDirect(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
+// Shadow rays: origins above each facet facing the sun that the planner lists (all of them
+// without a list), in batches of 64 across facets.
+Cost bareDirect(const Scene& scene, const RayTracer& tracer, const std::vector<std::uint32_t>* mayBeShadowed) {
   const Vec3d s = scene.sun.towardSun();
   const Vec3f sun(float(s.x), float(s.y), float(s.z));
   std::vector<Vec3f> origins, directions;
-  std::vector<std::uint8_t> trace;
-  for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+  const std::size_t count = mayBeShadowed ? mayBeShadowed->size() : scene.facets.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t f = mayBeShadowed ? (*mayBeShadowed)[i] : i;
     if (!scene.facets.valid[f] || (scene.facets.normal[f] ^ sun) <= 0) continue;
-    Vec3f direction = sun;
-    const Vec3f origin = rayOriginAbove(scene.facets, f);
-    if (keepSelected(filter, f, origin, &direction, 1, trace) == 0) continue;
-    origins.push_back(origin);
-    directions.push_back(direction);
+    origins.push_back(rayOriginAbove(scene.facets, f));
+    directions.push_back(sun);
   }
   std::vector<std::uint8_t> occluded(origins.size());
   Cost cost;
@@ -118,6 +117,28 @@ Cost bareDirect(const Scene& scene, const RayTracer& tracer, const RayFilter& fi
     });
   });
   return cost;
+}
+
+// Below a million facets the direct stage takes milliseconds, where one timing is mostly
+// the machine's noise: the stage (as simulate runs it) and its bare loop again, alternating,
+// and the medians of each.
+nlohmann::json repeatedDirect(const Scene& scene, const RayTracer& tracer, const EffectsPlanner& planner) {
+  constexpr int kRepeats = 9;
+  std::vector<double> stageWall, stageCpu, bareWall, bareCpu;
+  for (int i = 0; i < kRepeats; ++i) {
+    Cost stage;
+    StageStats stats;
+    stage.add([&] { computeDirectIrradiance(scene, tracer, stats, planner.mayBeShadowed()); });
+    const Cost bare = bareDirect(scene, tracer, planner.mayBeShadowed());
+    stageWall.push_back(stage.wall), stageCpu.push_back(stage.cpu);
+    bareWall.push_back(bare.wall), bareCpu.push_back(bare.cpu);
+  }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return {{"repeats", kRepeats},      {"stage_wall", median(stageWall)}, {"stage_cpu", median(stageCpu)},
+          {"bare_wall", median(bareWall)}, {"bare_cpu", median(bareCpu)}};
 }
 
 // Sky rays: each facet's covered quadrature directions that the planner keeps, from its ray
@@ -227,9 +248,10 @@ nlohmann::json runOneSize(const Options& options, long facets, const fs::path& f
   const Scene scene = loadScene(summary.scenePath);
   const RayTracer tracer(scene.mesh, scene.facets);
   const EffectsPlanner planner(scene);
-  result["bare"] = {{"direct", bareDirect(scene, tracer, planner.shadowRays()).json()},
+  result["bare"] = {{"direct", bareDirect(scene, tracer, planner.mayBeShadowed()).json()},
                     {"sky", bareSky(scene, tracer, planner.skyRays()).json()},
                     {"background transport (gathering)", bareGathering(scene, tracer, planner.gatheringRays()).json()}};
+  result["direct_repeated"] = repeatedDirect(scene, tracer, planner);
   return result;
 }
 
@@ -362,6 +384,13 @@ void printTables(const std::vector<nlohmann::json>& runs) {
       return r["bare"][s]["cpu"].get<double>() / stageSeconds(r, s, "cpu_seconds");
     });
   }
+  const auto repeated = [](const nlohmann::json& r, const char* key) { return r["direct_repeated"][key].get<double>(); };
+  row("direct again, 9 alternating runs: stage median wall s", [&](const nlohmann::json& r) { return repeated(r, "stage_wall"); });
+  row("direct again: bare loop median wall s", [&](const nlohmann::json& r) { return repeated(r, "bare_wall"); });
+  row("**direct again: throughput ratio of the medians, wall**",
+      [&](const nlohmann::json& r) { return repeated(r, "bare_wall") / repeated(r, "stage_wall"); });
+  row("direct again: throughput ratio of the medians, processor time",
+      [&](const nlohmann::json& r) { return repeated(r, "bare_cpu") / repeated(r, "stage_cpu"); });
 }
 
 void printMemoryTable(const std::vector<nlohmann::json>& runs) {

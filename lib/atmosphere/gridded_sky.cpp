@@ -18,10 +18,12 @@ namespace {
 // the call before, the interpolated spectra Ls(ω_k) of every direction are kept and reused,
 // so that a direction then costs one multiply-add per channel. Directions seen for the
 // first time (a facet whose normal differs from the previous one's, as on terrain with
-// relief) are interpolated only where the sky is visible.
+// relief) are interpolated only where the sky is visible: their angles first, in one loop
+// that the compiler vectorizes, then the bilinear sums.
 class GriddedAccumulator final : public SkyAccumulator {
  public:
-  explicit GriddedAccumulator(const GriddedSky& sky) : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
+  explicit GriddedAccumulator(const GriddedSky& sky)
+      : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
 
   void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
                   std::size_t count) override {
@@ -30,9 +32,8 @@ class GriddedAccumulator final : public SkyAccumulator {
     if (!repeated) {
       directions_.assign(towardSky_world, towardSky_world + count);
       spectra_.clear();
-      for (std::size_t d = 0; d < count; ++d) {
-        if (!occluded[d]) addInterpolated(towardSky_world[d], weights[d], sum_.data());
-      }
+      const std::size_t n = findAngles(towardSky_world, occluded, count);
+      for (std::size_t i = 0; i < n; ++i) addInterpolated(i, weights[visible_[i]], sum_.data());
       return;
     }
     if (spectra_.empty()) refill(towardSky_world, count);
@@ -52,20 +53,41 @@ class GriddedAccumulator final : public SkyAccumulator {
   }
 
  private:
-  // L += scale · Ls(ω): bilinear over four contiguous node spectra.
-  void addInterpolated(const Vec3d& towardSky_world, double scale, double* L) const {
-    const GriddedSky::NodeWeights w = sky_.interpolationWeights(towardSky_world);
-    const double* nodes = sky_.flatRadiance();
-    for (int k = 0; k < 4; ++k) {  // zero weights included: the four nodes are always valid
-      const double* node = nodes + w.node[k] * channels_;
-      const double wk = scale * w.weight[k];
-      for (std::size_t c = 0; c < channels_; ++c) L[c] += wk * node[c];
+  // World zenith and azimuth of each direction not occluded (all when occluded is null), in
+  // order, and its index in visible_; returns how many.
+  std::size_t findAngles(const Vec3d* towardSky_world, const std::uint8_t* occluded, std::size_t count) {
+    for (auto* v : {&x_, &y_, &zenith_, &azimuth_}) v->resize(count);
+    visible_.resize(count);
+    std::size_t n = 0;
+    for (std::size_t d = 0; d < count; ++d) {  // compaction without branches
+      visible_[n] = static_cast<std::uint32_t>(d);
+      x_[n] = towardSky_world[d].x;
+      y_[n] = towardSky_world[d].y;
+      zenith_[n] = towardSky_world[d].z;
+      n += occluded ? !occluded[d] : 1;
     }
+    for (std::size_t i = 0; i < n; ++i) {
+      azimuth_[i] = polynomialAtan2(y_[i], x_[i]);
+      zenith_[i] = polynomialAcos(zenith_[i]);
+    }
+    return n;
+  }
+
+  // out[c] += scale · Ls(ω_i, c), bilinear over four node spectra (zero weights included:
+  // the four nodes are always valid), summed before `out` is touched.
+  void addInterpolated(std::size_t i, double scale, double* out) const {
+    const GriddedSky::NodeWeights w = sky_.weightsAt(zenith_[i], azimuth_[i]);
+    const double* L = sky_.flatRadiance();
+    const double *L0 = L + w.node[0] * channels_, *L1 = L + w.node[1] * channels_, *L2 = L + w.node[2] * channels_,
+                 *L3 = L + w.node[3] * channels_;
+    const double w0 = scale * w.weight[0], w1 = scale * w.weight[1], w2 = scale * w.weight[2], w3 = scale * w.weight[3];
+    for (std::size_t c = 0; c < channels_; ++c) out[c] += (w0 * L0[c] + w1 * L1[c]) + (w2 * L2[c] + w3 * L3[c]);
   }
 
   void refill(const Vec3d* towardSky_world, std::size_t count) {
     spectra_.assign(count * channels_, 0.0);
-    for (std::size_t d = 0; d < count; ++d) addInterpolated(towardSky_world[d], 1.0, spectra_.data() + d * channels_);
+    findAngles(towardSky_world, nullptr, count);
+    for (std::size_t d = 0; d < count; ++d) addInterpolated(d, 1.0, &spectra_[d * channels_]);
   }
 
   const GriddedSky& sky_;
@@ -73,33 +95,36 @@ class GriddedAccumulator final : public SkyAccumulator {
   std::vector<double> sum_;
   std::vector<Vec3d> directions_;  // of the last call
   std::vector<double> spectra_;    // Ls of those directions once seen twice, [direction · channels + channel]
+  std::vector<std::uint32_t> visible_;
+  std::vector<double> x_, y_, zenith_, azimuth_;  // of the visible directions
 };
 
-// Index i with v[i] <= x <= v[i+1] and the fraction t of the way, for increasing v; `bins`
-// (see makeBins, `scale` bins per unit of x) gives a starting index so that the search is
-// O(1) on near-uniform grids: one step at most there, taken without a branch.
-std::pair<std::size_t, double> bracket(const std::vector<double>& v, const std::vector<std::uint32_t>& bins, double scale,
-                                       double x) {
-  if (v.size() == 1 || x <= v.front()) return {0, 0.0};
-  if (x >= v.back()) return {v.size() - 2, 1.0};
-  std::size_t i = bins[std::min(bins.size() - 1, static_cast<std::size_t>((x - v.front()) * scale))];
-  i += static_cast<std::size_t>(i + 2 < v.size() && v[i + 1] <= x);
-  while (i + 2 < v.size() && v[i + 1] <= x) ++i;
-  return {i, (x - v[i]) / (v[i + 1] - v[i])};
-}
-
-// bins[b] = the last node index i ≤ size − 2 with v[i] ≤ the start of bin b.
-std::vector<std::uint32_t> makeBins(const std::vector<double>& v) {
-  if (v.size() < 2) return {0};
-  const std::size_t count = 4 * v.size();
-  std::vector<std::uint32_t> bins(count);
-  std::size_t i = 0;
-  for (std::size_t b = 0; b < count; ++b) {
-    const double start = v.front() + (v.back() - v.front()) * b / count;
-    while (i + 2 < v.size() && v[i + 1] <= start) ++i;
-    bins[b] = static_cast<std::uint32_t>(i);
+// The zenith nodes, once checked with the rest of the grid.
+const std::vector<double>& checkedZenith(const std::vector<double>& zenith_rad, const std::vector<double>& azimuth_rad,
+                                         const std::vector<std::vector<double>>& perChannel) {
+  if (zenith_rad.empty() || std::abs(zenith_rad.front()) > 1e-12) {
+    throw InputError("sky radiance grid: zenith_deg must start at 0");
   }
-  return bins;
+  for (std::size_t i = 1; i < zenith_rad.size(); ++i) {
+    if (zenith_rad[i] <= zenith_rad[i - 1]) throw InputError("sky radiance grid: zenith_deg must increase");
+  }
+  if (zenith_rad.back() > kPi + 1e-12) throw InputError("sky radiance grid: zenith_deg must not exceed 180");
+  if (azimuth_rad.empty()) throw InputError("sky radiance grid: azimuth_deg is empty");
+  for (std::size_t i = 0; i < azimuth_rad.size(); ++i) {
+    if (azimuth_rad[i] < 0 || azimuth_rad[i] >= 2 * kPi || (i > 0 && azimuth_rad[i] <= azimuth_rad[i - 1])) {
+      throw InputError("sky radiance grid: azimuth_deg must increase within [0, 360)");
+    }
+  }
+  if (perChannel.size() != zenith_rad.size() * azimuth_rad.size()) {
+    throw InputError(fmt::format("sky radiance grid: {} zenith × {} azimuth nodes but {} spectra", zenith_rad.size(),
+                                 azimuth_rad.size(), perChannel.size()));
+  }
+  for (const auto& spectrum : perChannel) {
+    if (spectrum.empty() || spectrum.size() != perChannel.front().size()) {
+      throw InputError("sky radiance grid: spectra of unequal length");
+    }
+  }
+  return zenith_rad;
 }
 
 }  // namespace
@@ -107,66 +132,22 @@ std::vector<std::uint32_t> makeBins(const std::vector<double>& v) {
 GriddedSky::GriddedSky(std::vector<double> zenith_rad, std::vector<double> azimuth_rad,
                        std::vector<std::vector<double>> perChannel)
     : SkyRadiance(zenith_rad.empty() ? 2.0 : std::cos(zenith_rad.back()) - 1e-12),
-      zenith_rad_(std::move(zenith_rad)), azimuth_rad_(std::move(azimuth_rad)), perChannel_(std::move(perChannel)) {
-  for (const auto& spectrum : perChannel_) {
-    if (spectrum.size() != perChannel_.front().size()) throw InputError("sky radiance grid: spectra of unequal length");
-    flat_.insert(flat_.end(), spectrum.begin(), spectrum.end());
-  }
-  zenithBins_ = makeBins(zenith_rad_);
-  azimuthBins_ = makeBins(azimuth_rad_);
-  const auto binScale = [](const std::vector<double>& v, const std::vector<std::uint32_t>& bins) {
-    return v.size() < 2 ? 0.0 : static_cast<double>(bins.size()) / (v.back() - v.front());
-  };
-  zenithBinScale_ = binScale(zenith_rad_, zenithBins_);
-  azimuthBinScale_ = binScale(azimuth_rad_, azimuthBins_);
-  if (zenith_rad_.empty() || std::abs(zenith_rad_.front()) > 1e-12) {
-    throw InputError("sky radiance grid: zenith_deg must start at 0");
-  }
-  for (std::size_t i = 1; i < zenith_rad_.size(); ++i) {
-    if (zenith_rad_[i] <= zenith_rad_[i - 1]) throw InputError("sky radiance grid: zenith_deg must increase");
-  }
-  if (zenith_rad_.back() > kPi + 1e-12) throw InputError("sky radiance grid: zenith_deg must not exceed 180");
-  if (azimuth_rad_.empty()) throw InputError("sky radiance grid: azimuth_deg is empty");
-  for (std::size_t i = 0; i < azimuth_rad_.size(); ++i) {
-    if (azimuth_rad_[i] < 0 || azimuth_rad_[i] >= 2 * kPi || (i > 0 && azimuth_rad_[i] <= azimuth_rad_[i - 1])) {
-      throw InputError("sky radiance grid: azimuth_deg must increase within [0, 360)");
-    }
-  }
-  if (perChannel_.size() != zenith_rad_.size() * azimuth_rad_.size()) {
-    throw InputError(fmt::format("sky radiance grid: {} zenith × {} azimuth nodes but {} spectra",
-                                 zenith_rad_.size(), azimuth_rad_.size(), perChannel_.size()));
-  }
+      zenith_(checkedZenith(zenith_rad, azimuth_rad, perChannel), false), azimuth_(azimuth_rad, true),
+      azimuthCount_(static_cast<std::uint32_t>(azimuth_rad.size())), channels_(perChannel.front().size()) {
+  for (const auto& spectrum : perChannel) flat_.insert(flat_.end(), spectrum.begin(), spectrum.end());
+}
+
+GriddedSky::NodeWeights GriddedSky::weightsAt(double zenith_rad, double azimuth_rad) const {
+  const GridAxis::Cell z = zenith_.cell(zenith_rad), a = azimuth_.cell(azimuth_rad);
+  NodeWeights w;
+  w.node = {z.lower * azimuthCount_ + a.lower, z.lower * azimuthCount_ + a.upper, z.upper * azimuthCount_ + a.lower,
+            z.upper * azimuthCount_ + a.upper};
+  w.weight = {(1 - z.t) * (1 - a.t), (1 - z.t) * a.t, z.t * (1 - a.t), z.t * a.t};
+  return w;
 }
 
 GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {
-  const double zenith = polynomialAcos(d.z);
-  double azimuth = polynomialAtan2(d.y, d.x);
-  if (azimuth < 0) azimuth += 2 * kPi;
-  const auto [iz, tz] = bracket(zenith_rad_, zenithBins_, zenithBinScale_, zenith);
-  const std::size_t nz = zenith_rad_.size(), na = azimuth_rad_.size();
-  const std::size_t iz1 = std::min(iz + 1, nz - 1);
-  // Periodic azimuth: the cell from the last node wraps to the first node + 2π.
-  std::size_t ia0 = 0, ia1 = 0;
-  double ta = 0;
-  if (na > 1) {
-    if (azimuth < azimuth_rad_.front() || azimuth >= azimuth_rad_.back()) {
-      ia0 = na - 1;
-      ia1 = 0;
-      const double start = azimuth_rad_.back();
-      const double width = azimuth_rad_.front() + 2 * kPi - start;
-      const double a = azimuth >= start ? azimuth : azimuth + 2 * kPi;
-      ta = (a - start) / width;
-    } else {
-      const auto [i, t] = bracket(azimuth_rad_, azimuthBins_, azimuthBinScale_, azimuth);
-      ia0 = i;
-      ia1 = i + 1;
-      ta = t;
-    }
-  }
-  NodeWeights w;
-  w.node = {iz * na + ia0, iz * na + ia1, iz1 * na + ia0, iz1 * na + ia1};
-  w.weight = {(1 - tz) * (1 - ta), (1 - tz) * ta, tz * (1 - ta), tz * ta};
-  return w;
+  return weightsAt(polynomialAcos(d.z), polynomialAtan2(d.y, d.x));
 }
 
 std::unique_ptr<SkyAccumulator> GriddedSky::makeAccumulator() const {
@@ -178,7 +159,7 @@ std::vector<double> GriddedSky::radiance(const Vec3d& d) const {
   if (!covers(d)) return L;
   const NodeWeights w = interpolationWeights(d);
   for (int k = 0; k < 4; ++k) {
-    for (std::size_t c = 0; c < L.size(); ++c) L[c] += w.weight[k] * perChannel_[w.node[k]][c];
+    for (std::size_t c = 0; c < L.size(); ++c) L[c] += w.weight[k] * flat_[w.node[k] * channels_ + c];
   }
   return L;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "atmosphere/atmosphere.h"
+#include "atmosphere/grid_axis.h"
 
 #include <array>
 #include <cstdint>
@@ -26,19 +27,17 @@ class GriddedSky final : public SkyRadiance {
     std::array<double, 4> weight;
   };
   NodeWeights interpolationWeights(const Vec3d& towardSky_world) const;
-  std::size_t nodeCount() const { return perChannel_.size(); }
-  std::size_t channelCount() const { return perChannel_.front().size(); }
-  const std::vector<double>& nodeRadiance(std::size_t node) const { return perChannel_[node]; }
+  // The same from the direction's world zenith and azimuth (atan2's range or [0, 2π)).
+  NodeWeights weightsAt(double zenith_rad, double azimuth_rad) const;
+  std::size_t channelCount() const { return channels_; }
   // The node spectra back to back: flatRadiance()[node · channelCount() + channel].
   const double* flatRadiance() const { return flat_.data(); }
 
  private:
-  std::vector<double> zenith_rad_;
-  std::vector<double> azimuth_rad_;
-  std::vector<std::vector<double>> perChannel_;
+  GridAxis zenith_, azimuth_;
+  std::uint32_t azimuthCount_;
+  std::size_t channels_;
   std::vector<double> flat_;
-  std::vector<std::uint32_t> zenithBins_, azimuthBins_;  // starting indices for the node search
-  double zenithBinScale_ = 0, azimuthBinScale_ = 0;       // bins per radian
 };
 
 }  // namespace plenoscene

@@ -30,8 +30,7 @@ inline double polynomialAcos(double x) {
 inline double polynomialAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double largest = std::max(ax, ay);
-  if (largest == 0) return 0;
-  const double t = std::min(ax, ay) / largest, s = t * t;
+  const double t = std::min(ax, ay) / (largest > 0 ? largest : 1.0), s = t * t;  // branch-free: loops vectorize
   double r =
       t * (1 + s * (-0.3333314528 +
                     s * (0.1999355085 +

@@ -7,13 +7,17 @@
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "scene/scene.h"
-#include "trace/ray_filter.h"
 #include "trace/ray_tracer.h"
+
+#include <cstdint>
+#include <vector>
 
 namespace plenoscene {
 
-// A facet whose shadow ray `filter` leaves out is lit (F = 1) without a ray.
+// `mayBeShadowed`: the facets facing the sun whose sun ray may be blocked (the effects
+// planner's list); every other facet facing the sun is lit (F = 1) without a ray. Null: a
+// shadow ray from every facet facing the sun.
 SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
-                                      const RayFilter* filter = nullptr);
+                                      const std::vector<std::uint32_t>* mayBeShadowed = nullptr);
 
 }  // namespace plenoscene

@@ -93,20 +93,6 @@ class CountingFilter : public RayFilter {
 
 }  // namespace
 
-// Shadow rays: from the per-facet flags of the planner's scan.
-class EffectsPlanner::ShadowFilter : public CountingFilter {
- public:
-  ShadowFilter(EffectMode mode, const std::vector<std::uint8_t>& mayBeShadowed) : mode_(mode), mayBeShadowed_(mayBeShadowed) {}
-  std::size_t select(std::size_t f, const Vec3f&, const Vec3f*, std::size_t count, std::uint8_t* trace) const override {
-    const bool needed = mode_ == EffectMode::On || (mode_ == EffectMode::Auto && mayBeShadowed_[f]);
-    return counted(all(needed, count, trace), count);
-  }
-
- private:
-  EffectMode mode_;
-  const std::vector<std::uint8_t>& mayBeShadowed_;
-};
-
 // Rays into a facet's upper hemisphere (sky view, gathering): none from a facet with an
 // empty upper hemisphere; otherwise those that may meet a box of the geometry above it.
 class EffectsPlanner::HemisphereFilter : public CountingFilter {
@@ -161,9 +147,12 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
       viewBound_[f] = std::nextafter(static_cast<float>(bound), std::numeric_limits<float>::infinity());
     }
   });
-  for (std::size_t f = 0; f < n; ++f) openCount_ += facets.valid[f] && open_[f];
+  for (std::size_t f = 0; f < n; ++f) {
+    openCount_ += facets.valid[f] && open_[f];
+    sunFacingCount_ += sunUp && facets.valid[f] && (facets.normal[f] ^ towardSun) > 0;
+    if (mayBeShadowed_[f]) mayBeShadowedList_.push_back(static_cast<std::uint32_t>(f));
+  }
   const EffectsSettings& e = scene.effects;
-  shadowFilter_ = std::make_unique<ShadowFilter>(e.shadows, mayBeShadowed_);
   skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_, traceAll_);
   // Forcing the background off skips the stage; "on" traces every gathering ray.
   gatheringFilter_ = std::make_unique<HemisphereFilter>(e.background == EffectMode::On ? EffectMode::On : EffectMode::Auto,
@@ -173,10 +162,14 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
 EffectsPlanner::~EffectsPlanner() = default;
 
 std::size_t EffectsPlanner::bytes() const {
-  return bounds_.bytes() + open_.size() + mayBeShadowed_.size() + traceAll_.size() + viewBound_.size() * sizeof(float);
+  return bounds_.bytes() + open_.size() + mayBeShadowed_.size() + mayBeShadowedList_.size() * sizeof(std::uint32_t) +
+         traceAll_.size() + viewBound_.size() * sizeof(float);
 }
 
-const RayFilter& EffectsPlanner::shadowRays() const { return *shadowFilter_; }
+const std::vector<std::uint32_t>* EffectsPlanner::mayBeShadowed() const {
+  const EffectMode mode = scene_.effects.shadows;
+  return mode == EffectMode::On ? nullptr : (mode == EffectMode::Off ? &noFacets_ : &mayBeShadowedList_);
+}
 const RayFilter& EffectsPlanner::skyRays() const { return *skyFilter_; }
 const RayFilter& EffectsPlanner::gatheringRays() const { return *gatheringFilter_; }
 
@@ -321,7 +314,10 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
   } else if (mode == EffectMode::On) {
     reason = "forced on: a shadow ray from every facet facing the sun";
   }
-  const FilterCounts counts = shadowFilter_->counts();
+  FilterCounts counts;  // one ray per facet facing the sun that computeDirectIrradiance traces
+  const std::vector<std::uint32_t>* traced = mayBeShadowed();
+  counts.facetsTraced = counts.raysTraced = traced ? traced->size() : sunFacingCount_;
+  counts.facetsSkipped = counts.raysSkipped = sunFacingCount_ - counts.facetsTraced;
   return withCounts(entry("shadows", "F in E_dir (2)", nameOf(mode), decisionOf(counts), reason, cost), counts);
 }
 

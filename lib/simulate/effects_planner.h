@@ -47,7 +47,10 @@ class EffectsPlanner {
   explicit EffectsPlanner(const Scene& scene);
   ~EffectsPlanner();
 
-  const RayFilter& shadowRays() const;
+  // The facets facing the sun whose sun ray may be blocked, for computeDirectIrradiance:
+  // null when shadows are forced on (every facet facing the sun traces its ray), empty when
+  // forced off.
+  const std::vector<std::uint32_t>* mayBeShadowed() const;
   const RayFilter& skyRays() const;
   const RayFilter& gatheringRays() const;
 
@@ -62,7 +65,6 @@ class EffectsPlanner {
   std::size_t bytes() const;                              // the bounds and the per-facet flags
 
  private:
-  class ShadowFilter;
   class HemisphereFilter;
 
   // Σ w·Ls over the sky nodes whose ray may be blocked, per facet (for sky_view = off).
@@ -79,6 +81,8 @@ class EffectsPlanner {
   OccluderBounds bounds_;
   std::vector<std::uint8_t> open_;          // per facet: nothing above its plane
   std::vector<std::uint8_t> mayBeShadowed_;  // per facet: faces the sun and its sun ray may be blocked
+  std::vector<std::uint32_t> mayBeShadowedList_, noFacets_;  // those facets; none
+  std::size_t sunFacingCount_ = 0;           // valid facets facing the sun
   // Per facet: the coarse boxes above it may block more than kTraceAllAbove of
   // kProbeDirections cosine-weighted directions, so its sky and gathering rays are all traced
   // without asking the boxes (filtering would skip few rays and cost more than it saves),
@@ -88,7 +92,6 @@ class EffectsPlanner {
   static constexpr int kTraceAllAbove = 8;
   std::vector<float> viewBound_;            // per facet: projected solid angle bound of the geometry above (sr)
   std::size_t openCount_ = 0;
-  std::unique_ptr<ShadowFilter> shadowFilter_;
   std::unique_ptr<HemisphereFilter> skyFilter_, gatheringFilter_;
 };
 
