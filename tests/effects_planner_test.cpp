@@ -155,6 +155,23 @@ TEST_CASE("Planner: an occluder turns shadow, sky-view and gathering rays on onl
   CHECK(automatic.rays("direct") >= shadowed);
   CHECK(automatic.rays("direct") <= 32);
   CHECK(automatic.effect("shadows")["facets_traced"] == automatic.rays("direct"));
+  // The report's shadow counts in every mode. Reference: the facets facing the sun (the
+  // zenith: normal z > 0), counted here; each traced facet is one ray.
+  std::uint64_t facing = 0;
+  for (std::size_t f = 0; f < forced.scene.facets.size(); ++f) {
+    facing += forced.scene.facets.valid[f] && forced.scene.facets.normal[f].z > 0;
+  }
+  CHECK(automatic.effect("shadows")["facets_traced"].get<std::uint64_t>() +
+            automatic.effect("shadows")["facets_skipped"].get<std::uint64_t>() == facing);
+  CHECK(forced.effect("shadows")["facets_traced"] == facing);
+  CHECK(forced.effect("shadows")["facets_skipped"] == 0);
+  CHECK(forced.rays("direct") == facing);
+  json shadowsOff = d;
+  shadowsOff["effects"]["shadows"] = "off";
+  const Run off = run(shadowsOff);
+  CHECK(off.effect("shadows")["facets_traced"] == 0);
+  CHECK(off.effect("shadows")["rays_skipped"] == facing);
+  CHECK(off.rays("direct") == 0);
   // Bit-identical to tracing every ray: the rays left out could not be blocked.
   CHECK(automatic.result.E_dir.values == forced.result.E_dir.values);
   CHECK(automatic.result.skyVisibility.bits == forced.result.skyVisibility.bits);

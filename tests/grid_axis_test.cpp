@@ -68,6 +68,32 @@ TEST_CASE("GridAxis: a periodic axis wraps its last cell to the first node plus 
   CHECK(inside.t == Approx(30.0 / 90).margin(1e-12));
 }
 
+TEST_CASE("GridAxis: an uneven periodic axis against a search over its nodes and the wrap", "[grid_axis]") {
+  // Reference: the nodes extended by the first + 2π, the coordinate taken into [first,
+  // first + 2π), a linear search; the wrap cell's upper node is node 0. Coordinates at every
+  // node, just below it, and over atan2's range and [0, 2π).
+  const std::vector<double> nodes{0.3, 0.35, 1.0, 2.9, 3.0, 4.4, 6.0};
+  const GridAxis axis(nodes, true);
+  std::vector<double> extended = nodes;
+  extended.push_back(nodes.front() + 2 * kPi);
+  std::vector<double> xs;
+  for (double v : nodes) {
+    xs.insert(xs.end(), {v, std::nextafter(v, -1.0)});
+    if (v > kPi) xs.push_back(v - 2 * kPi);  // the same direction as atan2 gives it
+  }
+  for (int k = 0; k <= 20000; ++k) xs.push_back(-kPi + 3 * kPi * k / 20000 * (1 - 1e-12));
+  for (double x : xs) {
+    double inRange = x < 0 ? x + 2 * kPi : x;
+    if (inRange < nodes.front()) inRange += 2 * kPi;
+    const auto [i, t] = searched(extended, inRange);
+    const GridAxis::Cell c = axis.cell(x);
+    INFO("x = " << x);
+    REQUIRE(c.lower == i);
+    REQUIRE(c.upper == (i + 1) % nodes.size());
+    REQUIRE(c.t == Approx(t).margin(1e-12));
+  }
+}
+
 TEST_CASE("GridAxis: a single node is one cell of zero width", "[grid_axis]") {
   const GridAxis flat({0.0}, false), ring({1.0}, true);
   for (double x : {-1.0, 0.0, 2.0}) {

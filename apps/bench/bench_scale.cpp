@@ -93,13 +93,13 @@ std::size_t keepSelected(const RayFilter& filter, std::size_t f, const Vec3f& or
 
 // Shadow rays: origins above each facet facing the sun that the planner lists (all of them
 // without a list), in batches of 64 across facets.
-Cost bareDirect(const Scene& scene, const RayTracer& tracer, const std::vector<std::uint32_t>* mayBeShadowed) {
+Cost bareDirect(const Scene& scene, const RayTracer& tracer, const std::vector<std::uint32_t>* shadowRayFacets) {
   const Vec3d s = scene.sun.towardSun();
   const Vec3f sun(float(s.x), float(s.y), float(s.z));
   std::vector<Vec3f> origins, directions;
-  const std::size_t count = mayBeShadowed ? mayBeShadowed->size() : scene.facets.size();
+  const std::size_t count = shadowRayFacets ? shadowRayFacets->size() : scene.facets.size();
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t f = mayBeShadowed ? (*mayBeShadowed)[i] : i;
+    const std::size_t f = shadowRayFacets ? (*shadowRayFacets)[i] : i;
     if (!scene.facets.valid[f] || (scene.facets.normal[f] ^ sun) <= 0) continue;
     origins.push_back(rayOriginAbove(scene.facets, f));
     directions.push_back(sun);
@@ -128,8 +128,8 @@ nlohmann::json repeatedDirect(const Scene& scene, const RayTracer& tracer, const
   for (int i = 0; i < kRepeats; ++i) {
     Cost stage;
     StageStats stats;
-    stage.add([&] { computeDirectIrradiance(scene, tracer, stats, planner.mayBeShadowed()); });
-    const Cost bare = bareDirect(scene, tracer, planner.mayBeShadowed());
+    stage.add([&] { computeDirectIrradiance(scene, tracer, stats, planner.shadowRayFacets()); });
+    const Cost bare = bareDirect(scene, tracer, planner.shadowRayFacets());
     stageWall.push_back(stage.wall), stageCpu.push_back(stage.cpu);
     bareWall.push_back(bare.wall), bareCpu.push_back(bare.cpu);
   }
@@ -248,7 +248,7 @@ nlohmann::json runOneSize(const Options& options, long facets, const fs::path& f
   const Scene scene = loadScene(summary.scenePath);
   const RayTracer tracer(scene.mesh, scene.facets);
   const EffectsPlanner planner(scene);
-  result["bare"] = {{"direct", bareDirect(scene, tracer, planner.mayBeShadowed()).json()},
+  result["bare"] = {{"direct", bareDirect(scene, tracer, planner.shadowRayFacets()).json()},
                     {"sky", bareSky(scene, tracer, planner.skyRays()).json()},
                     {"background transport (gathering)", bareGathering(scene, tracer, planner.gatheringRays()).json()}};
   result["direct_repeated"] = repeatedDirect(scene, tracer, planner);
@@ -385,12 +385,17 @@ void printTables(const std::vector<nlohmann::json>& runs) {
     });
   }
   const auto repeated = [](const nlohmann::json& r, const char* key) { return r["direct_repeated"][key].get<double>(); };
-  row("direct again, 9 alternating runs: stage median wall s", [&](const nlohmann::json& r) { return repeated(r, "stage_wall"); });
+  const auto ratio = [&](const nlohmann::json& r, const char* bare, const char* stage) {
+    return repeated(r, stage) > 0 ? repeated(r, bare) / repeated(r, stage) : 0.0;  // 0: no stage to time
+  };
+  const int repeats = runs.front()["direct_repeated"]["repeats"].get<int>();
+  row(fmt::format("direct again, {} alternating runs: stage median wall s", repeats),
+      [&](const nlohmann::json& r) { return repeated(r, "stage_wall"); });
   row("direct again: bare loop median wall s", [&](const nlohmann::json& r) { return repeated(r, "bare_wall"); });
   row("**direct again: throughput ratio of the medians, wall**",
-      [&](const nlohmann::json& r) { return repeated(r, "bare_wall") / repeated(r, "stage_wall"); });
+      [&](const nlohmann::json& r) { return ratio(r, "bare_wall", "stage_wall"); });
   row("direct again: throughput ratio of the medians, processor time",
-      [&](const nlohmann::json& r) { return repeated(r, "bare_cpu") / repeated(r, "stage_cpu"); });
+      [&](const nlohmann::json& r) { return ratio(r, "bare_cpu", "stage_cpu"); });
 }
 
 void printMemoryTable(const std::vector<nlohmann::json>& runs) {

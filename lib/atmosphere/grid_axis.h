@@ -12,7 +12,7 @@ namespace plenoscene {
 class GridAxis {
  public:
   struct Cell {
-    std::uint32_t lower, upper;  // node indices; upper = lower + 1, or 0 across the periodic wrap
+    std::uint32_t lower, upper;  // node indices; upper = lower + 1, 0 across the periodic wrap, lower for a single node
     double t;                    // 0 at the lower node, 1 at the upper
   };
 
@@ -26,7 +26,7 @@ class GridAxis {
       x += x < 0 ? kTwoPi : 0.0;
       x += x < start_ ? kTwoPi : 0.0;
     }
-    x = x < start_ ? start_ : (x > end_ ? end_ : x);
+    x = !(x > start_) ? start_ : (x > end_ ? end_ : x);  // NaN → start
     if (uniform_) {  // the cell by arithmetic alone
       const double u = (x - start_) * binScale_;
       const std::uint32_t i = std::min(lastCell_, static_cast<std::uint32_t>(u));

@@ -28,7 +28,7 @@ class GriddedAccumulator final : public SkyAccumulator {
   void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
                   std::size_t count) override {
     const bool repeated = count == directions_.size() &&
-                          std::memcmp(directions_.data(), towardSky_world, count * sizeof(Vec3d)) == 0;
+                          (count == 0 || std::memcmp(directions_.data(), towardSky_world, count * sizeof(Vec3d)) == 0);
     if (!repeated) {
       directions_.assign(towardSky_world, towardSky_world + count);
       spectra_.clear();
@@ -54,7 +54,7 @@ class GriddedAccumulator final : public SkyAccumulator {
 
  private:
   // World zenith and azimuth of each direction not occluded (all when occluded is null), in
-  // order, and its index in visible_; returns how many.
+  // order, and its index in visible_; returns how many. zenith_ holds cos θ until the angles' loop.
   std::size_t findAngles(const Vec3d* towardSky_world, const std::uint8_t* occluded, std::size_t count) {
     for (auto* v : {&x_, &y_, &zenith_, &azimuth_}) v->resize(count);
     visible_.resize(count);
@@ -99,8 +99,8 @@ class GriddedAccumulator final : public SkyAccumulator {
   std::vector<double> x_, y_, zenith_, azimuth_;  // of the visible directions
 };
 
-// The zenith nodes, once checked with the rest of the grid.
-const std::vector<double>& checkedZenith(const std::vector<double>& zenith_rad, const std::vector<double>& azimuth_rad,
+// The zenith nodes of a grid found valid.
+const std::vector<double>& zenithOfCheckedGrid(const std::vector<double>& zenith_rad, const std::vector<double>& azimuth_rad,
                                          const std::vector<std::vector<double>>& perChannel) {
   if (zenith_rad.empty() || std::abs(zenith_rad.front()) > 1e-12) {
     throw InputError("sky radiance grid: zenith_deg must start at 0");
@@ -119,10 +119,9 @@ const std::vector<double>& checkedZenith(const std::vector<double>& zenith_rad, 
     throw InputError(fmt::format("sky radiance grid: {} zenith × {} azimuth nodes but {} spectra", zenith_rad.size(),
                                  azimuth_rad.size(), perChannel.size()));
   }
+  if (perChannel.front().empty()) throw InputError("sky radiance grid: spectra without a channel");
   for (const auto& spectrum : perChannel) {
-    if (spectrum.empty() || spectrum.size() != perChannel.front().size()) {
-      throw InputError("sky radiance grid: spectra of unequal length");
-    }
+    if (spectrum.size() != perChannel.front().size()) throw InputError("sky radiance grid: spectra of unequal length");
   }
   return zenith_rad;
 }
@@ -132,18 +131,9 @@ const std::vector<double>& checkedZenith(const std::vector<double>& zenith_rad, 
 GriddedSky::GriddedSky(std::vector<double> zenith_rad, std::vector<double> azimuth_rad,
                        std::vector<std::vector<double>> perChannel)
     : SkyRadiance(zenith_rad.empty() ? 2.0 : std::cos(zenith_rad.back()) - 1e-12),
-      zenith_(checkedZenith(zenith_rad, azimuth_rad, perChannel), false), azimuth_(azimuth_rad, true),
+      zenith_(zenithOfCheckedGrid(zenith_rad, azimuth_rad, perChannel), false), azimuth_(azimuth_rad, true),
       azimuthCount_(static_cast<std::uint32_t>(azimuth_rad.size())), channels_(perChannel.front().size()) {
   for (const auto& spectrum : perChannel) flat_.insert(flat_.end(), spectrum.begin(), spectrum.end());
-}
-
-GriddedSky::NodeWeights GriddedSky::weightsAt(double zenith_rad, double azimuth_rad) const {
-  const GridAxis::Cell z = zenith_.cell(zenith_rad), a = azimuth_.cell(azimuth_rad);
-  NodeWeights w;
-  w.node = {z.lower * azimuthCount_ + a.lower, z.lower * azimuthCount_ + a.upper, z.upper * azimuthCount_ + a.lower,
-            z.upper * azimuthCount_ + a.upper};
-  w.weight = {(1 - z.t) * (1 - a.t), (1 - z.t) * a.t, z.t * (1 - a.t), z.t * a.t};
-  return w;
 }
 
 GriddedSky::NodeWeights GriddedSky::interpolationWeights(const Vec3d& d) const {

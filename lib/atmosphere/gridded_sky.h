@@ -28,7 +28,15 @@ class GriddedSky final : public SkyRadiance {
   };
   NodeWeights interpolationWeights(const Vec3d& towardSky_world) const;
   // The same from the direction's world zenith and azimuth (atan2's range or [0, 2π)).
-  NodeWeights weightsAt(double zenith_rad, double azimuth_rad) const;
+  // Inline: the accumulator asks once per visible direction.
+  NodeWeights weightsAt(double zenith_rad, double azimuth_rad) const {
+    const GridAxis::Cell z = zenith_.cell(zenith_rad), a = azimuth_.cell(azimuth_rad);
+    const std::size_t na = azimuthCount_, lowerRow = z.lower * na, upperRow = z.upper * na;
+    NodeWeights w;
+    w.node = {lowerRow + a.lower, lowerRow + a.upper, upperRow + a.lower, upperRow + a.upper};
+    w.weight = {(1 - z.t) * (1 - a.t), (1 - z.t) * a.t, z.t * (1 - a.t), z.t * a.t};
+    return w;
+  }
   std::size_t channelCount() const { return channels_; }
   // The node spectra back to back: flatRadiance()[node · channelCount() + channel].
   const double* flatRadiance() const { return flat_.data(); }

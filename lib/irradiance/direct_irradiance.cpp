@@ -17,6 +17,7 @@ namespace {
 void lightFacetsFacingTheSun(const FacetTable& facets, const Vec3f& towardSun, const std::vector<double>& beam,
                              SpectralField& E_dir) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 4096), [&](const auto& range) {
+    enableFlushToZeroForThisThread();  // as in the shadow pass: the same facets face the sun, subnormals are 0
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       const double cosTheta = facets.normal[f] ^ towardSun;
       if (!facets.valid[f] || cosTheta <= 0) continue;  // facing away: cos θs' <= 0
@@ -27,7 +28,7 @@ void lightFacetsFacingTheSun(const FacetTable& facets, const Vec3f& towardSun, c
 }
 
 // F = 0 where the shadow ray toward the sun is blocked: one ray per facet facing the sun
-// among facets(i), i < count, in batches of 64 across facets. Returns the rays traced.
+// among facetAt(i), i < count, in batches of 64 across facets. Returns the rays traced.
 template <class FacetAt>
 std::uint64_t shadeBlockedFacets(const FacetTable& facets, const RayTracer& tracer, const Vec3f& towardSun,
                                  std::size_t count, FacetAt&& facetAt, SpectralField& E_dir) {
@@ -63,12 +64,13 @@ std::uint64_t shadeBlockedFacets(const FacetTable& facets, const RayTracer& trac
 }  // namespace
 
 SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
-                                      const std::vector<std::uint32_t>* mayBeShadowed) {
+                                      const std::vector<std::uint32_t>* shadowRayFacets) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   SpectralField E_dir("E_dir", "W m-2 nm-1", scene.grid, facets.size());
   stats.name = "direct";
-  stats.method = "one shadow ray per facet facing the sun (rtcOccluded16)";
+  stats.method = shadowRayFacets ? "one shadow ray per listed facet facing the sun (rtcOccluded16)"
+                                  : "one shadow ray per facet facing the sun (rtcOccluded16)";
   if (scene.sun.zenith_rad >= kPi / 2) {  // sun at or below the horizon: no direct beam
     stats.raysSkipped = facets.size();
     stats.seconds = secondsSince(start);
@@ -82,9 +84,9 @@ SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& trace
   for (std::size_t c = 0; c < beam.size(); ++c) beam[c] = tau_d[c] * E0[c];
 
   lightFacetsFacingTheSun(facets, towardSun, beam, E_dir);
-  if (mayBeShadowed) {
-    stats.rays = shadeBlockedFacets(facets, tracer, towardSun, mayBeShadowed->size(),
-                                    [&](std::size_t i) { return (*mayBeShadowed)[i]; }, E_dir);
+  if (shadowRayFacets) {
+    stats.rays = shadeBlockedFacets(facets, tracer, towardSun, shadowRayFacets->size(),
+                                    [&](std::size_t i) { return (*shadowRayFacets)[i]; }, E_dir);
   } else {
     stats.rays = shadeBlockedFacets(facets, tracer, towardSun, facets.size(), [](std::size_t f) { return f; }, E_dir);
   }

@@ -14,10 +14,10 @@
 
 namespace plenoscene {
 
-// `mayBeShadowed`: the facets facing the sun whose sun ray may be blocked (the effects
-// planner's list); every other facet facing the sun is lit (F = 1) without a ray. Null: a
-// shadow ray from every facet facing the sun.
+// `shadowRayFacets`: the facets whose shadow ray is traced (the effects planner's list of
+// those facing the sun whose sun ray may be blocked); every other facet facing the sun is
+// lit (F = 1) without a ray. Null: a shadow ray from every facet facing the sun.
 SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
-                                      const std::vector<std::uint32_t>* mayBeShadowed = nullptr);
+                                      const std::vector<std::uint32_t>* shadowRayFacets = nullptr);
 
 }  // namespace plenoscene

@@ -49,9 +49,9 @@ std::vector<double> largestSum(const SpectralField& a, const SpectralField& b) {
       });
 }
 
-// Counts, per thread, what a filter let through. A stage asks once per facet, and the
-// direct stage for a single ray: the thread's counters are found through a per-thread cache
-// keyed by a never-reused filter id, not by a lookup in the thread-specific table each time.
+// Counts, per thread, what a filter let through. A stage asks once per facet: the thread's
+// counters are found through a per-thread cache keyed by a never-reused filter id, not by a
+// lookup in the thread-specific table each time.
 class CountingFilter : public RayFilter {
  public:
   CountingFilter() : id_(nextId_.fetch_add(1) + 1) {}
@@ -150,7 +150,9 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
   for (std::size_t f = 0; f < n; ++f) {
     openCount_ += facets.valid[f] && open_[f];
     sunFacingCount_ += sunUp && facets.valid[f] && (facets.normal[f] ^ towardSun) > 0;
-    if (mayBeShadowed_[f]) mayBeShadowedList_.push_back(static_cast<std::uint32_t>(f));
+    if (mayBeShadowed_[f] && scene.effects.shadows == EffectMode::Auto) {
+      mayBeShadowedList_.push_back(static_cast<std::uint32_t>(f));
+    }
   }
   const EffectsSettings& e = scene.effects;
   skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_, traceAll_);
@@ -166,7 +168,7 @@ std::size_t EffectsPlanner::bytes() const {
          traceAll_.size() + viewBound_.size() * sizeof(float);
 }
 
-const std::vector<std::uint32_t>* EffectsPlanner::mayBeShadowed() const {
+const std::vector<std::uint32_t>* EffectsPlanner::shadowRayFacets() const {
   const EffectMode mode = scene_.effects.shadows;
   return mode == EffectMode::On ? nullptr : (mode == EffectMode::Off ? &noFacets_ : &mayBeShadowedList_);
 }
@@ -315,7 +317,7 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
     reason = "forced on: a shadow ray from every facet facing the sun";
   }
   FilterCounts counts;  // one ray per facet facing the sun that computeDirectIrradiance traces
-  const std::vector<std::uint32_t>* traced = mayBeShadowed();
+  const std::vector<std::uint32_t>* traced = shadowRayFacets();
   counts.facetsTraced = counts.raysTraced = traced ? traced->size() : sunFacingCount_;
   counts.facetsSkipped = counts.raysSkipped = sunFacingCount_ - counts.facetsTraced;
   return withCounts(entry("shadows", "F in E_dir (2)", nameOf(mode), decisionOf(counts), reason, cost), counts);

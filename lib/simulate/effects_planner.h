@@ -30,7 +30,7 @@
 
 namespace plenoscene {
 
-// Facets and rays a filter let through or left out, over all threads.
+// Facets and rays a stage traced or left out, over all threads.
 struct FilterCounts {
   std::uint64_t facetsTraced = 0, facetsSkipped = 0, raysTraced = 0, raysSkipped = 0;
 };
@@ -47,10 +47,10 @@ class EffectsPlanner {
   explicit EffectsPlanner(const Scene& scene);
   ~EffectsPlanner();
 
-  // The facets facing the sun whose sun ray may be blocked, for computeDirectIrradiance:
-  // null when shadows are forced on (every facet facing the sun traces its ray), empty when
-  // forced off.
-  const std::vector<std::uint32_t>* mayBeShadowed() const;
+  // The facets whose shadow ray computeDirectIrradiance traces: with shadows "auto", those
+  // facing the sun whose sun ray may be blocked; none when forced off; null (every facet
+  // facing the sun) when forced on.
+  const std::vector<std::uint32_t>* shadowRayFacets() const;
   const RayFilter& skyRays() const;
   const RayFilter& gatheringRays() const;
 
@@ -81,7 +81,7 @@ class EffectsPlanner {
   OccluderBounds bounds_;
   std::vector<std::uint8_t> open_;          // per facet: nothing above its plane
   std::vector<std::uint8_t> mayBeShadowed_;  // per facet: faces the sun and its sun ray may be blocked
-  std::vector<std::uint32_t> mayBeShadowedList_, noFacets_;  // those facets; none
+  std::vector<std::uint32_t> mayBeShadowedList_, noFacets_;  // those facets (shadows "auto" only); none
   std::size_t sunFacingCount_ = 0;           // valid facets facing the sun
   // Per facet: the coarse boxes above it may block more than kTraceAllAbove of
   // kProbeDirections cosine-weighted directions, so its sky and gathering rays are all traced

@@ -168,7 +168,7 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
   result.stages.push_back(planning);
   result.stages.emplace_back();
   measured(result.stages.back(), [&] {
-    result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back(), planner.mayBeShadowed());
+    result.E_dir = computeDirectIrradiance(scene, tracer, result.stages.back(), planner.shadowRayFacets());
   });
   result.stages.emplace_back();
   result.quadrature = SkyQuadrature::make(scene.sky);

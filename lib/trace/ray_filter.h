@@ -1,7 +1,8 @@
 // Which of a facet's rays a stage must trace. The effects planner (lib/simulate/
-// effects_planner.h) hands one to each stage: a ray it leaves out is taken as escaping
-// (unoccluded, no hit) without tracing, either because it provably meets no geometry
-// (bit-identical to tracing it) or because the effect is forced off.
+// effects_planner.h) hands one to the sky and the gathering stages (the direct stage gets a
+// list of facets instead): a ray it leaves out is taken as escaping (unoccluded, no hit)
+// without tracing, either because it provably meets no geometry (bit-identical to tracing
+// it) or because the effect is forced off.
 #pragma once
 
 #include "core/direction.h"
