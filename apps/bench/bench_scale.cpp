@@ -384,7 +384,9 @@ void printTables(const std::vector<nlohmann::json>& runs) {
       return r["bare"][s]["cpu"].get<double>() / stageSeconds(r, s, "cpu_seconds");
     });
   }
-  const auto repeated = [](const nlohmann::json& r, const char* key) { return r["direct_repeated"][key].get<double>(); };
+  const auto repeated = [](const nlohmann::json& r, const char* key) {
+    return r["direct_repeated"][key].get<double>();
+  };
   const auto ratio = [&](const nlohmann::json& r, const char* bare, const char* stage) {
     return repeated(r, stage) > 0 ? repeated(r, bare) / repeated(r, stage) : 0.0;  // 0: no stage to time
   };

@@ -100,8 +100,9 @@ class GriddedAccumulator final : public SkyAccumulator {
 };
 
 // The zenith nodes of a grid found valid.
-const std::vector<double>& zenithOfCheckedGrid(const std::vector<double>& zenith_rad, const std::vector<double>& azimuth_rad,
-                                         const std::vector<std::vector<double>>& perChannel) {
+const std::vector<double>& zenithOfCheckedGrid(const std::vector<double>& zenith_rad,
+                                               const std::vector<double>& azimuth_rad,
+                                               const std::vector<std::vector<double>>& perChannel) {
   if (zenith_rad.empty() || std::abs(zenith_rad.front()) > 1e-12) {
     throw InputError("sky radiance grid: zenith_deg must start at 0");
   }
