@@ -61,23 +61,6 @@ struct Cost {
   nlohmann::json json() const { return {{"wall", wall}, {"cpu", cpu}, {"rays", rays}}; }
 };
 
-// A bare loop: facets in chunks; each chunk's rays are generated first (not timed; generate
-// returns a facet's ray count), then traced with the call the stage makes (timed).
-template <class Generate, class Trace>
-Cost bareLoop(std::size_t facets, std::size_t chunk, Generate&& generate, Trace&& trace) {
-  Cost cost;
-  tbb::enumerable_thread_specific<std::uint64_t> rays(0);
-  for (std::size_t first = 0; first < facets; first += chunk) {
-    const std::size_t last = std::min(facets, first + chunk);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& r) {
-      for (std::size_t f = r.begin(); f != r.end(); ++f) rays.local() += generate(f, f - first);
-    });
-    cost.add([&] { trace(first, last); });
-  }
-  cost.rays = rays.combine(std::plus<>());
-  return cost;
-}
-
 // Keeps, in place, the first `count` directions that `filter` selects for facet f; returns
 // how many: the rays the stage traces.
 std::size_t keepSelected(const RayFilter& filter, std::size_t f, const Vec3f& origin, Vec3f* directions,
@@ -89,6 +72,48 @@ std::size_t keepSelected(const RayFilter& filter, std::size_t f, const Vec3f& or
     if (trace[k]) directions[kept++] = directions[k];
   }
   return kept;
+}
+
+// A bare loop over each facet's rays from its ray origin, facets in chunks of kBareChunk:
+// the chunk's rays are made first and not timed (`directionsOf(f, out)` writes facet f's
+// candidate directions and returns how many; the stage's filter keeps some), then traced
+// facet by facet with the call the stage makes (timed): `trace(origin, directions, count,
+// slot)`, slot the facet's place in the chunk.
+constexpr std::size_t kBareChunk = 16384;
+
+template <class DirectionsOf, class Trace>
+Cost bareFacetRays(const Scene& scene, const RayFilter& filter, std::size_t K, DirectionsOf&& directionsOf,
+                   Trace&& trace) {
+  std::vector<Vec3f> directions(kBareChunk * K), origins(kBareChunk);
+  std::vector<std::uint32_t> count(kBareChunk);
+  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> selected;
+  tbb::enumerable_thread_specific<std::uint64_t> rays(0);
+  Cost cost;
+  const std::size_t facets = scene.facets.size();
+  for (std::size_t first = 0; first < facets; first += kBareChunk) {
+    const std::size_t last = std::min(facets, first + kBareChunk);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 256), [&](const auto& r) {
+      for (std::size_t f = r.begin(); f != r.end(); ++f) {
+        const std::size_t i = f - first;
+        count[i] = 0;
+        if (!scene.facets.valid[f]) continue;
+        const std::size_t n = directionsOf(f, &directions[i * K]);
+        origins[i] = rayOriginAbove(scene.facets, f);
+        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], n, selected.local()));
+        rays.local() += count[i];
+      }
+    });
+    cost.add([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
+        enableFlushToZeroForThisThread();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          if (count[i]) trace(origins[i], &directions[i * K], count[i], i);
+        }
+      });
+    });
+  }
+  cost.rays = rays.combine(std::plus<>());
+  return cost;
 }
 
 // Shadow rays: origins above each facet facing the sun that the planner lists (all of them
@@ -146,63 +171,36 @@ nlohmann::json repeatedDirect(const Scene& scene, const RayTracer& tracer, const
 Cost bareSky(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
   const SkyQuadrature q = SkyQuadrature::make(scene.sky);
   const SkyRadiance& sky = scene.atmosphere->sky();
-  constexpr std::size_t kChunk = 16384;
   const std::size_t K = q.size();
-  std::vector<Vec3f> directions(kChunk * K), origins(kChunk);
-  std::vector<std::uint32_t> count(kChunk);
-  std::vector<std::uint8_t> occluded(kChunk * K);
+  std::vector<std::uint8_t> occluded(kBareChunk * K);
   tbb::enumerable_thread_specific<FacetSkyRays> scratch([&] { return FacetSkyRays(K); });
-  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> trace;
-  return bareLoop(
-      scene.facets.size(), kChunk,
-      [&](std::size_t f, std::size_t i) -> std::size_t {
-        count[i] = 0;
-        if (!scene.facets.valid[f]) return 0;
+  return bareFacetRays(
+      scene, filter, K,
+      [&](std::size_t f, Vec3f* out) {
         FacetSkyRays& rays = scratch.local();
         const std::size_t n = rays.fill(q, sky, scene.facets.normal[f]);
-        std::copy_n(rays.directions.begin(), n, &directions[i * K]);
-        origins[i] = rayOriginAbove(scene.facets, f);
-        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], n, trace.local()));
-        return count[i];
+        std::copy_n(rays.directions.begin(), n, out);
+        return n;
       },
-      [&](std::size_t first, std::size_t last) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
-          enableFlushToZeroForThisThread();
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            tracer.occludedFromPoint(origins[i], &directions[i * K], count[i], std::numeric_limits<float>::infinity(),
-                                     &occluded[i * K]);
-          }
-        });
+      [&](const Vec3f& origin, const Vec3f* directions, std::size_t count, std::size_t slot) {
+        tracer.occludedFromPoint(origin, directions, count, std::numeric_limits<float>::infinity(), &occluded[slot * K]);
       });
 }
 
 // Gathering rays: each facet's K lattice directions that the planner keeps, first hits in
 // packets of 16.
 Cost bareGathering(const Scene& scene, const RayTracer& tracer, const RayFilter& filter) {
-  const int K = scene.background.raysPerFacet;
-  const CosineWeightedLattice lattice(K);
-  constexpr std::size_t kChunk = 16384;
-  std::vector<Vec3f> directions(kChunk * K), origins(kChunk);
-  std::vector<std::uint32_t> count(kChunk);
-  std::vector<std::int32_t> hits(kChunk * K);
-  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> trace;
-  return bareLoop(
-      scene.facets.size(), kChunk,
-      [&](std::size_t f, std::size_t i) -> std::size_t {
-        count[i] = 0;
-        if (!scene.facets.valid[f]) return 0;
-        lattice.directionsFor(scene.facets.normal[f], scene.background.seed, f, &directions[i * K]);
-        origins[i] = rayOriginAbove(scene.facets, f);
-        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], K, trace.local()));
-        return count[i];
+  const std::size_t K = static_cast<std::size_t>(scene.background.raysPerFacet);
+  const CosineWeightedLattice lattice(static_cast<int>(K));
+  std::vector<std::int32_t> hits(kBareChunk * K);
+  return bareFacetRays(
+      scene, filter, K,
+      [&](std::size_t f, Vec3f* out) {
+        lattice.directionsFor(scene.facets.normal[f], scene.background.seed, f, out);
+        return K;
       },
-      [&](std::size_t first, std::size_t last) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, last - first, 16), [&](const auto& r) {
-          enableFlushToZeroForThisThread();
-          for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            if (count[i]) tracer.firstHitsFromPoint(origins[i], &directions[i * K], count[i], &hits[i * K]);
-          }
-        });
+      [&](const Vec3f& origin, const Vec3f* directions, std::size_t count, std::size_t slot) {
+        tracer.firstHitsFromPoint(origin, directions, count, &hits[slot * K]);
       });
 }
 
