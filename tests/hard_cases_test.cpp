@@ -119,4 +119,27 @@ TEST_CASE("Hard cases: nearly white facing walls keep every bounce finite and wi
     CHECK(largestBkg > 0);
     CHECK(largestBkg <= 99 * largestDirect);
   }
+  // Second estimator: the exact transport (every facing pair, form factors) through the same
+  // auto bounces. With ρ = 0.99 the series converges slowly, so the two estimators' bounce
+  // sums must agree where it matters: each surface's mean E_bkg within 1 % (K = 64 lattice
+  // rays per facet, 400 equal facets a surface; measured agreement 0.3 %).
+  d["accuracy"]["background"] = {{"estimator", "exact"}, {"bounces", "auto"}};
+  const Scene exactScene = makeScene(d);
+  const IrradianceResult exact = irradianceOf(exactScene);
+  REQUIRE(allFinite(exact.background.E_bkg));
+  const auto meanOver = [&](const IrradianceResult& result, std::size_t first, std::size_t count, std::size_t c) {
+    double sum = 0;
+    for (std::size_t f = first; f < first + count; ++f) sum += result.background.E_bkg.at(f, c);
+    return sum / static_cast<double>(count);
+  };
+  REQUIRE(scene.facets.size() == 1200);
+  const std::size_t perSurface = 400;  // the ground, then the two walls
+  for (std::size_t surface = 0; surface < 3; ++surface) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      const double gathered = meanOver(r, surface * perSurface, perSurface, c);
+      const double reference = meanOver(exact, surface * perSurface, perSurface, c);
+      CAPTURE(surface, c, gathered, reference);
+      CHECK(gathered == Approx(reference).epsilon(0.01));
+    }
+  }
 }
