@@ -54,7 +54,7 @@ TEST_CASE("Sun-ward columns: the table against the direct integral", "[sunward_c
       for (const auto& [f, d] : {std::pair{fast.air, direct.air}, std::pair{fast.aerosol, direct.aerosol},
                                  std::pair{fast.water, direct.water}, std::pair{fast.ozone, direct.ozone}}) {
         largest = std::max(largest, std::abs(f - d) / std::max(d, 1.0));
-        if (d > 1e-30) largest = std::max(largest, 1e-3 * relative(f, d));  // and within 1e-5 relative
+        if (d > 1e-30) largest = std::max(largest, 1e-3 * relative(f, d));  // and within 2e-4 relative
       }
     }
     INFO("sun zenith " << zenith << " deg");
@@ -71,10 +71,12 @@ TEST_CASE("Sun-ward columns: the table against the direct integral", "[sunward_c
 }
 
 TEST_CASE("Path terms: the fast path against the nested integrals", "[sunward_columns]") {
-  // Reference: pathByNestedIntegrals (the implementation path() had before the table). Two
-  // grids: Beer's law only (the coarse path rule: 8 nm at the ozone edge, visible, 1 µm), and
-  // 10 nm bands in the oxygen and water absorption (760, 940 nm: the fine rule).
-  const std::vector<SpectralGrid> grids = {SpectralGrid({{312, 8}, {450, 0}, {550, 0}, {650, 0}, {1050, 0}}),
+  // Reference: pathByNestedIntegrals (the implementation path() had before the table, one
+  // 5 m-graded rule with a sun-ward integral at every node). Two grids: Beer's law only (the
+  // coarse path rule: 8 nm at the ozone edge, the visible), and 10 nm bands in the oxygen and
+  // water absorption (760, 940 nm: the fine rule). Bounds: L_path 1e-8 up to a 70° sun, 2e-6
+  // at 84° (docs/atmosphere.md: 5e-9 and 9e-7 measured).
+  const std::vector<SpectralGrid> grids = {SpectralGrid({{312, 8}, {450, 0}, {550, 0}, {650, 0}}),
                                            SpectralGrid({{760, 10}, {940, 10}})};
   std::mt19937 random(3);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -95,6 +97,7 @@ TEST_CASE("Path terms: the fast path against the nested integrals", "[sunward_co
   for (const SpectralGrid& grid : grids) {
     for (double zenith : {0.0, 35.0, 70.0, 84.0}) {
       const ClearSkyAtmosphere a(ClearSkyParameters{}, grid, sunAt(zenith, 60));
+      REQUIRE(a.usesCoarsePathRule() == (&grid == &grids.front()));
       double tauError = 0, radianceError = 0;
       for (const auto& [surface, sensor] : paths) {
         const PathTerms fast = a.path(surface, sensor);
@@ -106,7 +109,7 @@ TEST_CASE("Path terms: the fast path against the nested integrals", "[sunward_co
       }
       INFO("sun zenith " << zenith << ", channels from " << grid[0].centre_nm << " nm");
       CHECK(tauError < 1e-9);
-      CHECK(radianceError < 1e-6);
+      CHECK(radianceError < (zenith <= 70 ? 1e-8 : 2e-6));
     }
   }
 }

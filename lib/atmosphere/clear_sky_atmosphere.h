@@ -61,6 +61,9 @@ class ClearSkyAtmosphere final : public Atmosphere {
   // 5 m-graded rule (SlantPath kFineSpacing): path() when the sun is lower than
   // SunwardColumns::kLowestSunZenith_rad, and the reference path() is tested against.
   PathTerms pathByNestedIntegrals(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const;
+  // Whether path() takes the coarse rule (every channel's absorption is Beer's law) rather
+  // than the 5 m-graded one of band absorption: the cost of a call, and which rule a test covers.
+  bool usesCoarsePathRule() const { return !bandForms_; }
   std::string description() const override;
 
   // Diffuse horizontal irradiance for the scene's sun, W m⁻² nm⁻¹ per channel.

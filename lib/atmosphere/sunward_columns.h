@@ -31,7 +31,7 @@ class SunwardColumns {
   // suns graze the ground sphere, and the columns vary too fast with θ for three angles.
   static constexpr double kLowestSunZenith_rad = 85.0 * kPi / 180.0;
 
-  // `towardSun_world`: unit vector toward the sun; the table is empty (covers() false) when
+  // `towardSun_world`: unit vector toward the sun; the table is empty (empty() true) when
   // the sun is lower than kLowestSunZenith_rad.
   SunwardColumns(const SlantPath& slant, const Vec3d& towardSun_world);
 

@@ -1,5 +1,6 @@
 // τu and L_path of formula (14) for the many paths of one query, tabulated: a direct
-// Atmosphere::path() call costs about a millisecond, an image has a million paths.
+// Atmosphere::path() call costs 3–12 µs with the built-in sky at visible wavelengths and up
+// to milliseconds with band absorption or many channels; an image has a million paths.
 //
 // A path from surface point P to sensor S is described by four coordinates: the
 // direction u = (S − P)/t toward the sensor, as its stereographic projection (a, b) from
