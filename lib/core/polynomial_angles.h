@@ -25,7 +25,8 @@ inline double polynomialAcos(double x) {
   return x >= 0 ? r : kPi - r;
 }
 
-// atan(y / x) in (−π, π], the quadrant from the signs as std::atan2; 0 for (0, 0).
+// atan(y / x) in (−π, π], the quadrant from the signs as std::atan2 (but +π, not −π, for
+// y = −0 and x < 0); 0 for (0, 0).
 // A&S 4.4.49 on t = min/max of |x|, |y| in [0, 1]: t·(1 + Σ a_2k t^2k).
 inline double polynomialAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);

@@ -4,17 +4,11 @@
 // for a seed on any platform.
 #pragma once
 
+#include "core/split_mix.h"
+
 #include <cstdint>
 
 namespace plenoscene {
-
-// SplitMix64's output function: a well-mixed 64-bit hash.
-inline std::uint64_t splitMix64Hash(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 class RandomStream {
  public:

@@ -55,8 +55,8 @@ namespace {
 // Radiance of source s toward target t for one term (formula 6 for bounce 1, the same
 // with the previous bounce's irradiance after), from the source's reflectance model.
 // Isotropic (Lambertian) sources send the same radiance toward every target: it is
-// computed once per source and term, so an entry costs a copy; other sources evaluate
-// their model toward each target.
+// computed once per source and term, and an entry reads the source's row; other sources
+// evaluate their model toward each target.
 class SourceRadiance {
  public:
   SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {

@@ -14,7 +14,6 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -49,13 +48,9 @@ std::vector<double> largestSum(const SpectralField& a, const SpectralField& b) {
       });
 }
 
-// Counts, per thread, what a filter let through. A stage asks once per facet: the thread's
-// counters are found through a per-thread cache keyed by a never-reused filter id, not by a
-// lookup in the thread-specific table each time.
+// Counts, per thread, what a filter let through (a stage asks once per facet).
 class CountingFilter : public RayFilter {
  public:
-  CountingFilter() : id_(nextId_.fetch_add(1) + 1) {}
-
   FilterCounts counts() const {
     FilterCounts total;
     for (const FilterCounts& c : counts_) {
@@ -67,7 +62,7 @@ class CountingFilter : public RayFilter {
 
  protected:
   std::size_t counted(std::size_t selected, std::size_t count) const {
-    FilterCounts& c = localCounts();
+    FilterCounts& c = counts_.local();
     (selected > 0 ? c.facetsTraced : c.facetsSkipped) += 1;
     c.raysTraced += selected;
     c.raysSkipped += count - selected;
@@ -79,15 +74,6 @@ class CountingFilter : public RayFilter {
   }
 
  private:
-  FilterCounts& localCounts() const {
-    thread_local std::uint64_t cachedId = 0;
-    thread_local FilterCounts* cached = nullptr;
-    if (cachedId != id_) cachedId = id_, cached = &counts_.local();
-    return *cached;
-  }
-
-  static inline std::atomic<std::uint64_t> nextId_{0};
-  const std::uint64_t id_;
   mutable tbb::enumerable_thread_specific<FilterCounts> counts_;
 };
 

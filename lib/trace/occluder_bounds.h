@@ -46,9 +46,6 @@ class OccluderSet {
   const Box3f& box(int i) const { return boxes_[i]; }
   void add(const Box3f& box);
 
-  // Whether any facet lies above f's plane (exact, no budget; stops at the first found).
-  bool anyAbove(std::size_t f) const;
-
   // False only when the ray from `origin` along `direction` (t > 0) meets none of the boxes.
   bool mayBlock(const Vec3f& origin, const Vec3f& direction) const {
     std::uint8_t blocked = 0;
