@@ -102,6 +102,18 @@ TEST_CASE("generate: the same seed gives the same bytes, another seed another to
   CHECK(bytesOf(dir.path() / "a" / "wall.obj") != bytesOf(dir.path() / "c" / "wall.obj"));
 }
 
+TEST_CASE("generate: assets/scenes/town is what the generator writes for its README's command", "[generate]") {
+  // Reference: the committed asset (seed 1, 50 000 facets asked for, default options); a
+  // generator change that moves it must regenerate the asset too.
+  TempDirectory dir;
+  writeTownScene((dir.path() / "town").string(), optionsFor(50'000, 1));
+  const std::filesystem::path asset = std::filesystem::path(PLENOSCENE_ASSETS) / "scenes" / "town";
+  for (const std::string file : {"scene.json", "soil.obj", "grass.obj", "wall.obj", "roof.obj", "canopy.obj"}) {
+    INFO(file);
+    CHECK(bytesOf(dir.path() / "town" / file) == bytesOf(asset / file));
+  }
+}
+
 TEST_CASE("generate: the facet count is within 3 % of the target", "[generate]") {
   // Reference: the requested count.
   for (long target : {10'000L, 50'000L, 300'000L}) {
