@@ -3,12 +3,15 @@
 #include "atmosphere/gridded_sky.h"
 #include "core/direction.h"
 #include "core/error.h"
+#include "core/local_frame.h"
 #include "core/units.h"
 #include "scene_fixtures.h"
+#include "simulate/simulation.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 
 using namespace plenoscene;
@@ -168,4 +171,46 @@ TEST_CASE("GriddedSky: grid errors", "[gridded_sky]") {
   REQUIRE_THROWS_AS(GriddedSky({0, deg(90), deg(60)}, {0}, {{1}, {1}, {1}}), InputError);
   REQUIRE_THROWS_AS(GriddedSky({0, deg(90)}, {0, deg(360)}, {{1}, {1}, {1}, {1}}), InputError);
   REQUIRE_THROWS_AS(GriddedSky({0, deg(90)}, {0, deg(180)}, {{1}, {1}, {1}}), InputError);
+}
+
+TEST_CASE("GriddedSky: E_sky with occlusion equals the sum of radiance() over the visible nodes", "[gridded_sky]") {
+  // Reference: Σ_k w_k · V_k · Ls(ω_k), summed here direction by direction with the scalar
+  // GriddedSky::radiance() over the visibility bits the sky stage kept, against the
+  // accumulator's batched path (angles in one loop, compaction of the visible directions,
+  // repeated normals on the ground, new ones on the sphere). The default scene at a tenth of
+  // its facets: the built-in CIE sky, the sphere hiding part of the ground's sky and the
+  // ground part of the sphere's. Float output: 1e-6 relative.
+  json d = json::parse(std::ifstream(PLENOSCENE_ASSETS "/scenes/sphere-over-ground/scene.json"));
+  d["geometry"][0]["facets"] = 2000;
+  d["geometry"][1]["triangles"] = 600;
+  d["accuracy"]["background"] = {{"rays", 16}};
+  d["effects"]["shadows"] = "on";
+  d["effects"]["sky_view"] = "on";
+  const Scene scene = makeScene(d);
+  const RayTracer tracer(scene.mesh, scene.facets);
+  const IrradianceResult r = plenoscene::computeIrradiance(scene, tracer, false);
+  const SkyRadiance& sky = scene.atmosphere->sky();
+  std::size_t partlyHidden = 0;
+  for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+    const Vec3f& n = scene.facets.normal[f];
+    const LocalFrame frame = LocalFrame::fromNormal(Vec3d(n.x, n.y, n.z));
+    std::vector<double> sum(scene.grid.size(), 0.0);
+    std::size_t hidden = 0;
+    for (std::size_t k = 0; k < r.quadrature.size(); ++k) {
+      const Vec3d towardSky = frame.worldFromLocal(r.quadrature.localDirections[k]);
+      if (!sky.covers(towardSky)) continue;
+      if (!r.skyVisibility.visible(f, k)) {
+        ++hidden;
+        continue;
+      }
+      const std::vector<double> L = sky.radiance(towardSky);
+      for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += r.quadrature.weights[k] * L[c];
+    }
+    partlyHidden += hidden > 0;
+    for (std::size_t c = 0; c < sum.size(); ++c) {
+      INFO("facet " << f << ", channel " << c << ", hidden nodes " << hidden);
+      REQUIRE(r.E_sky.at(f, c) == Approx(sum[c]).epsilon(1e-6).margin(1e-12));
+    }
+  }
+  CHECK(partlyHidden > 100);  // the occluded case is exercised
 }
