@@ -1,9 +1,50 @@
-# libplenoscene: one folder per stage of the pipeline (docs/design.md).
-file(GLOB_RECURSE PLENOSCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(plenoscene STATIC ${PLENOSCENE_SOURCES})
-target_include_directories(plenoscene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(plenoscene PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(plenoscene
-  PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb
-  PRIVATE embree tinyobjloader::tinyobjloader PkgConfig::CAIRO PNG::PNG PkgConfig::HEALPIX OpenVDB::openvdb
-          OpenEXR::OpenEXR GDAL::GDAL)
+# The library in layers, one static library per folder (docs/design.md draws them).
+# A layer may include the headers of the layers it names after LAYERS and of theirs, never
+# of any other: scripts/check_layers.py reads the calls below and checks every #include
+# (ctest runs it as `layers`).
+#
+#   plenoscene_layer(<folder> LAYERS <lower layers> PUBLIC <libraries> PRIVATE <libraries>)
+function(plenoscene_layer name)
+  cmake_parse_arguments(LAYER "" "" "LAYERS;PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(plenoscene_${name} STATIC ${sources})
+  add_library(plenoscene::${name} ALIAS plenoscene_${name})
+  target_include_directories(plenoscene_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  list(TRANSFORM LAYER_LAYERS PREPEND plenoscene_)
+  target_link_libraries(plenoscene_${name} PUBLIC ${LAYER_LAYERS} ${LAYER_PUBLIC} PRIVATE ${LAYER_PRIVATE})
+  set(PLENOSCENE_LAYERS ${PLENOSCENE_LAYERS} plenoscene_${name} PARENT_SCOPE)
+endfunction()
+
+# Units, spectra, frames, quadrature, the JSON reader, errors, progress.
+plenoscene_layer(core PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
+target_compile_definitions(plenoscene_core PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
+# Files and formats every layer writes: atomic files, CSV, PNG, images (OpenEXR, GDAL).
+plenoscene_layer(io LAYERS core PRIVATE PkgConfig::CAIRO PNG::PNG OpenEXR::OpenEXR GDAL::GDAL)
+# Surface reflectance models (BRF) and materials.
+plenoscene_layer(reflectance LAYERS core)
+# Sun, sky radiance and the path terms of formula (14).
+plenoscene_layer(atmosphere LAYERS core io PRIVATE PkgConfig::CAIRO)
+# The store format: lightfield.vdb written and read with OpenVDB alone.
+plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::HEALPIX)
+# Sensor queries (14) from a store: no mesh, no ray tracer, no irradiance stage.
+plenoscene_layer(query LAYERS core io atmosphere reflectance lightfield)
+# The scene: file reader, meshes, facets, effects settings.
+plenoscene_layer(scene LAYERS core io atmosphere reflectance PRIVATE tinyobjloader::tinyobjloader)
+# Rays (Embree) and the occluder bounds.
+plenoscene_layer(trace LAYERS core scene PRIVATE embree)
+# Formulas (2)-(12): direct, sky and background irradiance.
+plenoscene_layer(irradiance LAYERS core atmosphere reflectance scene trace)
+# Formula (13): outgoing radiance toward any direction.
+plenoscene_layer(radiance LAYERS core reflectance scene irradiance)
+# Building the store: facets binned into voxels, lobes fitted, their error measured.
+plenoscene_layer(store LAYERS core lightfield scene radiance)
+# The pipeline of a run: effects planner, stages, facets.ply, previews, report.json.
+plenoscene_layer(simulate LAYERS core io atmosphere scene trace irradiance radiance lightfield store
+                 PRIVATE PkgConfig::CAIRO)
+# `plenoscene study`: sweeps of each method's error against its cost.
+plenoscene_layer(study LAYERS core io scene trace irradiance radiance lightfield store simulate
+                 PRIVATE PkgConfig::CAIRO)
+# `plenoscene generate`: the procedural town.
+plenoscene_layer(generate LAYERS core io scene)
+
+set(PLENOSCENE_LAYERS ${PLENOSCENE_LAYERS} PARENT_SCOPE)

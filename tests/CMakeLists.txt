@@ -1,7 +1,18 @@
 include(Catch)
 file(GLOB PLENOSCENE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(plenoscene_tests ${PLENOSCENE_TESTS})
-target_link_libraries(plenoscene_tests PRIVATE plenoscene Catch2::Catch2WithMain OpenVDB::openvdb
+target_link_libraries(plenoscene_tests PRIVATE ${PLENOSCENE_LAYERS} Catch2::Catch2WithMain OpenVDB::openvdb
   OpenEXR::OpenEXR GDAL::GDAL PNG::PNG)
 target_compile_definitions(plenoscene_tests PRIVATE PLENOSCENE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 catch_discover_tests(plenoscene_tests)
+
+# No file includes a header of a layer its own does not depend on (lib/CMakeLists.txt).
+add_test(NAME layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR}/lib)
+add_test(NAME layers_rejects_upward_include
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/layers/lib)
+set_tests_properties(layers_rejects_upward_include PROPERTIES PASS_REGULAR_EXPRESSION "layer 'low' includes a header of layer 'high'")
+# The query side links neither Embree nor a stage of the simulation.
+add_test(NAME query_link_closure
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_link_closure.py ${PROJECT_SOURCE_DIR} plenoscene_query
+                 embree plenoscene_trace plenoscene_irradiance plenoscene_radiance plenoscene_scene
+                 plenoscene_store plenoscene_simulate)

@@ -4,8 +4,8 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "query_fixture.h"
-#include "sensor/orthographic_camera.h"
-#include "sensor/pinhole_camera.h"
+#include "query/orthographic_camera.h"
+#include "query/pinhole_camera.h"
 
 #include <catch2/catch.hpp>
 

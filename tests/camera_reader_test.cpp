@@ -5,7 +5,7 @@
 #include "core/units.h"
 #include "input_error_message.h"
 #include "query_fixture.h"
-#include "sensor/camera_reader.h"
+#include "query/camera_reader.h"
 
 #include <catch2/catch.hpp>
 

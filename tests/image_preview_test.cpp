@@ -1,10 +1,10 @@
 // Colour of the PNG previews against published colorimetry: the CIE 1931 2° observer
 // (CIE 015:2018; CIE S 014-1), its spectrum locus, illuminant E, sRGB (IEC 61966-2-1:1999)
 // and the viridis colour map's published stops; PNGs are read back with libpng.
-#include "output/cie1931_table.h"
-#include "output/image_preview.h"
-#include "output/srgb.h"
-#include "output/tristimulus.h"
+#include "io/cie1931_table.h"
+#include "io/image_preview.h"
+#include "io/srgb.h"
+#include "io/tristimulus.h"
 
 #include "scene_fixtures.h"
 

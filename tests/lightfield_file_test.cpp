@@ -4,8 +4,8 @@
 // give the same bytes apart from the file's random UUID.
 #include "openvdb_direct.h"
 #include "simulated_scene.h"
-#include "store/lightfield_file.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/lightfield_file.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
 

@@ -7,8 +7,8 @@
 #include "radiance/outgoing_radiance.h"
 #include "simulate/simulation.h"
 #include "simulated_scene.h"
-#include "store/lightfield_store.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/lightfield_store.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>

@@ -7,10 +7,10 @@
 #include "core/units.h"
 #include "radiance/outgoing_radiance.h"
 #include "simulated_scene.h"
-#include "store/healpix_basis.h"
+#include "lightfield/healpix_basis.h"
 #include "store/lobe_error.h"
-#include "store/spherical_harmonics_basis.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/spherical_harmonics_basis.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 #include "atmosphere/atmosphere_reader.h"
 #include "core/units.h"
 #include "scene_fixtures.h"
-#include "sensor/path_term_table.h"
+#include "query/path_term_table.h"
 
 #include <catch2/catch.hpp>
 

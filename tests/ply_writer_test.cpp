@@ -1,6 +1,6 @@
 // facets.ply against the PLY format (Turk 1994, as MeshLab and CloudCompare read it):
 // the header declares what follows, and the binary body has exactly the declared size.
-#include "output/ply_writer.h"
+#include "simulate/ply_writer.h"
 #include "scene_fixtures.h"
 
 #include <catch2/catch.hpp>

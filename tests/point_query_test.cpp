@@ -2,11 +2,11 @@
 // References: the engine's per-ray results (at_sensor_radiance_test checks those against
 // the atmosphere and the mesh), the input values written back, and the messages' contract
 // (file, line, column).
-#include "atmosphere/csv_table.h"
+#include "io/csv_table.h"
 #include "core/units.h"
 #include "input_error_message.h"
 #include "query_fixture.h"
-#include "sensor/point_query.h"
+#include "query/point_query.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>

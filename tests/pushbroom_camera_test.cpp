@@ -5,8 +5,8 @@
 #include "core/units.h"
 #include "input_error_message.h"
 #include "query_fixture.h"
-#include "sensor/image_query.h"
-#include "sensor/pushbroom_camera.h"
+#include "query/image_query.h"
+#include "query/pushbroom_camera.h"
 
 #include <catch2/catch.hpp>
 

@@ -5,12 +5,12 @@
 #pragma once
 
 #include "atmosphere/embedded_atmosphere.h"
-#include "sensor/at_sensor_radiance.h"
-#include "sensor/store_atmosphere.h"
+#include "query/at_sensor_radiance.h"
+#include "query/store_atmosphere.h"
 #include "simulated_scene.h"
-#include "store/lightfield_file.h"
+#include "lightfield/lightfield_file.h"
 #include "store/lobe_error.h"
-#include "store/voxel_lobes.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <memory>
 

@@ -1,7 +1,7 @@
 // ENVI and GeoTIFF outputs read back with GDAL and, for ENVI, from the header text and the
 // raw .img bytes themselves (ENVI header format: L3Harris "ENVI Header Files" reference;
 // band-interleaved-by-pixel little-endian float32 = data type 4, byte order 0).
-#include "output/raster_writer.h"
+#include "io/raster_writer.h"
 
 #include "core/error.h"
 #include "scene_fixtures.h"

@@ -2,7 +2,7 @@
 // "An OpenEXR Layout for Spectral Images" §3: emissive channels S0.<value><prefix><unit>
 // with a comma as decimal separator, string attributes spectralLayoutVersion = "1.0" and
 // emissiveUnits = "W.m^-2.sr^-1"; read back with OpenEXR's own reader (not our code).
-#include "output/spectral_exr_writer.h"
+#include "io/spectral_exr_writer.h"
 
 #include "core/error.h"
 #include "scene_fixtures.h"

@@ -5,7 +5,7 @@
 // holding the characters ENVI headers cannot ('{', '}', '='). Not a test file itself.
 #pragma once
 
-#include "output/spectral_image.h"
+#include "io/spectral_image.h"
 
 #include <cmath>
 #include <limits>

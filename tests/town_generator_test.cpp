@@ -3,7 +3,7 @@
 // the areas of the primitives the layout describes (closed-form areas computed here), a
 // flat sports ground, the embedded albedo tables against their CSV sources, and a small
 // generated scene through every stage of simulate with finite results.
-#include "atmosphere/csv_table.h"
+#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "generate/surface_spectra.h"
@@ -11,8 +11,8 @@
 #include "irradiance/background_irradiance.h"
 #include "radiance/outgoing_radiance.h"
 #include "scene_fixtures.h"
-#include "store/spherical_harmonics_basis.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/spherical_harmonics_basis.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
 

@@ -4,8 +4,8 @@
 // by facet (each facet's Lo weighted by its projected area), and towardSum against the sum
 // of the facets' own toward().
 #include "simulated_scene.h"
-#include "store/healpix_basis.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/healpix_basis.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
 

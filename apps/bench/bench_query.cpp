@@ -10,10 +10,10 @@
 // Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
 #include "core/units.h"
 #include "core/wall_clock.h"
-#include "sensor/image_query.h"
-#include "sensor/pinhole_camera.h"
-#include "sensor/point_query.h"
-#include "sensor/store_atmosphere.h"
+#include "query/image_query.h"
+#include "query/pinhole_camera.h"
+#include "query/point_query.h"
+#include "query/store_atmosphere.h"
 #include "simulate/simulation.h"
 
 #include <fmt/format.h>

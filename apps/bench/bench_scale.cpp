@@ -15,7 +15,7 @@
 #include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_rays.h"
-#include "output/png_writer.h"
+#include "io/png_writer.h"
 #include "simulate/effects_planner.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"

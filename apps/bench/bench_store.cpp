@@ -7,10 +7,10 @@
 // are the fastest of --repeat runs. Not a test: times depend on the machine.
 #include "core/wall_clock.h"
 #include "simulate/simulation.h"
-#include "store/lightfield_file.h"
-#include "store/lightfield_store.h"
+#include "lightfield/lightfield_file.h"
+#include "lightfield/lightfield_store.h"
 #include "store/lobe_error.h"
-#include "store/voxel_lobes.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

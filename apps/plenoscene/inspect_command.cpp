@@ -5,7 +5,7 @@
 
 #include "core/direction.h"
 #include "core/units.h"
-#include "store/lightfield_store.h"
+#include "lightfield/lightfield_store.h"
 
 #include <fmt/format.h>
 

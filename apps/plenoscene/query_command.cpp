@@ -5,13 +5,13 @@
 #include "commands.h"
 
 #include "core/error.h"
-#include "output/image_preview.h"
-#include "output/raster_writer.h"
-#include "output/spectral_exr_writer.h"
-#include "sensor/camera_reader.h"
-#include "sensor/image_query.h"
-#include "sensor/point_query.h"
-#include "sensor/store_atmosphere.h"
+#include "io/image_preview.h"
+#include "io/raster_writer.h"
+#include "io/spectral_exr_writer.h"
+#include "query/camera_reader.h"
+#include "query/image_query.h"
+#include "query/point_query.h"
+#include "query/store_atmosphere.h"
 
 #include <fmt/format.h>
 

@@ -2,9 +2,9 @@
 
 #include "core/quadrature.h"
 #include "core/units.h"
-#include "output/atomic_file.h"
-#include "output/colormap.h"
-#include "output/png_writer.h"
+#include "io/atomic_file.h"
+#include "io/colormap.h"
+#include "io/png_writer.h"
 
 #include <cairo.h>
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "atmosphere/embedded_atmosphere.h"
 
 #include "atmosphere/atmosphere_reader.h"
-#include "atmosphere/csv_table.h"
+#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/json_reader.h"
 

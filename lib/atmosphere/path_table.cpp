@@ -1,6 +1,6 @@
 #include "atmosphere/path_table.h"
 
-#include "atmosphere/csv_table.h"
+#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"

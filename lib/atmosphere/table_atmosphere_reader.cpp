@@ -1,7 +1,7 @@
 #include "atmosphere/table_atmosphere_reader.h"
 
 #include "atmosphere/builtin_tables.h"
-#include "atmosphere/csv_table.h"
+#include "io/csv_table.h"
 #include "atmosphere/gridded_sky.h"
 #include "atmosphere/isotropic_sky.h"
 #include "atmosphere/libradtran_output.h"

@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "generate/obj_writer.h"
 #include "generate/surface_spectra.h"
-#include "output/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fmt/format.h>
 

@@ -1,10 +1,11 @@
 #include "simulate/report.h"
 
+#include "trace/ray_tracer.h"
+
 #include "core/process_usage.h"
 #include "core/units.h"
 
 #include <cairo.h>
-#include <embree3/rtcore_config.h>
 #include <tbb/info.h>
 #include <tbb/version.h>
 
@@ -70,7 +71,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   nlohmann::json r;
   // Format 2: "effects" is the effects planner's list (docs/scene-format.md §8c), no longer an object.
   r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 2}};
-  r["libraries"] = {{"embree", RTC_VERSION_STRING},
+  r["libraries"] = {{"embree", RayTracer::embreeVersion()},
                     {"tbb", TBB_VERSION_STRING},
                     {"cairo", cairo_version_string()},
                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +

@@ -3,7 +3,7 @@
 // direct evaluation of formula (13) on the voxel's facets.
 #pragma once
 
-#include "store/voxel_lobes.h"
+#include "store/voxel_lobe_builder.h"
 
 namespace plenoscene {
 

@@ -1,7 +1,7 @@
 #include "study/log_log_plot.h"
 
 #include "core/units.h"
-#include "output/png_writer.h"
+#include "io/png_writer.h"
 
 #include <cairo.h>
 #include <fmt/format.h>

@@ -3,9 +3,9 @@
 #include "core/local_frame.h"
 #include "core/units.h"
 #include "core/wall_clock.h"
-#include "store/lightfield_file.h"
-#include "store/lightfield_store.h"
-#include "store/voxel_lobes.h"
+#include "lightfield/lightfield_file.h"
+#include "lightfield/lightfield_store.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <fmt/format.h>
 

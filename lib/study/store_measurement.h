@@ -5,7 +5,7 @@
 // unblocked), against a direct evaluation of formula (13) on the facet itself.
 #pragma once
 
-#include "store/lobe_basis.h"
+#include "lightfield/lobe_basis.h"
 #include "store/lobe_error.h"
 #include "study/study_context.h"
 #include "study/sweep_rows.h"

@@ -1,6 +1,6 @@
 #include "study/study.h"
 
-#include "output/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fmt/format.h>
 

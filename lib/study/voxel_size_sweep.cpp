@@ -1,7 +1,7 @@
 #include "study/voxel_size_sweep.h"
 
 #include "core/progress.h"
-#include "store/voxel_lobes.h"
+#include "store/voxel_lobe_builder.h"
 
 #include <fmt/format.h>
 

@@ -76,6 +76,8 @@ void traceOcclusion(RTCScene scene, std::size_t count, std::uint8_t* occluded, O
 
 const char* nameOf(BuildQuality quality) { return quality == BuildQuality::High ? "high" : "medium"; }
 
+const char* RayTracer::embreeVersion() { return RTC_VERSION_STRING; }
+
 BuildQuality RayTracer::qualityFor(std::size_t) { return BuildQuality::High; }
 
 RayTracer::RayTracer(const LocalMesh& mesh, const FacetTable& facets, BuildQuality quality)

@@ -20,6 +20,8 @@ class RayTracer {
  public:
   // The build for a scene of `triangles` facets (docs/performance.md).
   static BuildQuality qualityFor(std::size_t triangles);
+  // The version of the Embree library the tracer was built with.
+  static const char* embreeVersion();
 
   // Degenerate facets are left out of the Embree scene.
   RayTracer(const LocalMesh& mesh, const FacetTable& facets) : RayTracer(mesh, facets, qualityFor(facets.size())) {}

@@ -1,0 +1,33 @@
+// A PNG preview of an at-sensor image, for eyes, not for numbers (docs/image-formats.md):
+// - true colour when the wavelengths cover the visible (see previewColouring): the spectrum
+//   → CIE 1931 XYZ (output/tristimulus.h) → linear sRGB, exposed so that the 99th percentile
+//   of Y over the pixels that saw a surface maps to 1, clipped per channel, sRGB-encoded;
+// - otherwise false colour: red, green, blue from the last, the middle ((n − 1)/2, rounded
+//   down) and the first channel, each scaled so its 99th percentile maps to 1, sRGB-encoded;
+//   a single channel through viridis (output/colormap.h), its 99th percentile at the top.
+// Pixels that saw no surface are drawn in kPreviewMaskColour and left out of the exposure.
+#pragma once
+
+#include "core/spectral_grid.h"
+#include "io/spectral_image.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace plenoscene {
+
+constexpr std::array<std::uint8_t, 3> kPreviewMaskColour = {255, 0, 255};  // magenta: no natural scene has it
+
+enum class PreviewColouring { TrueColour, FalseColour, SingleChannel };
+
+// True colour when the channel centres reach 450 nm and 650 nm and no two neighbouring
+// centres around that range are more than 50 nm apart (a 10 nm grid over 400–700 nm is
+// true colour; bands at 450, 550, 650 nm are false colour). Beyond the first and the last
+// channel the spectrum is taken as constant, so what matters is the 450–650 nm core,
+// where ȳ holds 98 % of its integral.
+PreviewColouring previewColouring(const SpectralGrid& grid);
+
+void writeImagePreviewPng(const std::string& path, const SpectralImage& image);
+
+}  // namespace plenoscene

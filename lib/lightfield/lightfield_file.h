@@ -1,0 +1,41 @@
+// lightfield.vdb: the light-field store as one OpenVDB file of standard FloatGrids that
+// stock tools (vdb_print, Houdini, Blender) open. docs/store-format.md describes it:
+//   surface_area             m², facet area in each active voxel (the topology)
+//   A_<k>                    m², coefficient k of the projected-area lobe
+//   L_<label>_<k>            W m-2 sr-1 nm-1, coefficient k of the radiance lobe of channel <label>
+// and file metadata: plenoscene_format_version, units, wavelengths, basis and order,
+// voxel size, the geo-referencing origin, sun, atmosphere and the producing settings.
+#pragma once
+
+#include "core/spectral_grid.h"
+#include "lightfield/voxel_lobes.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace plenoscene {
+
+// 2: adds `atmosphere_model`, what rebuilds the scene's sun and atmosphere (a query needs it).
+inline constexpr int kStoreFormatVersion = 2;
+
+struct StoreDescription {
+  SpectralGrid grid;
+  std::string basis;
+  int order = 0;
+  Vec3d origin_m;
+  std::string crs;
+  double sunZenith_deg = 0;
+  double sunAzimuth_deg = 0;
+  std::string atmosphere;
+  // {"sun": …, "atmosphere": …, "files": {name: text}}: the scene's objects with the files
+  // they name carried along (atmosphere/embedded_atmosphere.h); null in format-1 stores.
+  nlohmann::json atmosphereModel;
+  nlohmann::json settings;  // what produced it (scene file, accuracy settings), as JSON text in the file
+  bool halfFloats = false;
+};
+
+// Writes through a temporary file renamed when complete.
+void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& description);
+
+}  // namespace plenoscene

@@ -1,0 +1,147 @@
+#include "query/at_sensor_radiance.h"
+
+#include "core/progress.h"
+#include "core/wall_clock.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <memory>
+
+namespace plenoscene {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Runs work(index) for every ray, in tiles of 16 rows × 16 columns of the ray set.
+template <class Work>
+void forEachRayInTiles(const RaySet& rays, Work&& work) {
+  const std::size_t columnsPerTile = rays.height() == 1 ? 256 : 16;
+  tbb::parallel_for(tbb::blocked_range2d<std::size_t>(0, rays.height(), 16, 0, rays.width(), columnsPerTile),
+                    [&](const tbb::blocked_range2d<std::size_t>& tile) {
+                      for (std::size_t row = tile.rows().begin(); row < tile.rows().end(); ++row) {
+                        for (std::size_t column = tile.cols().begin(); column < tile.cols().end(); ++column) {
+                          work(row * rays.width() + column);
+                        }
+                      }
+                    });
+}
+
+}  // namespace
+
+QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays, bool keepParts, RayRadiance& out) {
+  const LightFieldStore& store = *query.store;
+  const Atmosphere& atmosphere = *query.atmosphere;
+  const std::size_t n = rays.size(), C = query.channels.size();
+  QueryTimes times;
+  times.rays = n;
+  out.L_sensor.assign(n * C, 0.f);
+  out.seen.assign(n, Seen::Nothing);
+  out.distance_m.assign(n, 0.0);
+  out.voxel.assign(n, {0, 0, 0});
+  std::vector<std::int64_t> voxelOfRay(n, -1);
+
+  // 1. The first surface voxel along every ray.
+  auto start = Clock::now();
+  {
+    tbb::enumerable_thread_specific<LightFieldStore::Accessor> accessors([&] { return store.accessor(); });
+    Progress progress("query: marching rays", n, query.showProgress && n >= 1'000'000);
+    forEachRayInTiles(rays, [&](std::size_t i) {
+      const SensorRay ray = rays.ray(i);
+      const auto hit = accessors.local().firstSurface(ray.origin_m, ray.direction);
+      if (hit) {
+        voxelOfRay[i] = static_cast<std::int64_t>(hit->voxel);
+        out.distance_m[i] = hit->distance_m;
+        out.voxel[i] = hit->ijk;
+      }
+      if (i % 4096 == 0) progress.add(4096);
+    });
+  }
+  times.marching_s = secondsSince(start);
+
+  // 2. Lo toward the sensor for surface rays; the sky for rays going up.
+  start = Clock::now();
+  {
+    tbb::enumerable_thread_specific<LightFieldStore::Accessor> accessors([&] { return store.accessor(); });
+    tbb::enumerable_thread_specific<std::unique_ptr<SkyAccumulator>> skies(
+        [&] { return atmosphere.sky().makeAccumulator(); });
+    tbb::enumerable_thread_specific<std::vector<double>> scratch(
+        [&] { return std::vector<double>(std::max(C, atmosphere.extraterrestrialIrradiance().size())); });
+    tbb::enumerable_thread_specific<std::vector<float>> skyScratch(
+        [&] { return std::vector<float>(atmosphere.extraterrestrialIrradiance().size()); });
+    forEachRayInTiles(rays, [&](std::size_t i) {
+      const SensorRay ray = rays.ray(i);
+      float* L = &out.L_sensor[i * C];
+      if (voxelOfRay[i] >= 0) {
+        std::vector<double>& Lo = scratch.local();
+        const bool front = accessors.local().radianceOfVoxel(static_cast<std::size_t>(voxelOfRay[i]), -ray.direction,
+                                                             query.channels.data(), C, Lo.data());
+        out.seen[i] = front ? Seen::Surface : Seen::SurfaceFromBehind;
+        for (std::size_t c = 0; c < C; ++c) L[c] = front ? static_cast<float>(Lo[c]) : 0.f;
+      } else if (ray.direction.z > 0 && atmosphere.sky().covers(ray.direction)) {
+        // The sky radiance toward the ray's direction: one node of weight 1, not occluded.
+        const double one = 1;
+        const std::uint8_t open = 0;
+        SkyAccumulator& sky = *skies.local();
+        sky.addVisible(&ray.direction, &one, &open, 1);
+        std::vector<float>& Ls = skyScratch.local();
+        sky.finish(Ls.data());
+        for (std::size_t c = 0; c < C; ++c) L[c] = Ls[query.channels[c]];
+        out.seen[i] = Seen::Sky;
+      }
+    });
+  }
+  if (keepParts) {
+    out.Lo = out.L_sensor;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (out.seen[i] == Seen::Sky) std::fill_n(&out.Lo[i * C], C, 0.f);
+    }
+    out.tau_u.assign(n * C, 0.f);
+    out.L_path.assign(n * C, 0.f);
+  }
+  times.lobes_s = secondsSince(start);
+
+  // 3. τu and L_path per surface ray from a table built for this query's paths.
+  std::vector<std::size_t> surfaceRays;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (voxelOfRay[i] >= 0) surfaceRays.push_back(i);
+  }
+  times.surfaceRays = surfaceRays.size();
+  for (const Seen s : out.seen) times.skyRays += s == Seen::Sky;
+  const auto pathOf = [&](std::size_t i) {
+    const SensorRay ray = rays.ray(i);
+    const Vec3d surface = ray.origin_m + ray.direction * out.distance_m[i];
+    return PathGeometry{surface, rays.sensorFor(ray, surface)};
+  };
+  start = Clock::now();
+  const PathTermTable table(atmosphere, Vec3d(0, 0, store.description().origin_m.z), surfaceRays.size(),
+                            [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels,
+                            query.pathTolerance);
+  times.pathTable_s = secondsSince(start);
+  times.pathTable = table.quality();
+  start = Clock::now();
+  tbb::enumerable_thread_specific<std::vector<double>> terms([&] { return std::vector<double>(2 * C); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, surfaceRays.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<double>& t = terms.local();
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const std::size_t i = surfaceRays[k];
+      const PathGeometry path = pathOf(i);
+      table.at(path, t.data(), t.data() + C);
+      out.distance_m[i] = (path.sensor_m - path.surface_m).length();
+      float* L = &out.L_sensor[i * C];
+      for (std::size_t c = 0; c < C; ++c) {
+        L[c] = static_cast<float>(L[c] * t[c] + t[C + c]);  // (14)
+        if (keepParts) {
+          out.tau_u[i * C + c] = static_cast<float>(t[c]);
+          out.L_path[i * C + c] = static_cast<float>(t[C + c]);
+        }
+      }
+    }
+  });
+  times.pathTerms_s = secondsSince(start);
+  return times;
+}
+
+}  // namespace plenoscene

@@ -1,0 +1,62 @@
+// Formula (14) for every ray of a ray set, from the light-field store alone:
+//   L_sensor = Lo·τu + L_path,
+// with Lo the lobe of the first surface voxel along the ray toward the sensor, and τu,
+// L_path of the path from the voxel's entry point to the sensor (tabulated per query,
+// path_term_table.h). A ray that meets no surface voxel sees the sky when it goes up (the
+// atmosphere's downwelling sky radiance toward that direction, no path terms), and
+// otherwise nothing: L = 0, the mask value. A voxel seen from behind or edge-on (a
+// projected area ≤ 1 % of its facet area toward the sensor) stops the ray too: surfaces
+// are opaque and facets emit from their front side only, so Lo = 0 there and the sensor
+// sees the path radiance alone. Rays run in parallel over tiles of 16 × 16 (TBB).
+#pragma once
+
+#include "atmosphere/atmosphere.h"
+#include "query/path_term_table.h"
+#include "query/ray_set.h"
+#include "lightfield/lightfield_store.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plenoscene {
+
+// What a query reads: the store, the atmosphere rebuilt from it, the channels asked for.
+struct SensorQuery {
+  const LightFieldStore* store = nullptr;
+  const Atmosphere* atmosphere = nullptr;
+  std::vector<std::size_t> channels;  // store channels, in output order
+  double pathTolerance = 1e-4;        // largest relative error of the tabulated τu and L_path
+  bool showProgress = false;
+};
+
+enum class Seen : std::uint8_t {
+  Nothing = 0,            // went down (or sideways) and met no surface: mask value 0
+  Surface = 1,            // a surface voxel, seen from its front
+  SurfaceFromBehind = 2,  // a surface voxel seen from behind or edge-on: Lo = 0
+  Sky = 3,                // went up and met no surface: sky radiance
+};
+
+// Per ray; arrays of rays × channels are [ray · channels + channel].
+struct RayRadiance {
+  std::vector<float> L_sensor;          // W m-2 sr-1 nm-1
+  std::vector<float> Lo, tau_u, L_path;  // filled only with keepParts
+  std::vector<Seen> seen;
+  std::vector<double> distance_m;       // sensor to the surface point (0 without a surface)
+  std::vector<LightFieldStore::VoxelCoord> voxel;  // the surface voxel ({0, 0, 0} without one)
+};
+
+struct QueryTimes {
+  double marching_s = 0;   // first surface voxel of every ray
+  double lobes_s = 0;      // Lo toward the sensor, and the sky
+  double pathTable_s = 0;  // tabulating τu and L_path (direct atmosphere calls)
+  double pathTerms_s = 0;  // applying (14) per ray from the table
+  std::size_t rays = 0, surfaceRays = 0, skyRays = 0;
+  PathTableQuality pathTable;
+};
+
+// The atmosphere sees local points plus (0, 0, origin_m.z): its surface altitude is that of
+// world z = 0, and horizontal offsets do not matter to a horizontally uniform atmosphere
+// (its spherical Earth is then tangent at the store's origin rather than at world 0).
+QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays, bool keepParts, RayRadiance& out);
+
+}  // namespace plenoscene

@@ -1,0 +1,21 @@
+// An at-sensor image (formula 14) of a camera from the light-field store: one pixel per
+// ray of the camera, L_sensor per channel, surfaceSeen = 1 where the ray met a surface
+// voxel (front or back), and for orthographic views the geo-reference of the pixel grid.
+// Sky pixels hold the sky radiance; pixels that see nothing hold the mask value 0.
+#pragma once
+
+#include "io/spectral_image.h"
+#include "query/at_sensor_radiance.h"
+
+#include <optional>
+
+namespace plenoscene {
+
+SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, const std::optional<GeoReference>& geo,
+                                QueryTimes* times = nullptr);
+
+// The query's provenance for the outputs' metadata: units, conventions, the path-term
+// tabulation and its measured error.
+nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const QueryTimes& times);
+
+}  // namespace plenoscene

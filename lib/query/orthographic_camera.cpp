@@ -1,0 +1,62 @@
+#include "query/orthographic_camera.h"
+
+#include "core/error.h"
+#include "core/units.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace plenoscene {
+
+OrthographicCamera::OrthographicCamera(const OrthographicSettings& s, double marchFrom_m)
+    : s_(s), marchFrom_m_(marchFrom_m) {
+  if (!(s.groundSampleDistance_m > 0)) throw InputError("orthographic camera: the ground sample distance must be > 0");
+  if (!(s.east_m > s.west_m && s.north_m > s.south_m)) {
+    throw InputError("orthographic camera: the footprint needs east > west and north > south");
+  }
+  if (!(s.viewZenith_rad >= 0 && s.viewZenith_rad < radiansFromDegrees(89))) {
+    throw InputError("orthographic camera: the view zenith must be in [0, 89) degrees");
+  }
+  const double columns = std::ceil((s.east_m - s.west_m) / s.groundSampleDistance_m - 1e-9);
+  const double rows = std::ceil((s.north_m - s.south_m) / s.groundSampleDistance_m - 1e-9);
+  if (columns * rows > 1e9) throw InputError(fmt::format("orthographic camera: {} × {} pixels is too many", columns, rows));
+  width_ = static_cast<std::size_t>(columns);
+  height_ = static_cast<std::size_t>(rows);
+  toSensor_ = directionFromAngles(s.viewZenith_rad, s.viewAzimuth_rad);
+}
+
+SensorRay OrthographicCamera::ray(std::size_t index) const {
+  const double column = static_cast<double>(index % width_) + 0.5, row = static_cast<double>(index / width_) + 0.5;
+  const Vec3d ground(s_.west_m + column * s_.groundSampleDistance_m, s_.north_m - row * s_.groundSampleDistance_m,
+                     s_.groundZ_m);
+  return {ground + toSensor_ * marchFrom_m_, -toSensor_};
+}
+
+Vec3d OrthographicCamera::sensorFor(const SensorRay&, const Vec3d& surface) const {
+  if (s_.sensor == OrthographicSettings::Sensor::AtDistance) return surface + toSensor_ * s_.sensorDistance_m;
+  return surface + toSensor_ * ((s_.sensorAltitude_m - surface.z) / toSensor_.z);
+}
+
+GeoReference OrthographicCamera::geoReference(const Vec3d& origin_m, const std::string& crs) const {
+  return {s_.west_m + origin_m.x, s_.north_m + origin_m.y, s_.groundSampleDistance_m, s_.groundSampleDistance_m, crs};
+}
+
+nlohmann::json OrthographicCamera::describe() const {
+  nlohmann::json d{{"model", "orthographic"},
+                   {"view_zenith_deg", degreesFromRadians(s_.viewZenith_rad)},
+                   {"view_azimuth_deg", degreesFromRadians(s_.viewAzimuth_rad)},
+                   {"footprint_local_m", {s_.west_m, s_.south_m, s_.east_m, s_.north_m}},
+                   {"ground_z_local_m", s_.groundZ_m},
+                   {"ground_sample_distance_m", s_.groundSampleDistance_m},
+                   {"width", width_},
+                   {"height", height_}};
+  if (s_.sensor == OrthographicSettings::Sensor::AtDistance) {
+    d["sensor_distance_m"] = s_.sensorDistance_m;
+  } else {
+    d["sensor_altitude_local_m"] = s_.sensorAltitude_m;
+  }
+  return d;
+}
+
+}  // namespace plenoscene

@@ -1,0 +1,40 @@
+#include "query/pinhole_camera.h"
+
+#include "core/error.h"
+#include "core/units.h"
+
+#include <cmath>
+
+namespace plenoscene {
+
+PinholeCamera::PinholeCamera(const PinholeSettings& s) : s_(s) {
+  const Vec3d view = s.lookAt_m - s.position_m;
+  if (!(view.length() > 0)) throw InputError("pinhole camera: look_at_m is the position itself");
+  forward_ = view.normalized();
+  const Vec3d across = forward_ % s.up;
+  if (!(across.length() > 1e-9 * s.up.length())) throw InputError("pinhole camera: up_m is parallel to the view direction");
+  right_ = across.normalized();
+  up_ = right_ % forward_;
+  if (!(s.verticalFov_rad > 0 && s.verticalFov_rad < kPi)) throw InputError("pinhole camera: the field of view must be in (0, 180) degrees");
+  if (s.width < 1 || s.height < 1) throw InputError("pinhole camera: the image needs at least one pixel");
+  halfHeight_ = std::tan(s.verticalFov_rad / 2);
+}
+
+SensorRay PinholeCamera::ray(std::size_t index) const {
+  const double column = static_cast<double>(index % width()) + 0.5, row = static_cast<double>(index / width()) + 0.5;
+  const double pixel = 2 * halfHeight_ / s_.height;  // square pixels
+  const double x = (column - 0.5 * s_.width) * pixel, y = (0.5 * s_.height - row) * pixel;
+  return {s_.position_m, (forward_ + right_ * x + up_ * y).normalized()};
+}
+
+nlohmann::json PinholeCamera::describe() const {
+  return {{"model", "pinhole"},
+          {"position_local_m", {s_.position_m.x, s_.position_m.y, s_.position_m.z}},
+          {"look_at_local_m", {s_.lookAt_m.x, s_.lookAt_m.y, s_.lookAt_m.z}},
+          {"up", {up_.x, up_.y, up_.z}},
+          {"vertical_fov_deg", degreesFromRadians(s_.verticalFov_rad)},
+          {"width", s_.width},
+          {"height", s_.height}};
+}
+
+}  // namespace plenoscene
