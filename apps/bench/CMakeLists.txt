@@ -2,10 +2,10 @@ add_executable(bench_direct_sky bench_direct_sky.cpp)
 target_link_libraries(bench_direct_sky PRIVATE plenoscene_simulate embree)
 
 add_executable(bench_background bench_background.cpp)
-target_link_libraries(bench_background PRIVATE plenoscene_simulate)
+target_link_libraries(bench_background PRIVATE plenoscene_study)
 
 add_executable(bench_sky_quadrature bench_sky_quadrature.cpp)
-target_link_libraries(bench_sky_quadrature PRIVATE plenoscene_simulate)
+target_link_libraries(bench_sky_quadrature PRIVATE plenoscene_study)
 
 add_executable(bench_store bench_store.cpp)
 target_link_libraries(bench_store PRIVATE plenoscene_simulate plenoscene_query CLI11::CLI11)

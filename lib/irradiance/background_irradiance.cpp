@@ -113,11 +113,12 @@ class SourceRadiance {
 }  // namespace
 
 void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
-                  SpectralField* stderr_out) {
+                  SpectralField* stderr_out, WorkRange targets) {
   const std::size_t channels = scene.grid.size();
   const bool withError = stderr_out && matrix.samplesPerRow > 1;
   const SourceRadiance radiance(scene, terms);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, matrix.rows(), 64), [&](const auto& range) {
+  const WorkRange rows = targets.clippedTo(matrix.rows());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(rows.begin, rows.end, 64), [&](const auto& range) {
     std::vector<float> scratch(channels), sampleSum(channels);
     std::vector<double> sum(channels), sumOfSquares(channels);
     for (std::size_t t = range.begin(); t != range.end(); ++t) {

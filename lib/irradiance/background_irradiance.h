@@ -8,6 +8,7 @@
 #include "core/effect_bound.h"
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
+#include "core/work_range.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
 #include "trace/ray_filter.h"
@@ -54,8 +55,8 @@ struct BounceTerm {
 // One bounce through a transport matrix: E_t = Σ_e weight_e · L(source_e → t) for each
 // term, L from the source facet's reflectance model. When the matrix comes from
 // gathering and `stderr_out` is given, it receives the standard error of the sum of the
-// terms, per facet and channel.
+// terms, per facet and channel. Only the rows of `targets` are written.
 void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
-                  SpectralField* stderr_out);
+                  SpectralField* stderr_out, WorkRange targets = WorkRange::everything());
 
 }  // namespace plenoscene

@@ -6,6 +6,7 @@
 
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
+#include "core/work_range.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
@@ -14,9 +15,16 @@
 
 namespace plenoscene {
 
-// `shadowRayFacets`: the facets whose shadow ray is traced (the effects planner's list of
-// those facing the sun whose sun ray may be blocked); every other facet facing the sun is
-// lit (F = 1) without a ray. Null: a shadow ray from every facet facing the sun.
+// E_dir of the facets in `facets`, written into their rows of `E_dir` (the caller's field
+// of every facet; other rows are left as they are). `shadowRayFacets`: the facets whose
+// shadow ray is traced (the effects planner's list of those facing the sun whose sun ray
+// may be blocked; those outside the range are ignored); every other facet facing the sun
+// is lit (F = 1) without a ray. Null: a shadow ray from every facet facing the sun.
+void computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, WorkRange facets,
+                             const std::vector<std::uint32_t>* shadowRayFacets, SpectralField& E_dir,
+                             StageStats& stats);
+
+// The same on every facet, into a new field.
 SpectralField computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, StageStats& stats,
                                       const std::vector<std::uint32_t>* shadowRayFacets = nullptr);
 

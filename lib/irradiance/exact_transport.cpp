@@ -81,7 +81,7 @@ bool mayExchange(const FacetTable& facets, std::size_t t, std::size_t s) {
 }  // namespace
 
 TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer, double nearFieldRatio,
-                                    StageStats& stats, bool showProgress) {
+                                    StageStats& stats, bool showProgress, WorkRange pairs) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const std::size_t n = facets.size();
@@ -89,8 +89,9 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
   stats.method = fmt::format("pair sum, one ray per facing pair, contour form factor within {} sqrt(s)", nearFieldRatio);
   tbb::enumerable_thread_specific<EntryBlocks> entries;
   tbb::enumerable_thread_specific<std::uint64_t> rays(0), culled(0);
-  Progress progress("background pairs", n, showProgress);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const auto& range) {
+  const WorkRange work = pairs.clippedTo(n);
+  Progress progress("background pairs", work.size(), showProgress);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(work.begin, work.end, 8), [&](const auto& range) {
     enableFlushToZeroForThisThread();
     EntryBlocks& out = entries.local();
     std::uint64_t raysHere = 0, culledHere = 0;

@@ -7,13 +7,16 @@
 #pragma once
 
 #include "core/stage_stats.h"
+#include "core/work_range.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
 namespace plenoscene {
 
+// The entries of the pairs (t, s > t) whose lower facet t lies in `pairs`, in both rows
+// t and s: the sum of the matrices of ranges that split the facets is the matrix of all.
 TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer, double nearFieldRatio,
-                                    StageStats& stats, bool showProgress);
+                                    StageStats& stats, bool showProgress, WorkRange pairs = WorkRange::everything());
 
 }  // namespace plenoscene

@@ -15,7 +15,7 @@ namespace plenoscene {
 
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
                                         std::uint64_t seed, StageStats& stats, bool showProgress,
-                                        const RayFilter* filter) {
+                                        const RayFilter* filter, WorkRange targets) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const std::size_t n = facets.size();
@@ -26,7 +26,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   // are traced (no facets × K array of hits) and joined in facet order afterwards.
   const CosineWeightedLattice lattice(K);
   constexpr std::size_t kBlock = 1024;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  const WorkRange work = targets.clippedTo(n);
+  const std::size_t blocks = (work.size() + kBlock - 1) / kBlock;
   std::vector<std::vector<std::uint32_t>> sourcesOfBlock(blocks);
   TransportMatrix matrix;
   matrix.samplesPerRow = K;
@@ -38,14 +39,15 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   };
   tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K), {}}; });
   tbb::enumerable_thread_specific<std::uint64_t> rays(0);
-  Progress progress("background rays", n, showProgress);
+  Progress progress("background rays", work.size(), showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
     enableFlushToZeroForThisThread();
     Scratch& s = scratch.local();
     for (std::size_t b = range.begin(); b != range.end(); ++b) {
       std::vector<std::uint32_t>& sources = sourcesOfBlock[b];
-      const std::size_t last = std::min(n, (b + 1) * kBlock);
-      for (std::size_t t = b * kBlock; t < last; ++t) {
+      const std::size_t first = work.begin + b * kBlock;
+      const std::size_t last = std::min(work.end, first + kBlock);
+      for (std::size_t t = first; t < last; ++t) {
         if (!facets.valid[t]) continue;
         lattice.directionsFor(facets.normal[t], seed, t, s.directions.data());
         rays.local() += firstHitsFromFacet(tracer, filter, t, rayOriginAbove(facets, t), s.directions.data(), K,
@@ -58,18 +60,22 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
         }
         matrix.rowStart[t + 1] = sources.size() - before;
       }
-      progress.add(last - b * kBlock);
+      progress.add(last - first);
     }
   });
   for (std::size_t t = 0; t < n; ++t) matrix.rowStart[t + 1] += matrix.rowStart[t];
   matrix.source.resize(matrix.rowStart[n]);
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    std::copy(sourcesOfBlock[b].begin(), sourcesOfBlock[b].end(), matrix.source.begin() + matrix.rowStart[b * kBlock]);
+    std::copy(sourcesOfBlock[b].begin(), sourcesOfBlock[b].end(),
+              matrix.source.begin() + static_cast<std::ptrdiff_t>(matrix.rowStart[work.begin + b * kBlock]));
     std::vector<std::uint32_t>().swap(sourcesOfBlock[b]);
   });
   matrix.uniformWeight = static_cast<float>(kPi / K);
   stats.rays = rays.combine(std::plus<>());
-  stats.raysSkipped = static_cast<std::uint64_t>(n - facets.degenerateCount) * K - stats.rays;
+  const auto validTargets = static_cast<std::uint64_t>(
+      std::count_if(facets.valid.begin() + static_cast<std::ptrdiff_t>(work.begin),
+                 facets.valid.begin() + static_cast<std::ptrdiff_t>(work.end), [](std::uint8_t v) { return v != 0; }));
+  stats.raysSkipped = validTargets * K - stats.rays;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/stage_stats.h"
+#include "core/work_range.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
 #include "trace/ray_filter.h"
@@ -16,8 +17,12 @@
 namespace plenoscene {
 
 // Rays `filter` leaves out count as escaping (they reach no facet) without tracing.
+// The rows of the target facets in `targets`; the other rows are empty. A facet's rays
+// depend on the seed and the facet only, so rows traced in separate ranges equal those
+// traced in one.
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
                                         std::uint64_t seed, StageStats& stats, bool showProgress,
-                                        const RayFilter* filter = nullptr);
+                                        const RayFilter* filter = nullptr,
+                                        WorkRange targets = WorkRange::everything());
 
 }  // namespace plenoscene

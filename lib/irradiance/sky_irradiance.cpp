@@ -26,13 +26,12 @@ struct FacetScratch {
 
 }  // namespace
 
-SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                                   StageStats& stats, bool showProgress, SkyVisibility* visibility,
-                                   const RayFilter* filter) {
+void computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
+                          WorkRange work, const RayFilter* filter, SpectralField& E_sky, SkyVisibility* visibility,
+                          StageStats& stats, bool showProgress) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const SkyRadiance& sky = scene.atmosphere->sky();
-  SpectralField E_sky("E_sky", "W m-2 nm-1", scene.grid, facets.size());
   stats.name = "sky";
   stats.method = fmt::format("{} {} x periodic {} ({} directions), rtcOccluded16", nameOf(scene.sky.zenithRule),
                              scene.sky.zenithSamples, scene.sky.azimuthSamples, quadrature.size());
@@ -42,14 +41,19 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
         return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()),
                             sky.makeAccumulator(), FilteredRays{}};
       });
-  if (visibility) visibility->resize(facets.size(), quadrature.size());
   tbb::combinable<std::uint64_t> rays([] { return std::uint64_t{0}; });
-  Progress progress("sky", facets.size(), showProgress);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 16), [&](const auto& range) {
+  tbb::combinable<std::uint64_t> validFacets([] { return std::uint64_t{0}; });
+  Progress progress("sky", work.size(), showProgress);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(work.begin, work.end, 16), [&](const auto& range) {
     enableFlushToZeroForThisThread();
     FacetScratch& s = scratch.local();
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
-      if (!facets.valid[f]) continue;
+      if (visibility) visibility->clear(f);
+      if (!facets.valid[f]) {
+        std::fill_n(E_sky.row(f), E_sky.channels(), 0.f);
+        continue;
+      }
+      ++validFacets.local();
       const std::size_t n = s.rays.fill(quadrature, sky, facets.normal[f]);
       rays.local() += occludedFromFacet(tracer, filter, f, rayOriginAbove(facets, f), s.rays.directions.data(), n,
                                         std::numeric_limits<float>::infinity(), s.occluded.data(), s.filtered);
@@ -64,8 +68,17 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
     progress.add(range.size());
   });
   stats.rays = rays.combine(std::plus<>());
-  stats.raysSkipped = quadrature.size() * (facets.size() - facets.degenerateCount) - stats.rays;
+  stats.raysSkipped = quadrature.size() * validFacets.combine(std::plus<>()) - stats.rays;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
+                                   StageStats& stats, bool showProgress, SkyVisibility* visibility,
+                                   const RayFilter* filter) {
+  SpectralField E_sky("E_sky", "W m-2 nm-1", scene.grid, scene.facets.size());
+  if (visibility) visibility->resize(scene.facets.size(), quadrature.size());
+  computeSkyIrradiance(scene, tracer, quadrature, WorkRange::all(scene.facets.size()), filter, E_sky, visibility,
+                       stats, showProgress);
   return E_sky;
 }
 

@@ -4,6 +4,8 @@
 // cost 24 bytes per facet.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +23,9 @@ struct SkyVisibility {
   }
   void set(std::size_t facet, std::size_t direction) {
     bits[facet * wordsPerFacet + direction / 64] |= std::uint64_t{1} << (direction % 64);
+  }
+  void clear(std::size_t facet) {
+    std::fill_n(bits.begin() + static_cast<std::ptrdiff_t>(facet * wordsPerFacet), wordsPerFacet, 0);
   }
   bool visible(std::size_t facet, std::size_t direction) const {
     return (bits[facet * wordsPerFacet + direction / 64] >> (direction % 64)) & 1;

@@ -267,24 +267,36 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
   }
 }
 
-std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,
-                                                  const std::vector<std::pair<double, double>>& views_rad) {
-  std::vector<Vec3d> directions;
+std::vector<SpectralField> outgoingRadianceFieldsFor(const Scene& scene,
+                                                     const std::vector<std::pair<double, double>>& views_rad) {
   std::vector<SpectralField> fields;
   for (const auto& [zenith, azimuth] : views_rad) {
-    directions.push_back(directionFromAngles(zenith, azimuth));
     fields.emplace_back("L_o", "W m-2 sr-1 nm-1", scene.grid, scene.facets.size());
     fields.back().qualifier = fmt::format("_{:g}_{:g}", std::round(degreesFromRadians(zenith) * 100) / 100,
                                           std::round(degreesFromRadians(azimuth) * 100) / 100);
   }
-  const std::size_t channels = scene.grid.size();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.facets.size(), 64), [&](const auto& range) {
+  return fields;
+}
+
+void computeOutgoingRadiance(const OutgoingRadiance& radiance, const std::vector<std::pair<double, double>>& views_rad,
+                             WorkRange facets, std::vector<SpectralField>& fields) {
+  std::vector<Vec3d> directions;
+  for (const auto& [zenith, azimuth] : views_rad) directions.push_back(directionFromAngles(zenith, azimuth));
+  if (directions.empty()) return;
+  const std::size_t channels = fields.front().channels();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(facets.begin, facets.end, 64), [&](const auto& range) {
     std::vector<float> L(directions.size() * channels);
     for (std::size_t f = range.begin(); f != range.end(); ++f) {
       radiance.toward(f, directions, L.data());
       for (std::size_t d = 0; d < directions.size(); ++d) std::copy_n(&L[d * channels], channels, fields[d].row(f));
     }
   });
+}
+
+std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,
+                                                  const std::vector<std::pair<double, double>>& views_rad) {
+  std::vector<SpectralField> fields = outgoingRadianceFieldsFor(scene, views_rad);
+  computeOutgoingRadiance(radiance, views_rad, WorkRange::all(scene.facets.size()), fields);
   return fields;
 }
 

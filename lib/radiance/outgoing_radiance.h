@@ -12,6 +12,7 @@
 
 #include "core/local_frame.h"
 #include "core/spectral_field.h"
+#include "core/work_range.h"
 #include "irradiance/background_irradiance.h"
 #include "irradiance/sky_quadrature.h"
 #include "irradiance/sky_visibility.h"
@@ -58,8 +59,17 @@ class OutgoingRadiance {
   std::uint64_t id_;       // unique per instance: per-thread tables are kept for one instance
 };
 
-// Lo toward each view direction (zenith, azimuth in the world frame, radians) on every
-// facet, one field per direction named L_o with qualifier "_<zenith>_<azimuth>" (degrees).
+// One zero field per view direction (zenith, azimuth in the world frame, radians) for
+// every facet, named L_o with qualifier "_<zenith>_<azimuth>" (degrees).
+std::vector<SpectralField> outgoingRadianceFieldsFor(const Scene& scene,
+                                                     const std::vector<std::pair<double, double>>& views_rad);
+
+// Lo toward each view direction on the facets of `facets`, into their rows of `fields`
+// (from outgoingRadianceFieldsFor).
+void computeOutgoingRadiance(const OutgoingRadiance& radiance, const std::vector<std::pair<double, double>>& views_rad,
+                             WorkRange facets, std::vector<SpectralField>& fields);
+
+// Both on every facet.
 std::vector<SpectralField> outgoingRadianceFields(const Scene& scene, const OutgoingRadiance& radiance,
                                                   const std::vector<std::pair<double, double>>& views_rad);
 

@@ -71,6 +71,9 @@ struct Scene {
   std::vector<Material> materials;
   Sun sun;
   std::shared_ptr<const Atmosphere> atmosphere;
+  // The "sun" and "atmosphere" objects with every file they name carried as text
+  // (atmosphere/embedded_atmosphere.h): what a store keeps to rebuild them.
+  std::shared_ptr<const nlohmann::json> atmosphereModel;
   SkySampling sky;
   BackgroundSettings background;
   EffectsSettings effects;

@@ -1,5 +1,6 @@
 // The scene file reader: JSON → Scene. The format is documented in docs/scene-format.md.
 #include "atmosphere/atmosphere_reader.h"
+#include "atmosphere/embedded_atmosphere.h"
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "core/tabulated_spectrum.h"
@@ -297,6 +298,8 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.sun = readSun(root.object("sun"));
 
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
+  scene.atmosphereModel = std::make_shared<const nlohmann::json>(
+      embedAtmosphere(document.at("sun"), document.at("atmosphere"), file));
 
   const nlohmann::json empty = nlohmann::json::object();
   if (root.has("effects")) scene.effects = readEffectsSettings(root.object("effects"));

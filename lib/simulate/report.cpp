@@ -111,6 +111,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
     if (s.cpuSeconds > 0) j["cpu_seconds"] = s.cpuSeconds;
     if (s.residentMiB > 0) j["resident_MiB_after"] = s.residentMiB;
     if (!s.method.empty()) j["method"] = s.method;
+    if (s.errorEstimate >= 0) j["error"] = {{"estimate", s.errorEstimate}, {"meaning", s.errorMeaning}};
     if (s.rays || s.raysSkipped) {
       j["rays"] = s.rays;
       j["rays_skipped"] = s.raysSkipped;

@@ -1,6 +1,5 @@
-// The `simulate` pipeline: scene file → facets and Embree scene → irradiance per facet
-// (formula 1: E_in = E_dir + E_sky; background comes with the inter-reflection stage)
-// → facets.ply, previews/*.png and report.json in the output folder.
+// `plenoscene simulate`: scene file → the pipeline's stages (simulate/pipeline.h) →
+// facets.ply, previews/*.png, lightfield.vdb and report.json in the output folder.
 #pragma once
 
 #include "core/spectral_field.h"
@@ -29,8 +28,8 @@ struct IrradianceResult {
   nlohmann::json effects;  // the effects planner's decisions and bounds (report.json "effects")
 };
 
-// Formulas (1)–(12) on every facet, each effect as the effects planner decides
-// (simulate/effects_planner.h); thread-parallel over facets.
+// Formulas (1)–(12) on every facet through the pipeline's stages up to E_in, each effect
+// as the effects planner decides (simulate/effects_planner.h), with the caller's tracer.
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress);
 
 struct SimulateOptions {

@@ -165,28 +165,41 @@ VoxelSamples sampleVoxelByGroups(const Scene& scene, const OutgoingRadiance& rad
 
 }  // namespace
 
-VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
+VoxelLobes emptyVoxelLobes(const VoxelMembers& members, std::size_t channels, const LobeBasis& basis,
                            double voxelSize_m) {
-  const VoxelMembers members = binFacets(scene, voxelSize_m);
   VoxelLobes lobes;
   lobes.voxelSize_m = voxelSize_m;
-  lobes.channels = scene.grid.size();
+  lobes.channels = channels;
   lobes.coefficients = basis.size();
   lobes.voxels = members.voxels;
-  const std::size_t V = members.voxels.size(), N = basis.size(), C = lobes.channels;
-  lobes.radiance.assign(V * C * N, 0.f);
+  const std::size_t V = members.voxels.size(), N = basis.size();
+  lobes.radiance.assign(V * channels * N, 0.f);
   lobes.area.assign(V * N, 0.f);
   lobes.surfaceArea.assign(V, 0.f);
+  return lobes;
+}
+
+void fitVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
+                   const VoxelMembers& members, WorkRange voxels, VoxelLobes& lobes) {
+  const std::size_t N = basis.size(), C = lobes.channels;
   const std::vector<Vec3d>& directions = basis.sampleDirections();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, V, 16), [&](const auto& range) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(voxels.begin, voxels.end, 16), [&](const auto& range) {
     const std::vector<float> ones(directions.size(), 1.f);
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
+      lobes.surfaceArea[v] = 0;
       for (std::uint64_t e = members.start[v]; e < members.start[v + 1]; ++e) lobes.surfaceArea[v] += members.areaInVoxel[e];
       const VoxelSamples s = sampleVoxelByGroups(scene, radiance, members, v, directions);
       basis.fit(s.area.data(), ones.data(), &lobes.area[v * N]);
       basis.fit(s.radiance.data(), C, s.area.data(), &lobes.radiance[v * C * N]);
     }
   });
+}
+
+VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
+                           double voxelSize_m) {
+  const VoxelMembers members = binFacets(scene, voxelSize_m);
+  VoxelLobes lobes = emptyVoxelLobes(members, scene.grid.size(), basis, voxelSize_m);
+  fitVoxelLobes(scene, radiance, basis, members, WorkRange::all(members.voxels.size()), lobes);
   return lobes;
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "lightfield/lobe_basis.h"
+#include "core/work_range.h"
 #include "lightfield/voxel_lobes.h"
 #include "radiance/outgoing_radiance.h"
 
@@ -21,6 +22,7 @@ namespace plenoscene {
 // triangle), to three significant digits.
 double defaultVoxelSize(const FacetTable& facets);
 
+// Binning, then the lobes of every voxel.
 VoxelLobes buildVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
                            double voxelSize_m);
 
@@ -39,6 +41,14 @@ struct VoxelMembers {
 };
 
 VoxelMembers binFacets(const Scene& scene, double voxelSize_m);
+
+// Lobes of zero for the voxels of `members`.
+VoxelLobes emptyVoxelLobes(const VoxelMembers& members, std::size_t channels, const LobeBasis& basis,
+                           double voxelSize_m);
+
+// The lobes of the voxels of `voxels` (indices into members.voxels), fitted into `lobes`.
+void fitVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const LobeBasis& basis,
+                   const VoxelMembers& members, WorkRange voxels, VoxelLobes& lobes);
 
 VoxelSamples sampleVoxel(const Scene& scene, const OutgoingRadiance& radiance, const VoxelMembers& members,
                          std::size_t voxel, const std::vector<Vec3d>& directions);

@@ -1,0 +1,34 @@
+// One stage of a run: what it needs, what it makes, and the work that makes it. The
+// pipeline (simulate/pipeline.h) runs the stages a caller's products need, in order.
+#pragma once
+
+#include "core/stage_stats.h"
+#include "simulate/product.h"
+#include "simulate/run_state.h"
+
+#include <string>
+#include <vector>
+
+namespace plenoscene {
+
+// A stage's record with its name only; the pipeline adds time and memory.
+inline StageStats stageRecord(const std::string& name) {
+  StageStats stats;
+  stats.name = name;
+  return stats;
+}
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<Product> inputs() const = 0;
+  virtual std::vector<Product> outputs() const = 0;
+  // Makes the outputs from the inputs in `run`, on the work range `run.facets` where the
+  // stage's items are facets. Returns what it did: one entry, or one per part of the stage
+  // that the report lists apart; the pipeline adds the time, processor time and memory of
+  // a stage that returns one entry.
+  virtual std::vector<StageStats> run(RunState& run) const = 0;
+};
+
+}  // namespace plenoscene

@@ -1,0 +1,211 @@
+#include "simulate/standard_stages.h"
+
+#include "irradiance/direct_irradiance.h"
+#include "irradiance/sky_irradiance.h"
+#include "simulate/invariants.h"
+#include "store/voxel_lobe_builder.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace plenoscene {
+namespace {
+
+SpectralField emptyField(const RunState& run, const char* name) {
+  return SpectralField(name, "W m-2 nm-1", run.scene.grid, run.scene.facets.size());
+}
+
+class TracerStage final : public Stage {
+ public:
+  std::string name() const override { return "build Embree scene"; }
+  std::vector<Product> inputs() const override { return {}; }
+  std::vector<Product> outputs() const override { return {Product::Tracer}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.ownedTracer = std::make_unique<RayTracer>(run.scene.mesh, run.scene.facets);
+    run.tracer = run.ownedTracer.get();
+    return {stageRecord(name())};
+  }
+};
+
+class PlanningStage final : public Stage {
+ public:
+  std::string name() const override { return "effects planner"; }
+  std::vector<Product> inputs() const override { return {}; }
+  std::vector<Product> outputs() const override { return {Product::Plan}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.planner = std::make_unique<const EffectsPlanner>(run.scene);
+    StageStats stats = stageRecord(name());
+    stats.method = fmt::format("occluder bounds ({:.1f} MiB), {} of {} facets with no geometry above their plane",
+                               run.planner->bytes() / 1048576.0, run.planner->openFacets(),
+                               run.scene.facets.size() - run.scene.facets.degenerateCount);
+    return {stats};
+  }
+};
+
+class DirectStage final : public Stage {
+ public:
+  std::string name() const override { return "direct"; }
+  std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan}; }
+  std::vector<Product> outputs() const override { return {Product::DirectIrradiance}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    StageStats stats;
+    run.E_dir = emptyField(run, "E_dir");
+    computeDirectIrradiance(run.scene, *run.tracer, run.facets, run.planner->shadowRayFacets(), run.E_dir, stats);
+    requireFiniteNonNegative(name(), run.E_dir, run.facets);
+    return {stats};
+  }
+};
+
+class SkyStage final : public Stage {
+ public:
+  std::string name() const override { return "sky"; }
+  std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan}; }
+  std::vector<Product> outputs() const override { return {Product::SkyIrradiance}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    StageStats stats;
+    run.quadrature = SkyQuadrature::make(run.scene.sky);
+    run.skyVisibility.resize(run.scene.facets.size(), run.quadrature.size());
+    run.E_sky = emptyField(run, "E_sky");
+    computeSkyIrradiance(run.scene, *run.tracer, run.quadrature, run.facets, &run.planner->skyRays(), run.E_sky,
+                         &run.skyVisibility, stats, run.showProgress);
+    requireFiniteNonNegative(name(), run.E_sky, run.facets);
+    return {stats};
+  }
+};
+
+// The planner's bound decides whether the background is computed; inside the stage the
+// transport's bounds decide sky-via-background and the bounce count (bounce_bounds.h).
+class BackgroundStage final : public Stage {
+ public:
+  std::string name() const override { return "background"; }
+  std::vector<Product> inputs() const override {
+    return {Product::Tracer, Product::Plan, Product::DirectIrradiance, Product::SkyIrradiance};
+  }
+  std::vector<Product> outputs() const override { return {Product::Background}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.backgroundDecision = run.planner->planBackground(run.E_dir, run.E_sky);
+    if (!run.backgroundDecision.compute) {
+      run.background = noBackground(run.scene);
+      StageStats stats = stageRecord(name());
+      stats.method = "not computed: " + run.backgroundDecision.reason;
+      return {stats};
+    }
+    run.background = computeBackgroundIrradiance(run.scene, *run.tracer, run.E_dir, run.E_sky, run.showProgress,
+                                                 &run.planner->gatheringRays());
+    requireFiniteNonNegative(name(), run.background.E_bkg, run.facets);
+    // Gathering estimates E_bkg from K rays: it may exceed the bound by its noise.
+    requireWithinBound(name(), run.background.E_bkg, run.background.E_bkg_stderr, run.backgroundDecision.bound, 6,
+                       run.facets);
+    std::vector<StageStats> parts = run.background.stages;
+    if (!parts.empty() && run.background.bounces > 0) {
+      parts.back().errorEstimate = run.background.furtherBouncesBound.relative;
+      parts.back().errorMeaning = "bound on the bounces not computed, relative to E_in";
+    }
+    return parts;
+  }
+};
+
+class IncidentStage final : public Stage {
+ public:
+  std::string name() const override { return "incident"; }
+  std::vector<Product> inputs() const override {
+    return {Product::Plan, Product::DirectIrradiance, Product::SkyIrradiance, Product::Background};
+  }
+  std::vector<Product> outputs() const override { return {Product::IncidentIrradiance}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.E_in = emptyField(run, "E_in");
+    const SpectralField& E_bkg = run.background.E_bkg;
+    const std::size_t C = run.E_in.channels();
+    for (std::size_t i = run.facets.begin * C; i < run.facets.end * C; ++i) {  // (1)
+      run.E_in.values[i] = run.E_dir.values[i] + run.E_sky.values[i] + E_bkg.values[i];
+    }
+    requireFiniteNonNegative(name(), run.E_in, run.facets);
+    run.effects = run.planner->report(run.E_dir, run.E_in, run.backgroundDecision, run.background);
+    StageStats stats = stageRecord(name());
+    stats.method = "(1): E_in = E_dir + E_sky + E_bkg";
+    return {stats};
+  }
+};
+
+class OutgoingRadianceStage final : public Stage {
+ public:
+  std::string name() const override { return "outgoing radiance evaluator"; }
+  std::vector<Product> inputs() const override {
+    return {Product::DirectIrradiance, Product::SkyIrradiance, Product::Background};
+  }
+  std::vector<Product> outputs() const override { return {Product::OutgoingRadiance}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.radiance = std::make_unique<const OutgoingRadiance>(run.scene, run.quadrature, run.skyVisibility, run.E_dir,
+                                                            run.E_sky, run.background);
+    StageStats stats = stageRecord(name());
+    stats.method = fmt::format("(13) from the kept incident distribution, {:.0f} bytes per facet",
+                               run.radiance->incidentBytesPerFacet());
+    return {stats};
+  }
+};
+
+class ViewRadianceStage final : public Stage {
+ public:
+  std::string name() const override { return "outgoing radiance"; }
+  std::vector<Product> inputs() const override { return {Product::OutgoingRadiance}; }
+  std::vector<Product> outputs() const override { return {Product::ViewRadiance}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.L_o = outgoingRadianceFieldsFor(run.scene, run.scene.viewDirections_rad);
+    computeOutgoingRadiance(*run.radiance, run.scene.viewDirections_rad, run.facets, run.L_o);
+    for (const SpectralField& field : run.L_o) requireFiniteNonNegative(name(), field, run.facets);
+    return {stageRecord(name())};
+  }
+};
+
+class LobesStage final : public Stage {
+ public:
+  std::string name() const override { return "store lobes"; }
+  std::vector<Product> inputs() const override { return {Product::OutgoingRadiance}; }
+  std::vector<Product> outputs() const override { return {Product::Lobes}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    const StoreSettings& store = run.scene.store;
+    run.basis = makeLobeBasis(store.basis, store.order);
+    const double voxelSize = store.voxelSize_m > 0 ? store.voxelSize_m : defaultVoxelSize(run.scene.facets);
+    const VoxelMembers members = binFacets(run.scene, voxelSize);
+    run.lobes = emptyVoxelLobes(members, run.scene.grid.size(), *run.basis, voxelSize);
+    fitVoxelLobes(run.scene, *run.radiance, *run.basis, members, WorkRange::all(members.voxels.size()), run.lobes);
+    requireFiniteLobes(name(), run.lobes);
+    return {stageRecord(name())};
+  }
+};
+
+class LobeErrorStage final : public Stage {
+ public:
+  std::string name() const override { return "store lobe error"; }
+  std::vector<Product> inputs() const override { return {Product::OutgoingRadiance, Product::Lobes}; }
+  std::vector<Product> outputs() const override { return {Product::LobeError}; }
+  std::vector<StageStats> run(RunState& run) const override {
+    const std::size_t stride = std::max<std::size_t>(1, run.lobes.voxels.size() / 500);
+    run.lobeError = measureLobeError(run.scene, *run.radiance, *run.basis, run.lobes, stride, 64);
+    StageStats stats = stageRecord(name());
+    stats.errorEstimate = run.lobeError.rms;
+    stats.errorMeaning = "RMS of the lobes against formula (13) at 64 golden-spiral directions, "
+                         "relative to each voxel's largest radiance";
+    return {stats};
+  }
+};
+
+}  // namespace
+
+std::vector<std::unique_ptr<const Stage>> standardStages() {
+  std::vector<std::unique_ptr<const Stage>> stages;
+  stages.push_back(std::make_unique<TracerStage>());
+  stages.push_back(std::make_unique<PlanningStage>());
+  stages.push_back(std::make_unique<DirectStage>());
+  stages.push_back(std::make_unique<SkyStage>());
+  stages.push_back(std::make_unique<BackgroundStage>());
+  stages.push_back(std::make_unique<IncidentStage>());
+  stages.push_back(std::make_unique<OutgoingRadianceStage>());
+  stages.push_back(std::make_unique<ViewRadianceStage>());
+  stages.push_back(std::make_unique<LobesStage>());
+  stages.push_back(std::make_unique<LobeErrorStage>());
+  return stages;
+}
+
+}  // namespace plenoscene
