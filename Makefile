@@ -10,8 +10,11 @@ OUT   ?= results/sphere-over-ground
 deps:
 	@scripts/install-deps.sh
 
+# ccache, when installed, keeps rebuilds of unchanged sources short.
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages plenoscene builds with, if any is missing.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config python3
   libembree-dev libtbb-dev
   libopenvdb-dev libboost-iostreams-dev libopenvdb-tools
   libopenexr-dev libimath-dev

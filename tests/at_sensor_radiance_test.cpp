@@ -1,4 +1,4 @@
-// At-sensor radiance from the store (sensor/at_sensor_radiance.h, formula 14), checked
+// At-sensor radiance from the store (query/at_sensor_radiance.h, formula 14), checked
 // against independent evaluations: the direct formula (13) on each voxel's facets, the
 // atmosphere's own path terms, the Embree ray tracer on the mesh, and geometry.
 #include "core/error.h"

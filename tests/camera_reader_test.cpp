@@ -1,4 +1,4 @@
-// Camera files (sensor/camera_reader.h): the three models from JSON, the orthographic
+// Camera files (query/camera_reader.h): the three models from JSON, the orthographic
 // pixel grid's geo-reference, the pushbroom's pointing keys, and errors that name the file
 // and key. References: the footprint and sample distance written in the file, the store's
 // origin and bounds, and flat-ground trigonometry for the pointed pushbroom.

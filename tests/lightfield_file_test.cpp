@@ -1,4 +1,4 @@
-// The light-field writer (store/lightfield_file.h) fills one tree per thread, serialises
+// The light-field writer (lightfield/lightfield_file.h) fills one tree per thread, serialises
 // the grids in parallel and appends them with their stream offsets moved. Reference:
 // OpenVDB's own writer — the same grids, read back and written again by io::File::write,
 // give the same bytes apart from the file's random UUID.

@@ -1,4 +1,4 @@
-// The light-field file (store/lightfield_file.h) and its reader (store/lightfield_store.h):
+// The light-field file (lightfield/lightfield_file.h) and its reader (lightfield/lightfield_store.h):
 // a write → read round trip is bit-identical; damaged or foreign files give an InputError
 // naming the file, never a crash; a geo-referenced scene stores the same lobes as the
 // centred one. References: the values written (round trip), translation invariance (offset).

@@ -1,4 +1,4 @@
-// The lobe bases of the light-field store (store/lobe_basis.h) against independent
+// The lobe bases of the light-field store (lightfield/lobe_basis.h) against independent
 // references: orthonormality of the real spherical harmonics by Gauss–Legendre × uniform
 // quadrature and Sloan's closed forms; a voxel of one Lambertian facet sends ρ·E_in/π toward
 // every direction it can be seen from, which every basis must reproduce to rounding; the

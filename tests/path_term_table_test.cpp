@@ -1,4 +1,4 @@
-// The path-term table (sensor/path_term_table.h) against direct Atmosphere::path calls
+// The path-term table (query/path_term_table.h) against direct Atmosphere::path calls
 // on paths it was not checked on. Reference: the built-in clear sky's own path integral.
 #include "atmosphere/atmosphere_reader.h"
 #include "core/units.h"

@@ -1,4 +1,4 @@
-// The points query (sensor/point_query.h): CSV in, CSV out, and what bad input gives.
+// The points query (query/point_query.h): CSV in, CSV out, and what bad input gives.
 // References: the engine's per-ray results (at_sensor_radiance_test checks those against
 // the atmosphere and the mesh), the input values written back, and the messages' contract
 // (file, line, column).

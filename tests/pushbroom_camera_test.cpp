@@ -1,4 +1,4 @@
-// The pushbroom camera's pointing (sensor/pushbroom_camera.h): roll and pitch against the
+// The pushbroom camera's pointing (query/pushbroom_camera.h): roll and pitch against the
 // analytic flat-ground geometry, the mirror symmetry of ±roll, the nadir rays against the
 // formula of the model before pointing existed, the horizon check, and a rolled image of
 // the query fixture against the fixture's known plate and sphere.

@@ -1,4 +1,4 @@
-// Voxel aggregation (store/voxel_lobes.h): buildVoxelLobes groups a voxel's facets by
+// Voxel aggregation (store/voxel_lobe_builder.h): buildVoxelLobes groups a voxel's facets by
 // material and normal and evaluates each group once (OutgoingRadiance::towardSum), and fits
 // all channels at once. Reference: sampleVoxel, the direct evaluation of formula (13) facet
 // by facet (each facet's Lo weighted by its projected area), and towardSum against the sum

@@ -1,5 +1,5 @@
 // Error against cost on log–log axes, drawn with cairo and encoded with the project's
-// libpng writer (output/png_writer.h): decade ticks with labels (minor ticks at 2..9
+// libpng writer (io/png_writer.h): decade ticks with labels (minor ticks at 2..9
 // when the axis spans few decades), axis titles, one line with markers per series, and a
 // legend. Points with a value ≤ 0 on either axis cannot be drawn and are left out, and
 // so is a series with no point left.
