@@ -1,11 +1,8 @@
 #include "simulate/pipeline.h"
 
-#include "core/process_usage.h"
-#include "core/wall_clock.h"
 #include "simulate/standard_stages.h"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 namespace plenoscene {
@@ -84,15 +81,14 @@ void Pipeline::run(RunState& run, const std::vector<Product>& wanted) const {
         throw std::logic_error("pipeline: stage '" + stage->name() + "' runs before its input " + nameOf(input));
       }
     }
-    const auto start = std::chrono::steady_clock::now();
-    const double cpu0 = processCpuSeconds();
-    std::vector<StageStats> parts = stage->run(run);
-    if (parts.size() == 1) {
+    std::vector<StageStats> parts;
+    const StageStats measured = measuredStep(stage->name(), [&] { parts = stage->run(run); });
+    if (parts.size() == 1) {  // a stage's own time of its loops is kept
       StageStats& s = parts.front();
-      if (s.name.empty()) s.name = stage->name();
-      if (s.seconds == 0) s.seconds = secondsSince(start);
-      s.cpuSeconds = processCpuSeconds() - cpu0;
-      s.residentMiB = residentMemory_MiB();
+      if (s.name.empty()) s.name = measured.name;
+      if (s.seconds == 0) s.seconds = measured.seconds;
+      s.cpuSeconds = measured.cpuSeconds;
+      s.residentMiB = measured.residentMiB;
     }
     run.stages.insert(run.stages.end(), parts.begin(), parts.end());
     for (Product p : stage->outputs()) run.made.push_back(p);

@@ -1,21 +1,14 @@
 #include "simulate/simulation.h"
 
-#include "core/wall_clock.h"
-#include "irradiance/direct_irradiance.h"
-#include "irradiance/sky_irradiance.h"
-#include "io/atomic_file.h"
-#include "simulate/facet_preview.h"
-#include "simulate/ply_writer.h"
-#include "core/process_usage.h"
 #include "core/units.h"
-#include "radiance/outgoing_radiance.h"
+#include "core/wall_clock.h"
+#include "io/atomic_file.h"
 #include "lightfield/lightfield_file.h"
-#include "store/lobe_error.h"
-#include "store/voxel_lobe_builder.h"
-#include "simulate/effects_planner.h"
+#include "simulate/facet_preview.h"
 #include "simulate/pipeline.h"
-#include "simulate/stage.h"
+#include "simulate/ply_writer.h"
 #include "simulate/report.h"
+#include "simulate/stage.h"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -149,28 +142,11 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
 nlohmann::json runSimulate(const std::string& scenePath, const std::string& outputDirectory,
                            const SimulateOptions& options) {
   const auto start = Clock::now();
-  std::vector<StageStats> reading(1);
   Scene scene;
-  {
-    const double cpu0 = processCpuSeconds();
-    scene = loadScene(scenePath);
-    reading[0] = stageRecord("read scene");
-    reading[0].seconds = secondsSince(start);
-    reading[0].cpuSeconds = processCpuSeconds() - cpu0;
-    reading[0].residentMiB = residentMemory_MiB();
-  }
+  const StageStats reading = measuredStep("read scene", [&] { scene = loadScene(scenePath); });
   RunState run(scene, options.showProgress);
-  run.stages = reading;
-  const auto timed = [&](const std::string& name, auto&& work) {
-    const auto t0 = Clock::now();
-    const double cpu0 = processCpuSeconds();
-    work();
-    StageStats s = stageRecord(name);
-    s.seconds = secondsSince(t0);
-    s.cpuSeconds = processCpuSeconds() - cpu0;
-    s.residentMiB = residentMemory_MiB();
-    run.stages.push_back(s);
-  };
+  run.stages.push_back(reading);
+  const auto timed = [&](const std::string& name, auto&& work) { run.stages.push_back(measuredStep(name, work)); };
   const Pipeline pipeline = Pipeline::standard();
   pipeline.run(run, {Product::IncidentIrradiance, Product::ViewRadiance});
 

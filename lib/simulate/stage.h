@@ -2,10 +2,13 @@
 // pipeline (simulate/pipeline.h) runs the stages a caller's products need, in order.
 #pragma once
 
+#include "core/process_usage.h"
 #include "core/stage_stats.h"
+#include "core/wall_clock.h"
 #include "simulate/product.h"
 #include "simulate/run_state.h"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,19 @@ namespace plenoscene {
 inline StageStats stageRecord(const std::string& name) {
   StageStats stats;
   stats.name = name;
+  return stats;
+}
+
+// Runs `work` and returns its record: wall and processor time, resident memory after it.
+template <class Work>
+StageStats measuredStep(const std::string& name, Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu0 = processCpuSeconds();
+  work();
+  StageStats stats = stageRecord(name);
+  stats.seconds = secondsSince(start);
+  stats.cpuSeconds = processCpuSeconds() - cpu0;
+  stats.residentMiB = residentMemory_MiB();
   return stats;
 }
 
