@@ -7,6 +7,7 @@
 // voxel size, the geo-referencing origin, sun, atmosphere and the producing settings.
 #pragma once
 
+#include "core/direction.h"
 #include "core/spectral_grid.h"
 #include "lightfield/voxel_lobes.h"
 
