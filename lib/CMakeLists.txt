@@ -18,10 +18,10 @@ endfunction()
 # Units, spectra, frames, quadrature, the JSON reader, errors, progress.
 plenoscene_layer(core PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
 target_compile_definitions(plenoscene_core PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
-# Files and formats every layer writes: atomic files, CSV, PNG, images (OpenEXR, GDAL).
+# Files and formats every layer reads or writes: atomic files, the CSV reader, PNG, images (OpenEXR, GDAL).
 plenoscene_layer(io LAYERS core PRIVATE PkgConfig::CAIRO PNG::PNG OpenEXR::OpenEXR GDAL::GDAL)
 # Surface reflectance models (BRF) and materials.
-plenoscene_layer(reflectance LAYERS core)
+plenoscene_layer(reflectance LAYERS core io)
 # Sun, sky radiance and the path terms of formula (14).
 plenoscene_layer(atmosphere LAYERS core io PRIVATE PkgConfig::CAIRO)
 # The store format: lightfield.vdb written and read with OpenVDB alone.

@@ -7,13 +7,12 @@
 #include "atmosphere/clear_sky_physics.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "io/csv_table.h"
 #include "scene_fixtures.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 using namespace plenoscene;
 using namespace plenoscene::test;
@@ -33,21 +32,11 @@ struct G173 {
   std::vector<double> wavelength_nm, etr, direct;
 };
 G173 readG173() {
-  std::ifstream in(std::string(PLENOSCENE_ASSETS) + "/data/atmosphere/astm_g173_am15_reference.csv");
+  const CsvTable csv = readCsvTable(std::string(PLENOSCENE_ASSETS) + "/data/atmosphere/astm_g173_am15_reference.csv");
+  csv.requireHeader({"wavelength_nm", "etr_W_m2_nm", "global_tilt37_W_m2_nm", "direct_circumsolar_W_m2_nm"});
   G173 g;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::stringstream ss(line);
-    double w, e, tilt, d;
-    char c;
-    ss >> w >> c >> e >> c >> tilt >> c >> d;
-    g.wavelength_nm.push_back(w), g.etr.push_back(e), g.direct.push_back(d);
+  for (const std::vector<double>& row : csv.rows) {
+    g.wavelength_nm.push_back(row[0]), g.etr.push_back(row[1]), g.direct.push_back(row[3]);
   }
   return g;
 }

@@ -4,6 +4,7 @@
 // probe choice). One quick study of a small scene serves the cases.
 #include "core/error.h"
 #include "core/units.h"
+#include "io/csv_table.h"
 #include "scene_fixtures.h"
 #include "study/observed_order.h"
 #include "study/study.h"
@@ -159,14 +160,11 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
        {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv", "background_estimator.csv",
         "bounces.csv", "sky_via_background.csv", "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv"}) {
     CAPTURE(csv);
-    const std::string text = read(out / csv);
-    std::size_t lines = 0;
-    for (char ch : text) lines += ch == '\n';
-    CHECK(lines >= 3);  // a header and at least two rows
-    std::stringstream lineStream(text);
-    for (std::string line; std::getline(lineStream, line);) {
-      std::stringstream fields(line);
-      for (std::string field; std::getline(fields, field, ',');) {
+    const CsvText table = readCsvText((out / csv).string());  // quoted text cells read back whole
+    CHECK(table.rows.size() >= 2);
+    for (const std::vector<std::string>& row : table.rows) {
+      CHECK(row.size() == table.header.size());
+      for (const std::string& field : row) {
         for (const char* bad : {"nan", "-nan", "inf", "-inf"}) CHECK(field != bad);
       }
     }

@@ -96,3 +96,30 @@ TEST_CASE("Tabulated BRF errors name the file and what is missing", "[tabulated_
   REQUIRE_THROWS_WITH(TabulatedBrf::fromCsv(narrow, grid, false), Contains("exactly once"));
   REQUIRE_THROWS_WITH(TabulatedBrf::fromCsv("/nonexistent/table.csv", grid, false), Contains("cannot open"));
 }
+
+TEST_CASE("Tabulated BRF rows are read by the CSV reader: file, line and column in every message",
+          "[tabulated_brf][csv]") {
+  const SpectralGrid grid = SpectralGrid::fromList({550});
+  const auto path = (std::filesystem::temp_directory_path() / "plenoscene_tabulated_bad.csv").string();
+  const auto fails = [&](const std::string& rows) {
+    std::ofstream(path) << "# test\r\nincidence_zenith_deg,view_zenith_deg,relative_azimuth_deg,wavelength_nm,brf\r\n"
+                        << rows;
+    try {
+      TabulatedBrf::fromCsv(path, grid, true);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(fails("0,0,0,550,0.1\r\n0,0,180,550,nan\r\n"),
+             Contains(path + ":4: column 5 (brf)") && Contains("finite") && Contains("nan"));
+  CHECK_THAT(fails("0,0,0,550\r\n"), Contains(path + ":3") && Contains("no value for brf"));
+  CHECK_THAT(fails("0,0,0,550,0.1,2\r\n"), Contains(path + ":3") && Contains("got 6"));
+  CHECK_THAT(fails("0,95,0,550,0.1\r\n"), Contains(path + ":3") && Contains("[0, 90]"));
+  CHECK_THAT(fails("0,0,0,550,-0.1\r\n"), Contains(path + ":3") && Contains("non-negative"));
+  CHECK_THAT(fails(""), Contains(path) && Contains("data rows"));
+  std::ofstream(path) << "\n\nincidence_zenith_deg,view_zenith_deg,azimuth_deg,wavelength_nm,brf\n0,0,0,550,0.1\n";
+  REQUIRE_THROWS_WITH(TabulatedBrf::fromCsv(path, grid, true),
+                      Contains(path + ":3") && Contains("expected the header row") && Contains("azimuth_deg,"));
+  std::filesystem::remove(path);
+}

@@ -1,6 +1,7 @@
 #include "lightfield/lightfield_store.h"
 
 #include "core/error.h"
+#include "io/csv_table.h"
 
 #include <fmt/format.h>
 #include <openvdb/io/Stream.h>
@@ -13,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 namespace plenoscene {
 
@@ -38,12 +38,9 @@ T metaValue(const openvdb::MetaMap& meta, const std::string& key, const std::str
   return value->value();
 }
 
-std::vector<double> numbersOf(const std::string& csv) {
-  std::vector<double> values;
-  std::stringstream in(csv);
-  std::string item;
-  while (std::getline(in, item, ',')) values.push_back(std::stod(item));
-  return values;
+// A comma-separated list of numbers in the metadata.
+std::vector<double> numbersOf(const openvdb::MetaMap& meta, const std::string& key, const std::string& path) {
+  return parseCsvNumbers(metaValue<std::string>(meta, key, path), fmt::format("{}: metadata '{}'", path, key));
 }
 
 openvdb::Coord coordOf(const LightFieldStore::VoxelCoord& v) { return openvdb::Coord(v[0], v[1], v[2]); }
@@ -143,8 +140,8 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
                                    version, kStoreFormatVersion));
     }
     StoreDescription& d = store.description_;
-    const std::vector<double> wavelengths = numbersOf(metaValue<std::string>(*meta, "wavelengths_nm", path));
-    const std::vector<double> fwhm = numbersOf(metaValue<std::string>(*meta, "fwhm_nm", path));
+    const std::vector<double> wavelengths = numbersOf(*meta, "wavelengths_nm", path);
+    const std::vector<double> fwhm = numbersOf(*meta, "fwhm_nm", path);
     std::vector<SpectralChannel> channels;
     for (std::size_t c = 0; c < wavelengths.size(); ++c) channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
     d.grid = SpectralGrid(channels);

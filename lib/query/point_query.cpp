@@ -1,9 +1,9 @@
 #include "query/point_query.h"
 
-#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "io/atomic_file.h"
+#include "io/csv_table.h"
 #include "query/image_query.h"
 
 #include <fmt/format.h>
@@ -19,9 +19,11 @@ std::vector<SensorPoint> readSensorPoints(const std::string& path, const LightFi
   const std::vector<std::string> alongView{"x_m", "y_m", "z_m", "view_zenith_deg", "view_azimuth_deg"};
   const bool targets = table.header == toTarget;
   if (!targets && table.header != alongView) {
-    throw InputError(fmt::format("{}: expected the header row \"x_m,y_m,z_m,tx_m,ty_m,tz_m\" (targets) or "
-                                 "\"x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\" (view directions)",
-                                 path));
+    std::string got;
+    for (const std::string& name : table.header) got += (got.empty() ? "" : ",") + name;
+    throw InputError(fmt::format("{}:{}: expected the header row \"x_m,y_m,z_m,tx_m,ty_m,tz_m\" (targets) or "
+                                 "\"x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\" (view directions), got \"{}\"",
+                                 path, table.headerLine, got));
   }
   const Vec3d origin = store.description().origin_m;
   const double lowest = store.lowerCorner_m().z;

@@ -1,7 +1,7 @@
 // The points query (docs/query.md): a CSV of sensor positions, each with a target point or
 // a view direction, in, a CSV of at-sensor radiance (formula 14) and its parts out.
 //
-// Input (lib/atmosphere/csv_table.h: '#' comments, one header row, numbers), world
+// Input (lib/io/csv_table.h: '#' comments, one header row, numbers), world
 // coordinates in metres (the store's origin_m is subtracted here), one of two headers:
 //   x_m,y_m,z_m,tx_m,ty_m,tz_m                  the sensor looks at the target point
 //   x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg  the view direction: world zenith and

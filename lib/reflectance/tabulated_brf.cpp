@@ -3,26 +3,17 @@
 #include "core/error.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
+#include "io/csv_table.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 namespace plenoscene {
 
 namespace {
-
-constexpr const char* kHeader = "incidence_zenith_deg,view_zenith_deg,relative_azimuth_deg,wavelength_nm,brf";
-
-std::string trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
 
 // Index of `value` in the sorted `axis` (values closer than 1e-6 count as equal).
 std::size_t indexOf(const std::vector<double>& axis, double value) {
@@ -56,59 +47,26 @@ TabulatedBrf::TabulatedBrf(std::string source, Axes axes, std::vector<double> va
 }
 
 std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, const SpectralGrid& grid, bool clampZenith) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the tabulated BRF file", path));
+  const CsvTable table = readCsvTable(path, "tabulated BRF");
+  table.requireHeader({"incidence_zenith_deg", "view_zenith_deg", "relative_azimuth_deg", "wavelength_nm", "brf"});
   struct Row {
     double i, v, a, w, brf;
     int line;
   };
   std::vector<Row> rows;
-  std::string line;
-  int number = 0;
-  bool headerSeen = false;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string t = trimmed(line);
-    if (t.empty() || t[0] == '#') continue;
-    if (!headerSeen) {
-      std::string compact;
-      for (char ch : t) {
-        if (ch != ' ' && ch != '\t') compact += ch;
-      }
-      if (compact != kHeader) {
-        throw InputError(fmt::format("{}:{}: expected the header row \"{}\", got \"{}\"", path, number, kHeader, t));
-      }
-      headerSeen = true;
-      continue;
-    }
-    std::stringstream fields(t);
-    std::string field;
-    double x[5];
-    int n = 0;
-    while (std::getline(fields, field, ',')) {
-      if (n == 5) throw InputError(fmt::format("{}:{}: expected 5 comma-separated numbers, got more", path, number));
-      try {
-        std::size_t used = 0;
-        x[n] = std::stod(trimmed(field), &used);
-        if (used != trimmed(field).size()) throw std::invalid_argument("trailing characters");
-      } catch (const std::exception&) {
-        throw InputError(fmt::format("{}:{}: column {}: expected a number, got \"{}\"", path, number, n + 1, trimmed(field)));
-      }
-      if (!std::isfinite(x[n])) throw InputError(fmt::format("{}:{}: column {} is not finite", path, number, n + 1));
-      ++n;
-    }
-    if (n != 5) throw InputError(fmt::format("{}:{}: expected 5 comma-separated numbers, got {}", path, number, n));
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::vector<double>& x = table.rows[r];
+    const std::string where = table.where(r);
     if (x[0] < 0 || x[0] > 90 || x[1] < 0 || x[1] > 90) {
-      throw InputError(fmt::format("{}:{}: zenith angles must be in [0, 90] degrees, got {} and {}", path, number, x[0], x[1]));
+      throw InputError(fmt::format("{}: zenith angles must be in [0, 90] degrees, got {} and {}", where, x[0], x[1]));
     }
     if (x[2] < 0 || x[2] > 360) {
-      throw InputError(fmt::format("{}:{}: relative azimuth must be in [0, 360] degrees, got {}", path, number, x[2]));
+      throw InputError(fmt::format("{}: relative azimuth must be in [0, 360] degrees, got {}", where, x[2]));
     }
-    if (x[3] <= 0) throw InputError(fmt::format("{}:{}: wavelength must be positive, got {} nm", path, number, x[3]));
-    if (x[4] < 0) throw InputError(fmt::format("{}:{}: BRF must be non-negative, got {}", path, number, x[4]));
-    rows.push_back({x[0], x[1], x[2], x[3], x[4], number});
+    if (x[3] <= 0) throw InputError(fmt::format("{}: wavelength must be positive, got {} nm", where, x[3]));
+    if (x[4] < 0) throw InputError(fmt::format("{}: BRF must be non-negative, got {}", where, x[4]));
+    rows.push_back({x[0], x[1], x[2], x[3], x[4], table.lineOfRow[r]});
   }
-  if (!headerSeen || rows.empty()) throw InputError(fmt::format("{}: no header row or no data rows", path));
 
   std::vector<double> is, vs, as, ws;
   for (const Row& r : rows) {
