@@ -1,10 +1,10 @@
 // A PNG preview of an at-sensor image, for eyes, not for numbers (docs/image-formats.md):
 // - true colour when the wavelengths cover the visible (see previewColouring): the spectrum
-//   → CIE 1931 XYZ (output/tristimulus.h) → linear sRGB, exposed so that the 99th percentile
+//   → CIE 1931 XYZ (io/tristimulus.h) → linear sRGB, exposed so that the 99th percentile
 //   of Y over the pixels that saw a surface maps to 1, clipped per channel, sRGB-encoded;
 // - otherwise false colour: red, green, blue from the last, the middle ((n − 1)/2, rounded
 //   down) and the first channel, each scaled so its 99th percentile maps to 1, sRGB-encoded;
-//   a single channel through viridis (output/colormap.h), its 99th percentile at the top.
+//   a single channel through viridis (io/colormap.h), its 99th percentile at the top.
 // Pixels that saw no surface are drawn in kPreviewMaskColour and left out of the exposure.
 #pragma once
 

@@ -2,7 +2,7 @@
 //   X = ∫ S(λ) x̄(λ) dλ,  Y = ∫ S(λ) ȳ(λ) dλ,  Z = ∫ S(λ) z̄(λ) dλ  over 360–830 nm,
 // with S piecewise linear between the samples and constant beyond the first and the last
 // (a spectrum known on 400–700 nm is extended flat, not cut to zero), and x̄, ȳ, z̄ linear
-// between the 5 nm values of the CIE table (output/cie1931_table.h). On each interval
+// between the 5 nm values of the CIE table (io/cie1931_table.h). On each interval
 // between the merged breakpoints the integrand is a quadratic, which Simpson's rule
 // integrates exactly. XYZ is linear in S, so the weights per channel are computed once.
 // For radiance in W m⁻² sr⁻¹ nm⁻¹, X, Y, Z are in W m⁻² sr⁻¹ (683 lm/W · Y is the luminance).
