@@ -18,12 +18,13 @@ endfunction()
 # Units, spectra, frames, quadrature, the JSON reader, errors, progress.
 plenoscene_layer(core PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
 target_compile_definitions(plenoscene_core PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
-# Files and formats every layer reads or writes: atomic files, the CSV reader, PNG, images (OpenEXR, GDAL).
+# Files and formats every layer reads or writes: atomic files, the CSV reader, the plotting
+# layer (the only code that draws with cairo), PNG, images (OpenEXR, GDAL).
 plenoscene_layer(io LAYERS core PRIVATE PkgConfig::CAIRO PNG::PNG OpenEXR::OpenEXR GDAL::GDAL)
 # Surface reflectance models (BRF) and materials.
 plenoscene_layer(reflectance LAYERS core io)
 # Sun, sky radiance and the path terms of formula (14).
-plenoscene_layer(atmosphere LAYERS core io PRIVATE PkgConfig::CAIRO)
+plenoscene_layer(atmosphere LAYERS core io)
 # The store format: lightfield.vdb written and read with OpenVDB alone.
 plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::HEALPIX)
 # Sensor queries (14) from a store: no mesh, no ray tracer, no irradiance stage.
@@ -39,11 +40,9 @@ plenoscene_layer(radiance LAYERS core reflectance scene irradiance)
 # Building the store: facets binned into voxels, lobes fitted, their error measured.
 plenoscene_layer(store LAYERS core lightfield scene radiance)
 # The pipeline of a run: effects planner, stages, facets.ply, previews, report.json.
-plenoscene_layer(simulate LAYERS core io atmosphere scene trace irradiance radiance lightfield store
-                 PRIVATE PkgConfig::CAIRO)
+plenoscene_layer(simulate LAYERS core io atmosphere scene trace irradiance radiance lightfield store)
 # `plenoscene study`: sweeps of each method's error against its cost.
-plenoscene_layer(study LAYERS core io scene trace irradiance radiance lightfield store simulate
-                 PRIVATE PkgConfig::CAIRO)
+plenoscene_layer(study LAYERS core io scene trace irradiance radiance lightfield store simulate)
 # `plenoscene generate`: the procedural town.
 plenoscene_layer(generate LAYERS core io scene)
 

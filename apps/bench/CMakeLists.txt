@@ -17,4 +17,4 @@ add_executable(bench_query bench_query.cpp)
 target_link_libraries(bench_query PRIVATE plenoscene_simulate plenoscene_query)
 
 add_executable(bench_scale bench_scale.cpp)
-target_link_libraries(bench_scale PRIVATE plenoscene_simulate plenoscene_generate CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(bench_scale PRIVATE plenoscene_simulate plenoscene_generate CLI11::CLI11)

@@ -15,13 +15,12 @@
 #include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_rays.h"
-#include "io/png_writer.h"
+#include "io/plot.h"
 #include "simulate/effects_planner.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"
 
 #include <CLI/CLI.hpp>
-#include <cairo.h>
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -413,69 +412,37 @@ void printMemoryTable(const std::vector<nlohmann::json>& runs) {
              r["transport_MiB"].get<double>(), r["store_voxels"].get<std::size_t>());
 }
 
-// One log-log panel: points and the least-squares line.
-void drawPanel(cairo_t* cr, double x0, double y0, double w, double h, const std::vector<double>& n,
-               const std::vector<double>& y, const std::string& title, const std::string& unit) {
-  const auto lx = [&](double v) { return std::log10(v); };
-  const double xmin = std::floor(lx(n.front())), xmax = std::ceil(lx(n.back()) + 1e-9);
-  double ymin = std::floor(lx(*std::min_element(y.begin(), y.end())));
-  double ymax = std::ceil(lx(*std::max_element(y.begin(), y.end())) + 1e-9);
-  if (ymax <= ymin) ymax = ymin + 1;
-  const auto px = [&](double v) { return x0 + (lx(v) - xmin) / (xmax - xmin) * w; };
-  const auto py = [&](double v) { return y0 + h - (lx(v) - ymin) / (ymax - ymin) * h; };
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, x0, y0, w, h);
-  cairo_stroke(cr);
-  cairo_set_font_size(cr, 12);
-  for (double e = xmin; e <= xmax; e += 1) {
-    cairo_move_to(cr, x0 + (e - xmin) / (xmax - xmin) * w - 14, y0 + h + 16);
-    cairo_show_text(cr, fmt::format("1e{:g}", e).c_str());
-  }
-  for (double e = ymin; e <= ymax; e += 1) {
-    cairo_move_to(cr, x0 - 46, y0 + h - (e - ymin) / (ymax - ymin) * h + 4);
-    cairo_show_text(cr, fmt::format("1e{:g}", e).c_str());
-  }
-  // Least-squares lines: over every size (solid) and over the sizes of at least 10⁵ facets (dashed).
-  const auto fitLine = [&](double minimum, bool dashed) {
+// One log–log panel: the measured points and the least-squares lines y = a·n^b over every
+// size (solid) and over the sizes of at least 10⁵ facets (dashed).
+PlotPanel scalePanel(const std::vector<double>& n, const std::vector<double>& y, const std::string& title,
+                     const std::string& yLabel) {
+  PlotPanel panel{title, {"facets (count)", AxisScale::Log}, {yLabel, AxisScale::Log}, {}, {}};
+  PlotSeries measured{"measured", {}};
+  for (std::size_t i = 0; i < n.size(); ++i) measured.points.emplace_back(n[i], y[i]);
+  measured.joined = false;
+  measured.colour = Rgb{0.8, 0.2, 0.1};
+  measured.marker = MarkerShape::Circle;
+  const auto fit = [&](double minimum, const std::string& sizes, Dash dash, Rgb colour) {
     std::vector<double> fx, fy;
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (n[i] >= minimum) fx.push_back(n[i]), fy.push_back(y[i]);
     }
-    if (fx.size() < 2) return std::nan("");
+    if (fx.size() < 2) return;
     const double b = growthExponent(fx, fy);
     double a = 0;
     for (std::size_t i = 0; i < fx.size(); ++i) a += std::log(fy[i]) - b * std::log(fx[i]);
     a /= static_cast<double>(fx.size());
-    const double dash = 6;
-    cairo_set_dash(cr, &dash, dashed ? 1 : 0, 0);
-    cairo_set_source_rgb(cr, dashed ? 0.1 : 0.2, dashed ? 0.6 : 0.4, dashed ? 0.3 : 0.8);
-    cairo_move_to(cr, px(fx.front()), py(std::exp(a + b * std::log(fx.front()))));
-    cairo_line_to(cr, px(fx.back()), py(std::exp(a + b * std::log(fx.back()))));
-    cairo_stroke(cr);
-    cairo_set_dash(cr, &dash, 0, 0);
-    return b;
+    PlotSeries line{fmt::format("fit, {}: exponent {:.2f}", sizes, b), {}};
+    for (double x : {fx.front(), fx.back()}) line.points.emplace_back(x, std::exp(a + b * std::log(x)));
+    line.dash = dash;
+    line.colour = colour;
+    line.marker = MarkerShape::None;
+    panel.series.push_back(std::move(line));
   };
-  const double b = fitLine(0, false), large = fitLine(kLargeFacets, true);
-  cairo_set_source_rgb(cr, 0.8, 0.2, 0.1);
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    cairo_arc(cr, px(n[i]), py(y[i]), 4, 0, 2 * 3.14159265);
-    cairo_fill(cr);
-  }
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_font_size(cr, 14);
-  cairo_move_to(cr, x0, y0 - 10);
-  cairo_show_text(cr, fmt::format("{} ({})", title, unit).c_str());
-  cairo_set_font_size(cr, 12);
-  cairo_move_to(cr, x0 + 8, y0 + 18);
-  cairo_show_text(cr, fmt::format("exponent {:.2f} (all sizes, solid)", b).c_str());
-  if (!std::isnan(large)) {
-    cairo_move_to(cr, x0 + 8, y0 + 34);
-    cairo_show_text(cr, fmt::format("exponent {:.2f} (>= 1e5 facets, dashed)", large).c_str());
-  }
-  cairo_set_font_size(cr, 12);
-  cairo_move_to(cr, x0 + w / 2 - 20, y0 + h + 34);
-  cairo_show_text(cr, "facets");
+  fit(0, "all sizes", Dash::Solid, {0.2, 0.4, 0.8});
+  fit(kLargeFacets, "≥ 10⁵ facets", Dash::Dashed, {0.1, 0.6, 0.3});
+  panel.series.push_back(std::move(measured));
+  return panel;
 }
 
 void drawPlot(const std::string& path, const std::vector<nlohmann::json>& runs) {
@@ -485,18 +452,9 @@ void drawPlot(const std::string& path, const std::vector<nlohmann::json>& runs) 
     t.push_back(r["simulate_seconds"].get<double>());
     m.push_back(r["peak_MiB"].get<double>());
   }
-  const int width = 1000, height = 420;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  drawPanel(cr, 70, 50, 380, 310, n, t, "simulate wall time", "s");
-  drawPanel(cr, 570, 50, 380, 310, n, m, "peak memory", "MiB");
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  writePngRgb24(path, width, height, cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface));
-  cairo_surface_destroy(surface);
+  writeFigure(path, Figure{"plenoscene simulate against the facet count (generated towns)", 1100, 480,
+                           {{scalePanel(n, t, "simulate wall time", "wall time (s)"),
+                             scalePanel(n, m, "peak memory (VmHWM)", "peak resident memory (MiB)")}}});
 }
 
 }  // namespace

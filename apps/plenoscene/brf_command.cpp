@@ -9,12 +9,11 @@
 #include "core/units.h"
 #include "io/atomic_file.h"
 #include "io/colormap.h"
-#include "io/png_writer.h"
+#include "io/plot.h"
 #include "reflectance/directional_model.h"
 #include "reflectance/material_reader.h"
 #include "scene/scene.h"
 
-#include <cairo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -59,151 +58,74 @@ void addParameter(nlohmann::json& material, const std::string& text) {
   material[key] = value == "true" ? nlohmann::json(true) : value == "false" ? nlohmann::json(false) : nlohmann::json(value);
 }
 
-void drawText(cairo_t* cr, double x, double y, const std::string& text, double size) {
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, text.c_str());
-}
-
-void setViridis(cairo_t* cr, double t) {
-  const auto rgb = viridis(t);
-  cairo_set_source_rgb(cr, rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
-}
-
-void writeSurface(cairo_surface_t* surface, const std::string& path) {
-  cairo_surface_flush(surface);
-  try {
-    writePngRgb24(path, cairo_image_surface_get_width(surface), cairo_image_surface_get_height(surface),
-                  cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface));
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
-}
-
 // BRF against signed view zenith in the principal plane: negative = forward (φ = 180°),
 // positive = backscatter (φ = 0°, the sun's side), one curve per incidence zenith.
 void writePrincipalPlane(const std::string& path, const ReflectanceModel& m, std::size_t c,
                          const std::vector<double>& incidences, const std::string& title) {
-  const int width = 760, height = 520, left = 70, right = 170, top = 50, bottom = 60;
-  const int plotW = width - left - right, plotH = height - top - bottom;
-  std::vector<std::vector<double>> curves;
-  double hi = 0;
-  for (double zi : incidences) {
-    std::vector<double> curve;
-    for (int s = -180; s <= 180; ++s) {
-      const double zo = std::abs(s) * 0.5;
-      curve.push_back(brfAt(m, zi, zo, s < 0 ? 180 : 0, c));
-      hi = std::max(hi, curve.back());
+  PlotPanel panel;
+  panel.x = {"view zenith (°): < 0 forward (φ = 180°), > 0 backscatter (φ = 0°)"};
+  panel.x.min = -90, panel.x.max = 90;
+  panel.x.ticks = {-90, -60, -30, 0, 30, 60, 90};
+  panel.y = {"BRF (dimensionless)"};
+  panel.y.includeZero = true;
+  for (std::size_t k = 0; k < incidences.size(); ++k) {
+    PlotSeries s{fmt::format("θi = {:g}°", incidences[k]), {}};
+    for (int step = -180; step <= 180; ++step) {
+      s.points.emplace_back(0.5 * step, brfAt(m, incidences[k], std::abs(step) * 0.5, step < 0 ? 180 : 0, c));
     }
-    curves.push_back(curve);
+    s.colour = viridisColour(incidences.size() > 1 ? 0.9 * double(k) / double(incidences.size() - 1) : 0.0);
+    s.marker = MarkerShape::None;
+    panel.series.push_back(std::move(s));
   }
-  hi = hi > 0 ? hi * 1.05 : 1;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  drawText(cr, 10, 22, title, 14);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, left + 0.5, top + 0.5, plotW, plotH);
-  cairo_stroke(cr);
-  for (int tick = -90; tick <= 90; tick += 30) {
-    const double x = left + plotW * (tick + 90) / 180.0;
-    cairo_move_to(cr, x, top + plotH);
-    cairo_line_to(cr, x, top + plotH + 5);
-    cairo_stroke(cr);
-    drawText(cr, x - 10, top + plotH + 18, fmt::format("{}", tick), 11);
-  }
-  drawText(cr, left, height - 18, "view zenith (deg): < 0 forward (phi 180), > 0 backscatter (phi 0)", 12);
-  for (int tick = 0; tick <= 5; ++tick) {
-    const double y = top + plotH - plotH * tick / 5.0;
-    cairo_move_to(cr, left - 5, y);
-    cairo_line_to(cr, left, y);
-    cairo_stroke(cr);
-    drawText(cr, 8, y + 4, fmt::format("{:.3g}", hi * tick / 5.0), 11);
-  }
-  drawText(cr, 8, top - 8, "BRF", 12);
-  for (std::size_t k = 0; k < curves.size(); ++k) {
-    setViridis(cr, curves.size() > 1 ? 0.9 * double(k) / (curves.size() - 1) : 0.0);
-    cairo_set_line_width(cr, 2);
-    for (std::size_t s = 0; s < curves[k].size(); ++s) {
-      const double x = left + plotW * double(s) / (curves[k].size() - 1);
-      const double y = top + plotH - plotH * curves[k][s] / hi;
-      if (s == 0) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
-    }
-    cairo_stroke(cr);
-    cairo_rectangle(cr, width - right + 15, top + 10 + 20 * k, 20, 4);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    drawText(cr, width - right + 42, top + 16 + 20 * k, fmt::format("theta_i = {:g} deg", incidences[k]), 11);
-  }
-  cairo_destroy(cr);
-  writeSurface(surface, path);
+  writeFigure(path, Figure{title, 860, 560, {{panel}}});
 }
 
 // BRF over the view hemisphere for one incidence: radius ∝ view zenith, φ = 0
 // (backscatter, toward the sun) to the right, counter-clockwise.
 void writePolar(const std::string& path, const ReflectanceModel& m, std::size_t c, double zi, const std::string& title) {
-  const int radius = 220, cx = 40 + radius, cy = 60 + radius, width = cx + radius + 150, height = cy + radius + 40;
-  std::vector<double> values(std::size_t(2 * radius) * 2 * radius, -1);
+  const int radius = 220, margin = 40, side = 2 * (radius + margin), centre = radius + margin;
+  std::vector<double> values(std::size_t(side) * side, -1);
   double lo = INFINITY, hi = -INFINITY;
-  for (int y = -radius; y < radius; ++y) {
-    for (int x = -radius; x < radius; ++x) {
-      const double r = std::hypot(x + 0.5, y + 0.5) / radius;
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const double dx = x + 0.5 - centre, dy = y + 0.5 - centre;
+      const double r = std::hypot(dx, dy) / radius;
       if (r > 1) continue;
-      const double phi = degreesFromRadians(std::atan2(-(y + 0.5), x + 0.5));
-      const double v = brfAt(m, zi, std::min(90.0, 90 * r), phi, c);
-      values[std::size_t(y + radius) * 2 * radius + (x + radius)] = v;
+      const double v = brfAt(m, zi, std::min(90.0, 90 * r), degreesFromRadians(std::atan2(-dy, dx)), c);
+      values[std::size_t(y) * side + x] = v;
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
   }
   if (!(hi > lo)) hi = lo + 1;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  for (int y = 0; y < 2 * radius; ++y) {
-    for (int x = 0; x < 2 * radius; ++x) {
-      const double v = values[std::size_t(y) * 2 * radius + x];
-      if (v < 0) continue;
-      setViridis(cr, (v - lo) / (hi - lo));
-      cairo_rectangle(cr, cx - radius + x, cy - radius + y, 1, 1);
-      cairo_fill(cr);
-    }
+  constexpr std::uint32_t kOutside = 0xFF000000u;
+  std::vector<std::uint32_t> pixels(values.size(), kOutside);
+  for (std::size_t p = 0; p < values.size(); ++p) {
+    if (values[p] < 0) continue;
+    const auto rgb = viridis((values[p] - lo) / (hi - lo));
+    pixels[p] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
   }
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_set_line_width(cr, 0.7);
-  for (int ring = 30; ring <= 90; ring += 30) {
-    cairo_arc(cr, cx, cy, radius * ring / 90.0, 0, 2 * kPi);
-    cairo_stroke(cr);
-  }
-  cairo_set_source_rgb(cr, 1, 0, 0);  // the sun's mirror position: the hot spot
-  cairo_arc(cr, cx + radius * zi / 90.0, cy, 4, 0, 2 * kPi);
-  cairo_stroke(cr);
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  drawText(cr, 10, 22, title, 14);
-  drawText(cr, 10, 42, "radius: view zenith (rings 30, 60, 90 deg); right: phi = 0 (backscatter); red: hot spot", 11);
-  drawText(cr, cx + radius + 4, cy + 4, "0", 11);
-  drawText(cr, cx - radius - 28, cy + 4, "180", 11);
-  drawText(cr, cx - 8, cy - radius - 4, "90", 11);
-  const int barX = cx + radius + 40, barTop = cy - radius, barH = 2 * radius;
-  for (int y = 0; y < barH; ++y) {
-    setViridis(cr, 1.0 - double(y) / (barH - 1));
-    cairo_rectangle(cr, barX, barTop + y, 18, 1);
-    cairo_fill(cr);
-  }
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  for (int tick = 0; tick <= 4; ++tick) {
-    drawText(cr, barX + 24, barTop + (barH - 1) * tick / 4.0 + 4, fmt::format("{:.4g}", hi - (hi - lo) * tick / 4.0), 11);
-  }
-  drawText(cr, barX, barTop + barH + 16, "BRF", 11);
-  cairo_destroy(cr);
-  writeSurface(surface, path);
+  const RasterFigure figure{title,
+                            {"radius: view zenith (rings at 30°, 60°, 90°); around: relative azimuth φ, "
+                             "0° (backscatter) to the right; red circle: the hot spot"},
+                            side,
+                            side,
+                            {lo, hi, "BRF (dimensionless)"}};
+  const RasterLayout layout = layoutRasterFigure(figure);
+  Canvas canvas(layout.width, layout.height);
+  const double cx = layout.image.x0 + centre, cy = layout.image.y0 + centre;
+  canvas.pixels(int(layout.image.x0), int(layout.image.y0), side, side, pixels.data(), kOutside);
+  for (int ring = 30; ring <= 90; ring += 30) canvas.circle(cx, cy, radius * ring / 90.0, {1, 1, 1}, 0.8);
+  canvas.circle(cx + radius * zi / 90.0, cy, 5, {1, 0, 0}, 2);  // the sun's mirror position: the hot spot
+  const auto label = [&](const char* text, double x, double y, Align align) {
+    const TextLayout t = fitText(text, kTickText_px, margin * 2);
+    canvas.text(t, x, y - 0.5 * t.height, align);
+  };
+  label("0°", cx + radius + 6, cy, Align::Start);
+  label("180°", cx - radius - 6, cy, Align::End);
+  label("90°", cx, cy - radius - 12, Align::Centre);
+  label("270°", cx, cy + radius + 12, Align::Centre);
+  drawRasterFrame(canvas, figure, layout);
+  canvas.writePng(path);
 }
 
 }  // namespace
@@ -309,7 +231,7 @@ std::function<void()> addBrfCommand(CLI::App& app) {
                         fmt::format("{} at {}: BRF in the principal plane", label, wl));
     writePolar(base + fmt::format("_polar_{:g}deg_", args->polarIncidence_deg) + wl + ".png", *model, args->channel,
                args->polarIncidence_deg,
-               fmt::format("{} at {}: BRF over the view hemisphere, theta_i = {:g} deg", label, wl,
+               fmt::format("{} at {}: BRF over the view hemisphere, θi = {:g}°", label, wl,
                            args->polarIncidence_deg));
     std::string albedo;
     for (std::size_t c = 0; c < grid.size(); ++c) {

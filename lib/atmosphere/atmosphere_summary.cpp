@@ -4,9 +4,8 @@
 #include "core/units.h"
 #include "io/atomic_file.h"
 #include "io/colormap.h"
-#include "io/png_writer.h"
+#include "io/plot.h"
 
-#include <cairo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -33,73 +32,39 @@ std::vector<double> diffuseHorizontal(const SkyRadiance& sky, std::size_t channe
   return E;
 }
 
-struct Surface {
-  cairo_surface_t* surface;
-  cairo_t* cr;
-  int width, height;
-  Surface(int w, int h) : surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)), cr(cairo_create(surface)), width(w), height(h) {
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-  }
-  ~Surface() {
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-  }
-  void write(const std::string& path) {
-    cairo_surface_flush(surface);
-    writePngRgb24(path, width, height, cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface));
-  }
-};
+// The spectra: irradiances above; transmittances and path radiance below, against wavelength.
+Figure spectraFigure(const Atmosphere& atmosphere, const Sun& sun, const std::vector<AtmosphereSummaryRow>& rows) {
+  const std::string irradiance = unitText("W m-2 nm-1"), radiance = unitText("W m-2 sr-1 nm-1");
+  const auto series = [&](std::string name, double AtmosphereSummaryRow::*value) {
+    PlotSeries s{std::move(name), {}};
+    for (const AtmosphereSummaryRow& r : rows) s.points.emplace_back(r.wavelength_nm, r.*value);
+    return s;
+  };
+  const PlotAxis wavelength{"wavelength (nm)"};
+  PlotPanel irradiances{"irradiance", wavelength, {"irradiance (" + irradiance + ")"}, {}, {}};
+  irradiances.y.includeZero = true;
+  irradiances.series = {series("E0, extraterrestrial", &AtmosphereSummaryRow::E0),
+                        series("direct normal", &AtmosphereSummaryRow::directNormal),
+                        series("direct horizontal", &AtmosphereSummaryRow::directHorizontal),
+                        series("diffuse horizontal", &AtmosphereSummaryRow::diffuseHorizontal)};
+  // Direct horizontal is direct normal × cos θs: the same curve with the sun at the zenith.
+  // A wide solid line under a dashed one keeps both in sight.
+  irradiances.series[1].lineWidth_px = 5;
+  irradiances.series[2].dash = Dash::Dashed;
+  const double zenith_deg = degreesFromRadians(sun.zenith_rad);
+  irradiances.notes.push_back(fmt::format("direct horizontal = direct normal × cos θs (θs = {:.4g}°)", zenith_deg));
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size = 12) {
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-}
-
-// One panel: curves over wavelength on linear axes, with a legend.
-void plotPanel(cairo_t* cr, double x0, double y0, double w, double h, const std::vector<double>& x,
-               const std::vector<std::pair<std::string, std::vector<double>>>& curves, const std::string& yLabel) {
-  static const double colours[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}};
-  double xmin = x.front(), xmax = x.back(), ymax = 0;
-  for (const auto& c : curves) {
-    for (double v : c.second) ymax = std::max(ymax, v);
-  }
-  if (xmax <= xmin) xmin -= 10, xmax += 10;
-  if (!(ymax > 0)) ymax = 1;
-  ymax *= 1.05;
-  const auto X = [&](double v) { return x0 + (v - xmin) / (xmax - xmin) * w; };
-  const auto Y = [&](double v) { return y0 + h - v / ymax * h; };
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, x0, y0, w, h);
-  cairo_stroke(cr);
-  for (int t = 0; t <= 4; ++t) {
-    const double xv = xmin + (xmax - xmin) * t / 4, yv = ymax * t / 4;
-    text(cr, X(xv) - 15, y0 + h + 15, fmt::format("{:.0f}", xv), 10);
-    text(cr, x0 - 55, Y(yv) + 4, fmt::format("{:.3g}", yv), 10);
-  }
-  text(cr, x0 + w / 2 - 40, y0 + h + 30, "wavelength (nm)");
-  text(cr, x0, y0 - 6, yLabel);
-  for (std::size_t k = 0; k < curves.size(); ++k) {
-    const double* rgb = colours[k % 5];
-    cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-    cairo_set_line_width(cr, 1.6);
-    const auto& v = curves[k].second;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (i == 0) cairo_move_to(cr, X(x[i]), Y(v[i]));
-      else cairo_line_to(cr, X(x[i]), Y(v[i]));
-    }
-    if (v.size() > 1) cairo_stroke(cr);
-    for (std::size_t i = 0; i < v.size() && v.size() <= 40; ++i) {
-      cairo_arc(cr, X(x[i]), Y(v[i]), 2.5, 0, 2 * kPi);
-      cairo_fill(cr);
-    }
-    cairo_rectangle(cr, x0 + w - 190, y0 + 10 + 16 * k, 14, 3);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, x0 + w - 170, y0 + 15 + 16 * k, curves[k].first, 11);
-  }
+  PlotPanel transmittances{"transmittance", wavelength, {"transmittance (dimensionless)"}, {}, {}};
+  transmittances.y.min = 0;
+  transmittances.y.max = 1.05;
+  transmittances.series = {series("τd, sun to ground", &AtmosphereSummaryRow::tau_d),
+                           series("τu, surface to sensor", &AtmosphereSummaryRow::tau_u)};
+  PlotPanel path{"path radiance", wavelength, {"L_path (" + radiance + ")"}, {}, {}};
+  path.y.includeZero = true;
+  path.series = {series("L_path, surface to sensor", &AtmosphereSummaryRow::L_path)};
+  path.series[0].colour = paletteColour(4);
+  return Figure{"plenoscene atmosphere: " + atmosphere.description(), 960, 900,
+                {{irradiances}, {transmittances, path}}};
 }
 
 }  // namespace
@@ -158,21 +123,9 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
   writeTextFileAtomically(skyPath, sky);
   written.push_back(skyPath);
 
-  {  // Spectra: irradiances above, transmittances and path radiance below.
-    Surface s(900, 760);
-    std::vector<double> x, e0, dn, dh, ed, td, tu, lp;
-    for (const auto& r : rows) {
-      x.push_back(r.wavelength_nm), e0.push_back(r.E0), dn.push_back(r.directNormal), dh.push_back(r.directHorizontal);
-      ed.push_back(r.diffuseHorizontal), td.push_back(r.tau_d), tu.push_back(r.tau_u), lp.push_back(r.L_path);
-    }
-    cairo_set_source_rgb(s.cr, 0, 0, 0);
-    text(s.cr, 20, 22, "plenoscene atmosphere: " + atmosphere.description().substr(0, 110), 11);
-    plotPanel(s.cr, 80, 50, 780, 260, x, {{"E0", e0}, {"direct normal", dn}, {"direct horizontal", dh}, {"diffuse horizontal", ed}},
-              "irradiance (W m-2 nm-1)");
-    plotPanel(s.cr, 80, 370, 360, 300, x, {{"tau_d", td}, {"tau_u", tu}}, "transmittance");
-    plotPanel(s.cr, 520, 370, 340, 300, x, {{"L_path", lp}}, "path radiance (W m-2 sr-1 nm-1)");
+  {
     const std::string path = (std::filesystem::path(directory) / "spectra.png").string();
-    s.write(path);
+    writeFigure(path, spectraFigure(atmosphere, sun, rows));
     written.push_back(path);
   }
 
@@ -190,60 +143,56 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
     }
   }
   for (std::size_t c : channels) {
-    const int size = 480, radius = 200, cx = 240, cy = 250;
-    Surface s(size + 100, size + 20);
+    // Equidistant polar projection: radius ∝ zenith angle; North up, East right.
+    const int size = 480, radius = 205, centre = size / 2;
     double Lmax = 0;
     std::vector<double> L(std::size_t(size) * size, -1.0);
     for (int py = 0; py < size; ++py) {
       for (int px = 0; px < size; ++px) {
-        const double dx = (px - cx) / double(radius), dy = (cy - py) / double(radius);
+        const double dx = (px + 0.5 - centre) / radius, dy = (centre - py - 0.5) / radius;
         const double r = std::sqrt(dx * dx + dy * dy);
         if (r > 1) continue;
-        // Equidistant polar projection: radius ∝ zenith angle; North up, East right.
         const double zenith = r * kPi / 2;
-        const double value = atmosphere.sky().radiance(directionFromAngles(std::min(zenith, kPi / 2 - 1e-6), std::atan2(dy, dx)))[c];
+        const double value =
+            atmosphere.sky().radiance(directionFromAngles(std::min(zenith, kPi / 2 - 1e-6), std::atan2(dy, dx)))[c];
         L[std::size_t(py) * size + px] = value;
         Lmax = std::max(Lmax, value);
       }
     }
-    cairo_surface_flush(s.surface);
-    unsigned char* data = cairo_image_surface_get_data(s.surface);
-    const int stride = cairo_image_surface_get_stride(s.surface);
-    for (int py = 0; py < size; ++py) {
-      for (int px = 0; px < size; ++px) {
-        const double v = L[std::size_t(py) * size + px];
-        if (v < 0) continue;
-        const auto rgb = viridis(Lmax > 0 ? v / Lmax : 0);
-        auto* pixel = reinterpret_cast<std::uint32_t*>(data + py * stride) + px;
-        *pixel = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
-      }
+    constexpr std::uint32_t kOutside = 0xFF000000u;
+    std::vector<std::uint32_t> pixels(L.size(), kOutside);
+    for (std::size_t p = 0; p < L.size(); ++p) {
+      if (L[p] < 0) continue;
+      const auto rgb = viridis(Lmax > 0 ? L[p] / Lmax : 0);
+      pixels[p] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
     }
-    cairo_surface_mark_dirty(s.surface);
-    cairo_set_source_rgb(s.cr, 0, 0, 0);
-    text(s.cr, cx - 5, cy - radius - 8, "N");
-    text(s.cr, cx + radius + 6, cy + 4, "E");
-    text(s.cr, cx - 4, cy + radius + 16, "S");
-    text(s.cr, cx - radius - 16, cy + 4, "W");
-    text(s.cr, 10, 20, fmt::format("sky radiance at {}, max {:.4g} W m-2 sr-1 nm-1 (zenith at centre, horizon at rim)", grid.label(c), Lmax), 11);
-    for (int k = 0; k < 200; ++k) {  // colour bar
-      const auto rgb = viridis(k / 199.0);
-      cairo_set_source_rgb(s.cr, rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
-      cairo_rectangle(s.cr, size + 30, cy + 100 - k, 18, 1);
-      cairo_fill(s.cr);
-    }
-    cairo_set_source_rgb(s.cr, 0, 0, 0);
-    text(s.cr, size + 20, cy + 116, "0", 10);
-    text(s.cr, size + 20, cy - 106, fmt::format("{:.3g}", Lmax), 10);
-    if (sun.zenith_rad < kPi / 2) {  // the sun's position
+    const std::string unit = unitText("W m-2 sr-1 nm-1");
+    const RasterFigure figure{
+        fmt::format("Sky radiance at {}, seen from below", grid.label(c)),
+        {"zenith at the centre, horizon at the rim, North up, East right; the sun circled in red",
+         fmt::format("largest value {:.4g}{}{}", Lmax, kNoBreakSpace, unit)},
+        size,
+        size,
+        {0, Lmax > 0 ? Lmax : 1, "Ls (" + unit + ")"}};
+    const RasterLayout layout = layoutRasterFigure(figure);
+    Canvas canvas(layout.width, layout.height);
+    const double x0 = layout.image.x0, y0 = layout.image.y0, cx = x0 + centre, cy = y0 + centre;
+    canvas.pixels(int(x0), int(y0), size, size, pixels.data(), kOutside);
+    const auto label = [&](const char* text, double x, double y) {
+      const TextLayout t = fitText(text, kLabelText_px, 100);
+      canvas.text(t, x, y - 0.5 * t.height, Align::Centre);
+    };
+    label("N", cx, cy - radius - 14);
+    label("S", cx, cy + radius + 14);
+    label("E", cx + radius + 14, cy);
+    label("W", cx - radius - 14, cy);
+    if (sun.zenith_rad < kPi / 2) {
       const double r = sun.zenith_rad / (kPi / 2) * radius;
-      cairo_new_path(s.cr);
-      cairo_arc(s.cr, cx + r * std::cos(sun.azimuth_rad), cy - r * std::sin(sun.azimuth_rad), 6, 0, 2 * kPi);
-      cairo_set_source_rgb(s.cr, 1, 0.2, 0.1);
-      cairo_set_line_width(s.cr, 2);
-      cairo_stroke(s.cr);
+      canvas.circle(cx + r * std::cos(sun.azimuth_rad), cy - r * std::sin(sun.azimuth_rad), 7, {1, 0.2, 0.1}, 2.5);
     }
+    drawRasterFrame(canvas, figure, layout);
     const std::string path = (std::filesystem::path(directory) / ("sky_" + grid.label(c) + ".png")).string();
-    s.write(path);
+    canvas.writePng(path);
     written.push_back(path);
   }
   return written;

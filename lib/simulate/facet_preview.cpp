@@ -2,9 +2,8 @@
 
 #include "core/units.h"
 #include "io/colormap.h"
-#include "io/png_writer.h"
+#include "io/plot.h"
 
-#include <cairo.h>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
@@ -98,71 +97,27 @@ ColourScale colourScaleOf(const SpectralField& field, const std::vector<std::siz
   return {lo, hi};
 }
 
-namespace {
-
-constexpr int kTitleHeight = 44;
-constexpr int kBarWidth = 120;
-
-void drawText(cairo_t* cr, double x, double y, const std::string& text, double size) {
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, text.c_str());
-}
-
-void drawColourBar(cairo_t* cr, int x, int top, int height, const ColourScale& scale, const std::string& unit) {
-  for (int y = 0; y < height; ++y) {
-    const auto rgb = viridis(1.0 - double(y) / (height - 1));
-    cairo_set_source_rgb(cr, rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
-    cairo_rectangle(cr, x, top + y, 18, 1);
-    cairo_fill(cr);
-  }
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  for (int tick = 0; tick <= 4; ++tick) {
-    const double value = scale.hi - (scale.hi - scale.lo) * tick / 4.0;
-    const double y = top + (height - 1) * tick / 4.0;
-    cairo_rectangle(cr, x + 18, y - 0.5, 5, 1);
-    cairo_fill(cr);
-    drawText(cr, x + 26, y + 4, fmt::format("{:.4g}", value), 11);
-  }
-  drawText(cr, x - 2, top + height + 16, unit, 11);
-}
-
-}  // namespace
-
 void writeFacetPreview(const std::string& path, const FacetImage& image, const SpectralField& field,
                        std::size_t channel, const ColourScale& scale, const std::string& title) {
-  const int width = image.width + kBarWidth, height = image.height + kTitleHeight + 24;
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int row = 0; row < image.height; ++row) {
-    auto* pixels = reinterpret_cast<std::uint32_t*>(data + std::size_t(row + kTitleHeight) * stride);
-    for (int column = 0; column < image.width; ++column) {
-      const std::int64_t f = image.facetOfPixel[std::size_t(row) * image.width + column];
-      if (f < 0) continue;
-      const auto rgb = viridis((field.at(std::size_t(f), channel) - scale.lo) / (scale.hi - scale.lo));
-      pixels[column] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
-    }
+  const std::string unit = unitText(field.unit);
+  const RasterFigure figure{title,
+                            {fmt::format("range {:.4g} to {:.4g}{}{}", scale.lo, scale.hi, kNoBreakSpace, unit)},
+                            image.width,
+                            image.height,
+                            {scale.lo, scale.hi, fmt::format("{} ({})", field.name, unit)}};
+  const RasterLayout layout = layoutRasterFigure(figure);
+  constexpr std::uint32_t kBackground = 0xFF000000u;  // left white
+  std::vector<std::uint32_t> pixels(image.facetOfPixel.size(), kBackground);
+  for (std::size_t p = 0; p < pixels.size(); ++p) {
+    const std::int64_t f = image.facetOfPixel[p];
+    if (f < 0) continue;
+    const auto rgb = viridis((field.at(std::size_t(f), channel) - scale.lo) / (scale.hi - scale.lo));
+    pixels[p] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
   }
-  cairo_surface_mark_dirty(surface);
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  drawText(cr, 10, 20, title, 15);
-  drawText(cr, 10, 38, fmt::format("range {:.4g} .. {:.4g} {}", scale.lo, scale.hi, field.unit), 12);
-  drawColourBar(cr, image.width + 12, kTitleHeight + 4, std::max(2, image.height - 8), scale, field.unit);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  try {
-    writePngRgb24(path, width, height, cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface));
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
+  Canvas canvas(layout.width, layout.height);
+  canvas.pixels(int(layout.image.x0), int(layout.image.y0), image.width, image.height, pixels.data(), kBackground);
+  drawRasterFrame(canvas, figure, layout);
+  canvas.writePng(path);
 }
 
 }  // namespace plenoscene

@@ -1,6 +1,7 @@
 // False-colour pictures of a per-facet quantity (the paper's Figs 3–4): an orthographic
-// view of the scene, cast with Embree, coloured with viridis, with a colour bar, the
-// value range and the unit in the picture. PNG through cairo.
+// view of the scene, cast with Embree, coloured with viridis, under its title and value
+// range, with a colour bar labelled with the quantity and its unit (io/plot.h, a raster
+// figure).
 #pragma once
 
 #include "core/spectral_field.h"

@@ -4,8 +4,8 @@
 
 #include "core/process_usage.h"
 #include "core/units.h"
+#include "io/canvas.h"
 
-#include <cairo.h>
 #include <tbb/info.h>
 #include <tbb/version.h>
 
@@ -73,7 +73,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 2}};
   r["libraries"] = {{"embree", RayTracer::embreeVersion()},
                     {"tbb", TBB_VERSION_STRING},
-                    {"cairo", cairo_version_string()},
+                    {"cairo", cairoVersion()},
                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                                           std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                           std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};

@@ -77,7 +77,7 @@ StudySection BackgroundEstimatorSweep::section() const {
   LogLogPlot plot{"background_estimator_time.png",
                   "E_bkg by gathering against the " + referenceMethod + ", " + channelLabel,
                   "wall time, matrix + one bounce (s)",
-                  "error",
+                  "relative error (dimensionless)",
                   {}};
   PlotSeries rms{"RMS over facets / max E_bkg", {}}, stated{"stated standard error / max", {}};
   std::vector<PlotSeries> probeSeries = probeErrorSeries(probes);

@@ -118,7 +118,7 @@ StudySection BounceSweep::section() const {
   LogLogPlot plot{"bounces_time.png",
                   "Background bounces, " + referenceMethod + ", " + channelLabel,
                   "wall time of the bounces (s)",
-                  "error",
+                  "relative error (dimensionless)",
                   {}};
   PlotSeries missing{"largest missing share of E_in", {}};
   std::vector<PlotSeries> probeSeries = probeErrorSeries(probes);

@@ -51,8 +51,8 @@ StudySection LobeSweep::section() const {
   for (bool againstTime : {false, true}) {
     LogLogPlot plot{againstTime ? "lobes_time.png" : "lobes_bytes.png",
                     "Lobe basis and order, " + channelLabel,
-                    againstTime ? "lobe fit + write time (s)" : "lightfield.vdb bytes per voxel",
-                    "RMS relative error",
+                    againstTime ? "lobe fit + write time (s)" : "lightfield.vdb size per voxel (bytes)",
+                    "RMS relative error (dimensionless)",
                     {}};
     for (const char* basis : {"sh", "healpix"}) {
       for (bool query : {false, true}) plot.series.push_back(seriesOf(basis, query, againstTime));

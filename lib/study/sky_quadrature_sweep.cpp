@@ -244,8 +244,8 @@ StudySection SkyQuadratureSweep::section() const {
     const std::string key = i < probes.size() ? probes[i].key : "open_v1";
     plot.file = fmt::format("sky_{}_{}.png", key, againstRays ? "rays" : "time");
     plot.title = fmt::format("E_sky at {}, {}", label, channelLabel);
-    plot.xLabel = againstRays ? "rays (directions) at the facet" : "wall time of the sky stage, all facets (s)";
-    plot.yLabel = "|relative error|";
+    plot.xLabel = againstRays ? "rays (directions) at the facet (count)" : "wall time of the sky stage, all facets (s)";
+    plot.yLabel = "|relative error| (dimensionless)";
     for (const std::string& name : series) {
       PlotSeries s{name, {}};
       for (const SkySweepRow& r : rows) {

@@ -1,6 +1,7 @@
 #include "study/study.h"
 
 #include "io/atomic_file.h"
+#include "io/plot.h"
 
 #include <fmt/format.h>
 
@@ -40,7 +41,8 @@ std::string writeSection(const StudySection& section, const std::filesystem::pat
     files.push_back(name);
   }
   for (const LogLogPlot& plot : section.plots) {
-    writeLogLogPlot((folder / plot.file).string(), plot);
+    PlotPanel panel{"", {plot.xLabel, AxisScale::Log}, {plot.yLabel, AxisScale::Log}, plot.series, {}};
+    writeFigure((folder / plot.file).string(), Figure{plot.title, 960, 600, {{panel}}});
     files.push_back(plot.file);
     md += fmt::format("![{}]({})\n\n", plot.title, plot.file);
   }

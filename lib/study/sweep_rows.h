@@ -4,8 +4,8 @@
 // one plot series per probe of the error's magnitude.
 #pragma once
 
-#include "study/log_log_plot.h"
 #include "study/probes.h"
+#include "study/study_section.h"
 #include "study/study_table.h"
 
 #include <functional>

@@ -44,7 +44,7 @@ StudySection VoxelSizeSweep::section() const {
     LogLogPlot plot{againstTime ? "voxel_size_time.png" : "voxel_size_bytes.png",
                     "Voxel size (" + basis + "), " + channelLabel,
                     againstTime ? "lobe fit + write time (s)" : "lightfield.vdb size (bytes)",
-                    "RMS relative error",
+                    "RMS relative error (dimensionless)",
                     {}};
     PlotSeries query{"query vs (13) at facet centres", {}}, lobe{"lobe vs L_vox", {}};
     for (const VoxelSizeRow& r : rows) {
