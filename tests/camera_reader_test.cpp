@@ -5,6 +5,7 @@
 #include "core/units.h"
 #include "input_error_message.h"
 #include "query_fixture.h"
+#include "query/camera_models.h"
 #include "query/camera_reader.h"
 
 #include <catch2/catch.hpp>
@@ -94,6 +95,10 @@ TEST_CASE("camera file: a pushbroom's roll_deg and pitch_deg point its line of s
 
 TEST_CASE("camera file: errors name the file and key", "[sensor]") {
   CHECK_THAT(errorOf({{"model", "fisheye"}}), Contains("camera.json: /model"));
+  // The registry's message (query/camera_models.h): every camera model with what it is.
+  CHECK_THAT(errorOf({{"model", "fisheye"}}),
+             Contains("camera.json: /model: expected \"pinhole\", \"orthographic\" or \"pushbroom\", got \"fisheye\"") &&
+                 Contains("camera models:") && Contains("\n    pushbroom "));
   CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, -5}}, {"look_at_m", {0, 0, 0}},
                       {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
              Contains("/position_m") && Contains("lowest surface"));

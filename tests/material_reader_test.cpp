@@ -2,6 +2,7 @@
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "core/units.h"
+#include "reflectance/brf_models.h"
 #include "reflectance/material_reader.h"
 #include "reflectance/ross_li.h"
 #include "reflectance/rpv.h"
@@ -70,4 +71,15 @@ TEST_CASE("Materials: errors point at the key and list the valid choices", "[mat
                       Contains("/materials/x/rho0") && Contains("outside"));
   REQUIRE_THROWS_WITH(read({{"x", {{"model", "tabulated"}, {"file", "missing.csv"}}}}),
                       Contains("/materials/x/file") && Contains("cannot open"));
+}
+
+TEST_CASE("Materials: an unknown model lists every BRF model with what it is", "[material_reader]") {
+  // Reference: the registry of BRF models (reflectance/brf_models.h), docs/scene-format.md §5.
+  REQUIRE_THROWS_WITH(read({{"x", {{"model", "phong"}}}}),
+                      Contains("scene.json: /materials/x/model: expected \"lambertian\", \"rpv\", \"ross_li\" or "
+                               "\"tabulated\", got \"phong\"") &&
+                          Contains("BRF models:") && Contains(brfModels().entries().front().doc));
+  for (const auto& model : brfModels().entries()) {
+    REQUIRE_THROWS_WITH(read({{"x", {{"model", "phong"}}}}), Contains("\n    " + model.name + " "));
+  }
 }

@@ -2,6 +2,9 @@
 // into, and that each bad input is rejected with a message naming the file and the key.
 #include "core/error.h"
 #include "core/units.h"
+#include "lightfield/lobe_bases.h"
+#include "scene/background_estimators.h"
+#include "scene/geometry_types.h"
 #include "scene/scene.h"
 #include "scene_fixtures.h"
 
@@ -311,4 +314,43 @@ TEST_CASE("Scene file: the effects key sets the planner's tolerance and modes", 
   document["effects"] = {{"further_bounces", "on"}};
   document["accuracy"]["background"] = {{"bounces", 2}};
   CHECK_THROWS_WITH(makeScene(document), Contains("/effects/further_bounces: contradicts /accuracy/background/bounces"));
+}
+
+TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimator lists the registered ones",
+          "[scene_file]") {
+  // Reference: the registries (scene/geometry_types.h, core/quadrature.h,
+  // scene/background_estimators.h) and docs/scene-format.md §8, §8b, §9.
+  const json good = withGround(baseScene());
+  json d = good;
+  d["geometry"][0]["type"] = "cube";
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/0/type: expected \"rectangle\", \"sphere\" or \"obj\", "
+                                           "got \"cube\"") &&
+                                      Contains("geometry types:") && Contains("\n    obj ") &&
+                                      Contains(geometryTypes().entries().front().doc));
+  d = good;
+  d["accuracy"] = {{"sky", {{"rule", "simpson"}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/rule: expected \"rectangle\", \"trapezoid\" or "
+                                           "\"gauss\", got \"simpson\"") &&
+                                      Contains("sky quadrature rules:") && Contains("\n    gauss "));
+  d = good;
+  d["accuracy"] = {{"background", {{"estimator", "radiosity"}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/background/estimator: expected \"gathering\", "
+                                           "\"exact\" or \"none\", got \"radiosity\"") &&
+                                      Contains("background estimators:") && Contains("\n    exact "));
+  for (const auto& e : backgroundEstimators().entries()) {
+    d["accuracy"] = {{"background", {{"estimator", e.name}}}};
+    CHECK(makeScene(d).background.estimator == e.value);
+  }
+}
+
+TEST_CASE("Scene file: the store's basis is any registered lobe basis", "[scene_file]") {
+  // Reference: lightfield/lobe_bases.h; the scene reader checks the names and orders itself
+  // (the scene layer does not depend on the store format's layer).
+  json d = withGround(baseScene());
+  for (const std::string& name : lobeBases().names()) {
+    d["output"] = {{"store", {{"basis", name}, {"order", 2}}}};
+    CHECK(makeScene(d).store.basis == name);
+  }
+  d["output"] = {{"store", {{"basis", "wavelets"}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /output/store/basis: expected \"sh\" or \"healpix\""));
 }

@@ -5,9 +5,7 @@
 #include "commands.h"
 
 #include "core/error.h"
-#include "io/image_preview.h"
-#include "io/raster_writer.h"
-#include "io/spectral_exr_writer.h"
+#include "io/image_writers.h"
 #include "query/camera_reader.h"
 #include "query/image_query.h"
 #include "query/point_query.h"
@@ -16,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <map>
 #include <memory>
 
 namespace plenoscene::cli {
@@ -37,7 +36,8 @@ void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
 
 std::function<void()> addQueryCommand(CLI::App& app) {
   struct Arguments {
-    std::string store, points, output, camera, exr, envi, geotiff, png;
+    std::string store, points, output, camera;
+    std::map<std::string, std::string> images;  // image writer name -> path
     std::vector<double> wavelengths;
     double pathTolerance = 1e-4;
     bool quiet = false;
@@ -51,11 +51,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
                                      "CSV of sensor positions with targets or view directions (docs/query.md)");
   command->add_option("-o,--output", args->output, "CSV of results for --points")->needs(points);
   auto* camera = command->add_option("--camera", args->camera, "Camera file (JSON, docs/query.md)")->excludes(points);
-  command->add_option("--exr", args->exr, "Spectral OpenEXR of the camera's image")->needs(camera);
-  command->add_option("--envi", args->envi, "ENVI image (.img, with .hdr beside it)")->needs(camera);
-  command->add_option("--geotiff", args->geotiff, "GeoTIFF image")->needs(camera);
-  command->add_option("--png", args->png, "PNG preview (true colour where the wavelengths span the visible)")
-      ->needs(camera);
+  for (const auto& writer : imageWriters().entries()) {
+    command->add_option("--" + writer.name, args->images[writer.name], writer.doc)->needs(camera);
+  }
   command->add_option("--wavelengths", args->wavelengths, "Stored wavelengths to query, nm (default: all)")
       ->delimiter(',');
   command->add_option("--path-tolerance", args->pathTolerance,
@@ -68,8 +66,12 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     if (args->points.empty() && args->camera.empty()) throw InputError("query: give --points or --camera");
     if (!args->points.empty() && args->output.empty()) throw InputError("query: --points needs -o OUT.csv");
-    if (!args->camera.empty() && args->exr.empty() && args->envi.empty() && args->geotiff.empty() && args->png.empty()) {
-      throw InputError("query: --camera needs at least one of --exr, --envi, --geotiff, --png");
+    bool anyImage = false;
+    for (const auto& [name, path] : args->images) anyImage = anyImage || !path.empty();
+    if (!args->camera.empty() && !anyImage) {
+      std::string options;
+      for (const std::string& name : imageWriters().names()) options += (options.empty() ? "--" : ", --") + name;
+      throw InputError("query: --camera needs at least one of " + options);
     }
     const LightFieldStore store = LightFieldStore::open(args->store);
     const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, args->store);
@@ -93,10 +95,10 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     QueryTimes times;
     SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times);
     image.metadata["store"] = args->store;
-    if (!args->exr.empty()) writeSpectralExr(args->exr, image);
-    if (!args->envi.empty()) writeRaster(args->envi, image, RasterFormat::Envi);
-    if (!args->geotiff.empty()) writeRaster(args->geotiff, image, RasterFormat::GeoTiff);
-    if (!args->png.empty()) writeImagePreviewPng(args->png, image);
+    for (const auto& writer : imageWriters().entries()) {
+      const std::string& path = args->images.at(writer.name);
+      if (!path.empty()) writer.value(path, image);
+    }
     if (!args->quiet) printTimes(fmt::format("{} × {} image", image.width, image.height), times, seconds());
   };
 }

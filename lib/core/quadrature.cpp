@@ -83,21 +83,4 @@ Quadrature1D makePeriodicQuadrature(int n, double a, double b) {
   return q;
 }
 
-QuadratureRule quadratureRuleFromName(const std::string& name) {
-  if (name == "rectangle") return QuadratureRule::Rectangle;
-  if (name == "trapezoid") return QuadratureRule::Trapezoid;
-  if (name == "gauss") return QuadratureRule::GaussLegendre;
-  throw InputError("unknown quadrature rule '" + name +
-                   "': expected one of \"rectangle\", \"trapezoid\", \"gauss\"");
-}
-
-std::string nameOf(QuadratureRule rule) {
-  switch (rule) {
-    case QuadratureRule::Rectangle: return "rectangle";
-    case QuadratureRule::Trapezoid: return "trapezoid";
-    case QuadratureRule::GaussLegendre: return "gauss";
-  }
-  return "?";
-}
-
 }  // namespace plenoscene

@@ -25,7 +25,8 @@ Quadrature1D makeQuadrature(QuadratureRule rule, int n, double a, double b);
 // full period this is the trapezoid rule, which converges spectrally.
 Quadrature1D makePeriodicQuadrature(int n, double a, double b);
 
-QuadratureRule quadratureRuleFromName(const std::string& name);  // "rectangle", "trapezoid", "gauss"
+// By the names of quadratureRules() (core/quadrature_rules.h); InputError for another name.
+QuadratureRule quadratureRuleFromName(const std::string& name);
 std::string nameOf(QuadratureRule rule);
 
 }  // namespace plenoscene

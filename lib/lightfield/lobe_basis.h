@@ -65,7 +65,8 @@ class LobeBasis {
   virtual bool weightsByArea() const = 0;
 };
 
-// "sh" with degree ℓ_max ≥ 0, or "healpix" with N_side a power of two. Throws InputError.
+// "sh" with degree ℓ_max ≥ 0, or "healpix" with N_side a power of two (lobe_bases.h).
+// Throws InputError.
 std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order);
 
 }  // namespace plenoscene

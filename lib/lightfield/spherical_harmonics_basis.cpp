@@ -257,11 +257,5 @@ void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
   for (std::size_t k = 0; k < size(); ++k) form.index[k] = static_cast<std::uint32_t>(k);
 }
 
-std::unique_ptr<LobeBasis> makeLobeBasis(const std::string& name, int order) {
-  if (name == "sh") return std::make_unique<SphericalHarmonicsBasis>(order);
-  if (name == "healpix") return std::make_unique<HealpixBasis>(order);
-  throw InputError("unknown lobe basis '" + name + "': expected \"sh\" or \"healpix\"");
-}
-
 }  // namespace plenoscene
 

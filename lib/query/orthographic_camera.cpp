@@ -1,5 +1,7 @@
 #include "query/orthographic_camera.h"
 
+#include "query/camera_models.h"
+
 #include "core/error.h"
 #include "core/units.h"
 
@@ -57,6 +59,40 @@ nlohmann::json OrthographicCamera::describe() const {
     d["sensor_altitude_local_m"] = s_.sensorAltitude_m;
   }
   return d;
+}
+
+CameraFile readOrthographicCamera(const JsonReader& r, const LightFieldStore& store) {
+  const Vec3d origin = store.description().origin_m;
+  OrthographicSettings s;
+  s.viewZenith_rad = radiansFromDegrees(r.numberInRange("view_zenith_deg", 0, 88.999, 0));
+  s.viewAzimuth_rad = radiansFromDegrees(r.numberInRange("view_azimuth_deg", -360, 360, 0));
+  const std::vector<double> f = r.numbers("footprint_m", 4);  // west, south, east, north (world)
+  s.west_m = f[0] - origin.x, s.south_m = f[1] - origin.y, s.east_m = f[2] - origin.x, s.north_m = f[3] - origin.y;
+  s.groundZ_m = r.number("ground_z_m", 0) - origin.z;
+  s.groundSampleDistance_m = r.numberInRange("ground_sample_distance_m", 1e-6, 1e6);
+  if (r.has("sensor_distance_m") == r.has("sensor_altitude_m")) {
+    r.fail("sensor_distance_m", "exactly one of sensor_distance_m (0: at the surface) or sensor_altitude_m");
+  }
+  if (r.has("sensor_distance_m")) {
+    s.sensor = OrthographicSettings::Sensor::AtDistance;
+    s.sensorDistance_m = r.numberInRange("sensor_distance_m", 0, 1e9);
+  } else {
+    s.sensor = OrthographicSettings::Sensor::AtAltitude;
+    s.sensorAltitude_m = r.number("sensor_altitude_m") - origin.z;
+    const double top = store.upperCorner_m().z;
+    if (s.sensorAltitude_m < top) {
+      r.fail("sensor_altitude_m", fmt::format("an altitude above the store's highest surface (z ≥ {:.6g} m)", top + origin.z));
+    }
+  }
+  r.finish();
+  // Rays start up the view direction beyond every surface of the store.
+  const double cosZenith = std::cos(s.viewZenith_rad);
+  const double marchFrom = std::max(0.0, (store.upperCorner_m().z - s.groundZ_m) / cosZenith) + store.voxelSize_m();
+  auto camera = builtAt(r, [&] { return std::make_unique<OrthographicCamera>(s, marchFrom); });
+  CameraFile file;
+  file.geo = camera->geoReference(store.description().origin_m, store.description().crs);
+  file.camera = std::move(camera);
+  return file;
 }
 
 }  // namespace plenoscene

@@ -8,9 +8,12 @@
 #pragma once
 
 #include "io/spectral_image.h"
+#include "query/camera_reader.h"
 #include "query/ray_set.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 struct OrthographicSettings {
   double viewZenith_rad = 0, viewAzimuth_rad = 0;  // toward the sensor; zenith < 89°
@@ -44,5 +47,8 @@ class OrthographicCamera final : public RaySet {
   Vec3d toSensor_;
   double marchFrom_m_;
 };
+
+// The camera file's "orthographic" keys (docs/query.md; camera_models.h).
+CameraFile readOrthographicCamera(const JsonReader& camera, const LightFieldStore& store);
 
 }  // namespace plenoscene

@@ -1,5 +1,7 @@
 #include "query/pinhole_camera.h"
 
+#include "query/camera_models.h"
+
 #include "core/error.h"
 #include "core/units.h"
 
@@ -35,6 +37,22 @@ nlohmann::json PinholeCamera::describe() const {
           {"vertical_fov_deg", degreesFromRadians(s_.verticalFov_rad)},
           {"width", s_.width},
           {"height", s_.height}};
+}
+
+CameraFile readPinholeCamera(const JsonReader& r, const LightFieldStore& store) {
+  PinholeSettings s;
+  s.position_m = localPoint(r, "position_m", store);
+  s.lookAt_m = localPoint(r, "look_at_m", store);
+  if (r.has("up")) {
+    const std::vector<double> up = r.numbers("up", 3);
+    s.up = Vec3d(up[0], up[1], up[2]);
+  }
+  s.verticalFov_rad = radiansFromDegrees(r.numberInRange("vertical_fov_deg", 1e-3, 179));
+  s.width = static_cast<int>(r.integer("width_px", 1, 100'000));
+  s.height = static_cast<int>(r.integer("height_px", 1, 100'000));
+  requireAboveGround(r, "position_m", s.position_m.z, store);
+  r.finish();
+  return {builtAt(r, [&] { return std::make_unique<PinholeCamera>(s); }), std::nullopt};
 }
 
 }  // namespace plenoscene

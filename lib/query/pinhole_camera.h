@@ -4,9 +4,12 @@
 // image plane.
 #pragma once
 
+#include "query/camera_reader.h"
 #include "query/ray_set.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 struct PinholeSettings {
   Vec3d position_m;  // local frame
@@ -31,5 +34,8 @@ class PinholeCamera final : public RaySet {
   Vec3d forward_, right_, up_;
   double halfHeight_;  // tan(fov/2): the image plane at unit distance spans ±halfHeight_ vertically
 };
+
+// The camera file's "pinhole" keys (docs/query.md; camera_models.h).
+CameraFile readPinholeCamera(const JsonReader& camera, const LightFieldStore& store);
 
 }  // namespace plenoscene

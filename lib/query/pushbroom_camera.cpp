@@ -1,5 +1,7 @@
 #include "query/pushbroom_camera.h"
 
+#include "query/camera_models.h"
+
 #include "core/error.h"
 #include "core/units.h"
 
@@ -84,6 +86,34 @@ nlohmann::json PushbroomCamera::describe() const {
           {"georeference", "none: rows follow the track and columns the detector line, not a north-up grid"},
           {"pixels", s_.pixels},
           {"lines", s_.lines}};
+}
+
+namespace {
+
+// A pushbroom's pointing angle: optional (0: nadir), strictly inside (−90, 90) degrees.
+double offNadirAngle(const JsonReader& r, const std::string& key) {
+  const double angle = r.number(key, 0);
+  if (!(std::abs(angle) < 90)) r.fail(key, "an angle in degrees strictly between -90 and 90");
+  return angle;
+}
+
+}  // namespace
+
+CameraFile readPushbroomCamera(const JsonReader& r, const LightFieldStore& store) {
+  const Vec3d origin = store.description().origin_m;
+  PushbroomSettings s;
+  const std::vector<double> a = r.numbers("track_start_m", 2), b = r.numbers("track_end_m", 2);
+  s.startX_m = a[0] - origin.x, s.startY_m = a[1] - origin.y, s.endX_m = b[0] - origin.x, s.endY_m = b[1] - origin.y;
+  s.altitude_m = r.number("altitude_m") - origin.z;
+  s.groundZ_m = r.number("ground_z_m", 0) - origin.z;
+  s.swath_m = r.numberInRange("swath_m", 1e-6, 1e7);
+  s.pixels = static_cast<int>(r.integer("pixels", 1, 100'000));
+  s.lines = static_cast<int>(r.integer("lines", 1, 1'000'000));
+  s.roll_rad = radiansFromDegrees(offNadirAngle(r, "roll_deg"));
+  s.pitch_rad = radiansFromDegrees(offNadirAngle(r, "pitch_deg"));
+  requireAboveGround(r, "altitude_m", s.altitude_m, store);
+  r.finish();
+  return {builtAt(r, [&] { return std::make_unique<PushbroomCamera>(s); }), std::nullopt};
 }
 
 }  // namespace plenoscene

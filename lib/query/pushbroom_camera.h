@@ -12,9 +12,12 @@
 // platform, H = altitude − ground_z; pixel footprints grow off nadir.
 #pragma once
 
+#include "query/camera_reader.h"
 #include "query/ray_set.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 struct PushbroomSettings {
   double startX_m = 0, startY_m = 0, endX_m = 0, endY_m = 0;  // track, local frame
@@ -50,5 +53,8 @@ class PushbroomCamera final : public RaySet {
   Vec3d along_, right_;
   double cosRoll_ = 1, sinRoll_ = 0, cosPitch_ = 1, sinPitch_ = 0;
 };
+
+// The camera file's "pushbroom" keys (docs/query.md; camera_models.h).
+CameraFile readPushbroomCamera(const JsonReader& camera, const LightFieldStore& store);
 
 }  // namespace plenoscene

@@ -1,6 +1,7 @@
 #include "reflectance/lambertian.h"
 
 #include "core/units.h"
+#include "reflectance/material_reader.h"
 
 namespace plenoscene {
 
@@ -14,6 +15,11 @@ void Lambertian::radianceFromDirectional(const float* E, const Vec3d&, const Vec
 
 void Lambertian::radianceFromDiffuse(const float* E, const Vec3d&, float* L) const {
   for (std::size_t c = 0; c < reflectanceOverPi_.size(); ++c) L[c] = reflectanceOverPi_[c] * E[c];
+}
+
+std::shared_ptr<const ReflectanceModel> readLambertian(const JsonReader& item, const SpectralGrid& grid,
+                                                       const std::string&) {
+  return std::make_shared<Lambertian>(readSpectrum(item, "reflectance", grid, 0, 1));
 }
 
 }  // namespace plenoscene

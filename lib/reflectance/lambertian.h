@@ -2,9 +2,12 @@
 // sends toward any direction is ρ·E/π whatever the incident distribution.
 #pragma once
 
+#include "core/spectral_grid.h"
 #include "reflectance/reflectance_model.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 class Lambertian final : public ReflectanceModel {
  public:
@@ -27,5 +30,9 @@ class Lambertian final : public ReflectanceModel {
   std::vector<double> reflectance_;
   std::vector<float> reflectanceOverPi_;
 };
+
+// The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
+std::shared_ptr<const ReflectanceModel> readLambertian(const JsonReader& material, const SpectralGrid& grid,
+                                                       const std::string& baseDirectory);
 
 }  // namespace plenoscene

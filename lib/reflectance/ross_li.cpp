@@ -1,6 +1,7 @@
 #include "reflectance/ross_li.h"
 
 #include "core/units.h"
+#include "reflectance/material_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,20 @@ double RossLi::evaluate(const BrfGeometry& g, std::size_t channel) const {
 std::vector<double> RossLi::parameterKey(std::size_t c) const {
   const RossLiParameters& p = parameters_[c];
   return {p.f_iso, p.f_vol, p.f_geo};
+}
+
+std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& item, const SpectralGrid& grid, const std::string&) {
+  const std::vector<double> fIso = readSpectrum(item, "f_iso", grid, 0, 1);
+  const std::vector<double> fVol = readSpectrum(item, "f_vol", grid, 0, 1, 0.0);
+  const std::vector<double> fGeo = readSpectrum(item, "f_geo", grid, 0, 1, 0.0);
+  RossLiShape shape;
+  shape.hotSpot = item.boolean("hotspot", false);
+  shape.hotSpotWidth_rad = radiansFromDegrees(item.numberInRange("hotspot_width_deg", 0.01, 90, 1.5));
+  shape.heightOverWidth = item.numberInRange("h_over_b", 0.01, 100, 2.0);
+  shape.widthOverRadius = item.numberInRange("b_over_r", 0.01, 100, 1.0);
+  std::vector<RossLiParameters> p(grid.size());
+  for (std::size_t c = 0; c < grid.size(); ++c) p[c] = {fIso[c], fVol[c], fGeo[c]};
+  return std::make_shared<RossLi>(std::move(p), shape);
 }
 
 }  // namespace plenoscene

@@ -12,9 +12,12 @@
 // the backscatter side. Reciprocal: symmetric in i ↔ o. Shared read-only by every thread.
 #pragma once
 
+#include "core/spectral_grid.h"
 #include "reflectance/directional_model.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 struct RossLiParameters {
   double f_iso = 0;
@@ -48,5 +51,9 @@ class RossLi final : public DirectionalModel {
   std::vector<RossLiParameters> parameters_;
   RossLiShape shape_;
 };
+
+// The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
+std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& material, const SpectralGrid& grid,
+                                                   const std::string& baseDirectory);
 
 }  // namespace plenoscene

@@ -1,5 +1,9 @@
 #include "reflectance/rpv.h"
 
+#include "reflectance/material_reader.h"
+
+#include <fmt/format.h>
+
 #include <cmath>
 #include <map>
 
@@ -73,6 +77,20 @@ void Rpv::evaluateComponents(const BrfGeometry& g, std::size_t representative, d
   const RpvFactors f = rpvFactors(g, p.k, p.theta);
   components[0] = f.minnaert * f.henyeyGreenstein;
   components[1] = components[0] / (1 + f.G);
+}
+
+std::shared_ptr<const ReflectanceModel> readRpv(const JsonReader& item, const SpectralGrid& grid, const std::string&) {
+  const std::vector<double> rho0 = readSpectrum(item, "rho0", grid, 0, 1);
+  const std::vector<double> k = readSpectrum(item, "k", grid, 0, 2);
+  const std::vector<double> theta = readSpectrum(item, "theta", grid, -0.99, 0.99);
+  const bool hasRhoC = item.has("rho_c");
+  const std::vector<double> rhoC = hasRhoC ? readSpectrum(item, "rho_c", grid, 0, 1) : rho0;
+  std::vector<RpvParameters> p(grid.size());
+  for (std::size_t c = 0; c < grid.size(); ++c) {
+    if (k[c] <= 0) item.fail("k", fmt::format("k > 0 at {}", grid.label(c)));
+    p[c] = {rho0[c], k[c], theta[c], rhoC[c]};
+  }
+  return std::make_shared<Rpv>(std::move(p));
 }
 
 }  // namespace plenoscene

@@ -9,9 +9,12 @@
 // Shared read-only by every thread.
 #pragma once
 
+#include "core/spectral_grid.h"
 #include "reflectance/directional_model.h"
 
 namespace plenoscene {
+
+class JsonReader;
 
 struct RpvParameters {
   double rho0 = 0;
@@ -38,5 +41,9 @@ class Rpv final : public DirectionalModel {
  private:
   std::vector<RpvParameters> parameters_;
 };
+
+// The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
+std::shared_ptr<const ReflectanceModel> readRpv(const JsonReader& material, const SpectralGrid& grid,
+                                                const std::string& baseDirectory);
 
 }  // namespace plenoscene

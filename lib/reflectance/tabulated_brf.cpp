@@ -1,6 +1,7 @@
 #include "reflectance/tabulated_brf.h"
 
 #include "core/error.h"
+#include "core/json_reader.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
 #include "io/csv_table.h"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace plenoscene {
@@ -178,6 +180,19 @@ double TabulatedBrf::evaluate(const BrfGeometry& g, std::size_t channel) const {
 std::vector<double> TabulatedBrf::parameterKey(std::size_t channel) const {
   const std::size_t n = axes_.incidence_deg.size() * axes_.view_deg.size() * axes_.azimuth_deg.size();
   return std::vector<double>(values_.begin() + channel * n, values_.begin() + (channel + 1) * n);
+}
+
+std::shared_ptr<const ReflectanceModel> readTabulatedBrf(const JsonReader& item, const SpectralGrid& grid,
+                                                         const std::string& baseDirectory) {
+  std::filesystem::path file(item.string("file"));
+  if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
+  const std::string beyond = item.string("zenith_beyond_table", "error");
+  if (beyond != "error" && beyond != "clamp") item.fail("zenith_beyond_table", "\"error\" or \"clamp\"");
+  try {
+    return TabulatedBrf::fromCsv(file.string(), grid, beyond == "clamp");
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", item.where("file"), e.what()));
+  }
 }
 
 }  // namespace plenoscene

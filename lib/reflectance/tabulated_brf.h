@@ -22,6 +22,8 @@
 
 namespace plenoscene {
 
+class JsonReader;
+
 class TabulatedBrf final : public DirectionalModel {
  public:
   // Throws InputError naming the file (and line) for a malformed or incomplete table.
@@ -50,5 +52,9 @@ class TabulatedBrf final : public DirectionalModel {
   Axes axes_;
   std::vector<double> values_;
 };
+
+// The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
+std::shared_ptr<const ReflectanceModel> readTabulatedBrf(const JsonReader& material, const SpectralGrid& grid,
+                                                         const std::string& baseDirectory);
 
 }  // namespace plenoscene

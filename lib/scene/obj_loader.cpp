@@ -1,6 +1,7 @@
 #include "scene/obj_loader.h"
 
 #include "core/error.h"
+#include "scene/geometry_types.h"
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -42,6 +43,12 @@ TriangleMesh loadObj(const std::string& path, std::uint32_t material) {
   if (mesh.triangles.empty()) throw InputError(path + ": the OBJ file holds no faces");
   mesh.materialOfTriangle.assign(mesh.triangles.size(), material);
   return mesh;
+}
+
+TriangleMesh readObj(const JsonReader& item, std::uint32_t material, const std::string& baseDirectory) {
+  std::filesystem::path file = item.string("file");
+  if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
+  return builtAt(item, "file", [&] { return loadObj(file.string(), material); });
 }
 
 }  // namespace plenoscene

@@ -7,8 +7,14 @@
 
 namespace plenoscene {
 
+class JsonReader;
+
 // Every face of every shape, triangulated, with the given material id. Throws InputError
 // naming the file for a missing file, a parse error or a face index outside the vertices.
 TriangleMesh loadObj(const std::string& path, std::uint32_t material);
+
+// The scene file's "obj" item: its "file", relative to `baseDirectory` unless absolute
+// (geometry_types.h).
+TriangleMesh readObj(const JsonReader& item, std::uint32_t material, const std::string& baseDirectory);
 
 }  // namespace plenoscene

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/units.h"
+#include "scene/geometry_types.h"
 
 #include <fmt/format.h>
 
@@ -94,6 +95,18 @@ TriangleMesh makeUvSphere(double radius, long triangleCount, std::uint32_t mater
   for (long s = 0; s < segments; ++s) mesh.triangles.push_back({southPole, vertex(bands - 1, s + 1), vertex(bands - 1, s)});
   mesh.materialOfTriangle.assign(mesh.triangles.size(), material);
   return mesh;
+}
+
+TriangleMesh readRectangle(const JsonReader& item, std::uint32_t material, const std::string&) {
+  const std::vector<double> size = item.numbers("size_m", 2);
+  const long facets = item.integer("facets", 2, 2'000'000'000);
+  return builtAt(item, "facets", [&] { return makeRectangle(size[0], size[1], facets, material); });
+}
+
+TriangleMesh readUvSphere(const JsonReader& item, std::uint32_t material, const std::string&) {
+  const double radius = item.number("radius_m");
+  const long triangles = item.integer("triangles", 8, 2'000'000'000);
+  return builtAt(item, "triangles", [&] { return makeUvSphere(radius, triangles, material); });
 }
 
 }  // namespace plenoscene

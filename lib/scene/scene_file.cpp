@@ -3,12 +3,13 @@
 #include "atmosphere/embedded_atmosphere.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "core/quadrature_rules.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
 #include "reflectance/material_reader.h"
+#include "scene/background_estimators.h"
 #include "scene/geo_origin.h"
-#include "scene/obj_loader.h"
-#include "scene/primitives.h"
+#include "scene/geometry_types.h"
 #include "scene/scene.h"
 
 #include <Imath/ImathMatrix.h>
@@ -71,11 +72,7 @@ SpectralGrid readWavelengths(const JsonReader& w) {
 
 SkySampling readSkySampling(const JsonReader& s) {
   SkySampling sky;
-  try {
-    sky.zenithRule = quadratureRuleFromName(s.string("rule", "gauss"));
-  } catch (const InputError& e) {
-    throw InputError(s.where("rule") + ": " + e.what());
-  }
+  sky.zenithRule = quadratureRules().get(s, "rule", "gauss");
   if (s.has("samples")) {
     if (s.has("zenith_samples") || s.has("azimuth_samples")) {
       throw InputError(s.where("samples") + ": give either samples or zenith_samples and azimuth_samples");
@@ -95,16 +92,7 @@ SkySampling readSkySampling(const JsonReader& s) {
 BackgroundSettings readBackgroundSettings(const JsonReader& b, double defaultTolerance) {
   BackgroundSettings settings;
   settings.tolerance = defaultTolerance;
-  const std::string estimator = b.string("estimator", "gathering");
-  if (estimator == "gathering") {
-    settings.estimator = BackgroundSettings::Estimator::Gathering;
-  } else if (estimator == "exact") {
-    settings.estimator = BackgroundSettings::Estimator::Exact;
-  } else if (estimator == "none") {
-    settings.estimator = BackgroundSettings::Estimator::None;
-  } else {
-    b.fail("estimator", "\"gathering\", \"exact\" or \"none\"");
-  }
+  settings.estimator = backgroundEstimators().get(b, "estimator", "gathering");
   settings.raysPerFacet = static_cast<int>(b.integer("rays", 1, 1'000'000, settings.raysPerFacet));
   settings.nearFieldRatio = b.numberInRange("near_field_ratio", 0, 1e6, settings.nearFieldRatio);
   if (b.has("bounces")) {
@@ -149,35 +137,9 @@ TriangleMesh readGeometryItem(const JsonReader& g, const std::map<std::string, s
   const auto found = materialIds.find(materialName);
   if (found == materialIds.end()) g.fail("material", "the name of a material defined under /materials");
   const std::uint32_t material = found->second;
-  // Errors from the builders name the key that carries the offending value.
-  const auto built = [&](const std::string& key, auto&& build) {
-    try {
-      return build();
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      if (message.rfind(g.file(), 0) == 0) throw;  // already names file and key
-      throw InputError(g.where(key) + ": " + message);
-    }
-  };
-  TriangleMesh mesh;
-  std::string translationKey = "centre_m";
-  if (type == "rectangle") {
-    const std::vector<double> size = g.numbers("size_m", 2);
-    const long facets = g.integer("facets", 2, 2'000'000'000);
-    mesh = built("facets", [&] { return makeRectangle(size[0], size[1], facets, material); });
-  } else if (type == "sphere") {
-    const double radius = g.number("radius_m");
-    const long triangles = g.integer("triangles", 8, 2'000'000'000);
-    mesh = built("triangles", [&] { return makeUvSphere(radius, triangles, material); });
-  } else if (type == "obj") {
-    std::filesystem::path file = g.string("file");
-    if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
-    mesh = built("file", [&] { return loadObj(file.string(), material); });
-    translationKey = "translate_m";
-  } else {
-    g.fail("type", "\"rectangle\", \"sphere\" or \"obj\"");
-  }
-  const Imath::M44d m = placement(g, translationKey);
+  const GeometryType& geometry = geometryTypes().get(type, g.where("type"));
+  TriangleMesh mesh = geometry.read(g, material, baseDirectory);
+  const Imath::M44d m = placement(g, geometry.translationKey);
   for (Vec3d& v : mesh.vertices) v = v * m;
   g.finish();
   return mesh;

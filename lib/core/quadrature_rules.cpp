@@ -1,0 +1,20 @@
+#include "core/quadrature_rules.h"
+
+namespace plenoscene {
+
+const Registry<QuadratureRule>& quadratureRules() {
+  static const Registry<QuadratureRule> rules = [] {
+    Registry<QuadratureRule> r("sky quadrature rules", "scene file: /accuracy/sky/rule");
+    r.add("rectangle", "composite midpoint rule, θ_i = (i + ½)·90°/n", QuadratureRule::Rectangle);
+    r.add("trapezoid", "composite trapezoid rule including both end points, n ≥ 2", QuadratureRule::Trapezoid);
+    r.add("gauss", "n-point Gauss–Legendre rule", QuadratureRule::GaussLegendre);
+    return r;
+  }();
+  return rules;
+}
+
+QuadratureRule quadratureRuleFromName(const std::string& name) { return quadratureRules().get(name, "quadrature rule"); }
+
+std::string nameOf(QuadratureRule rule) { return quadratureRules().nameOf(rule); }
+
+}  // namespace plenoscene

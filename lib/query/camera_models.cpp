@@ -1,0 +1,36 @@
+#include "query/camera_models.h"
+
+#include "query/orthographic_camera.h"
+#include "query/pinhole_camera.h"
+#include "query/pushbroom_camera.h"
+
+#include <fmt/format.h>
+
+namespace plenoscene {
+
+const Registry<CameraReader>& cameraModels() {
+  static const Registry<CameraReader> models = [] {
+    Registry<CameraReader> r("camera models", "camera file: /model");
+    r.add("pinhole", "perspective: position, look-at point, vertical field of view", readPinholeCamera);
+    r.add("orthographic", "parallel rays through a north-up ground grid, geo-referenced", readOrthographicCamera);
+    r.add("pushbroom", "a detector line along a straight track, with roll and pitch", readPushbroomCamera);
+    return r;
+  }();
+  return models;
+}
+
+Vec3d localPoint(const JsonReader& r, const std::string& key, const LightFieldStore& store) {
+  const std::vector<double> p = r.numbers(key, 3);
+  return Vec3d(p[0], p[1], p[2]) - store.description().origin_m;
+}
+
+void requireAboveGround(const JsonReader& r, const std::string& key, double z_local, const LightFieldStore& store) {
+  const double lowest = store.lowerCorner_m().z;
+  if (z_local < lowest) {
+    const double z0 = store.description().origin_m.z;
+    r.fail(key, fmt::format("a sensor above the store's lowest surface (world z ≥ {:.6g} m), not at z = {:.6g} m",
+                            lowest + z0, z_local + z0));
+  }
+}
+
+}  // namespace plenoscene
