@@ -223,6 +223,11 @@ TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
   CHECK_THROWS_WITH(makeScene(document), Catch::Contains("/atmosphere/ozone") && Catch::Contains("unknown key"));
   document["atmosphere"] = {{"model", "modtran"}};
   CHECK_THROWS_WITH(makeScene(document), Catch::Contains("\"clear_sky\" or \"table\""));
+  // The registry's message (atmosphere/atmosphere_models.h): each model with what it is.
+  CHECK_THROWS_WITH(makeScene(document), Catch::Contains("/atmosphere/model: expected") &&
+                                             Catch::Contains("got \"modtran\"") &&
+                                             Catch::Contains("atmosphere models:") &&
+                                             Catch::Contains("\n    clear_sky ") && Catch::Contains("\n    table "));
 }
 
 TEST_CASE("Clear sky: the sky stage on the built-in sky equals pi L for a horizontal facet of a uniform sky", "[clear_sky]") {

@@ -1,8 +1,7 @@
 #include "atmosphere/atmosphere_reader.h"
 
-#include "atmosphere/clear_sky_atmosphere_reader.h"
+#include "atmosphere/atmosphere_models.h"
 #include "atmosphere/solar_geometry.h"
-#include "atmosphere/table_atmosphere_reader.h"
 #include "core/error.h"
 #include "core/units.h"
 
@@ -35,18 +34,12 @@ Sun readSun(const JsonReader& s) {
 
 std::shared_ptr<const Atmosphere> readAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid,
                                                  const Sun& sun) {
-  const std::string model = atmosphere.string("model");
-  if (model == "clear_sky") return readClearSkyAtmosphere(atmosphere, grid, sun);
-  if (model != "table") atmosphere.fail("model", "\"clear_sky\" or \"table\"");
-  auto table = readTableAtmosphere(atmosphere, grid, sun);
-  if (sun.zenith_rad < kPi / 2) {  // check the table's sun-zenith range now
-    try {
-      table->directTransmittance(sun.zenith_rad);
-    } catch (const InputError& e) {
-      throw InputError(atmosphere.where("tau_d") + ": " + e.what() + " (the sun's zenith, /sun/zenith_deg)");
-    }
-  }
-  return table;
+  return readAtmosphere(atmosphere, grid, sun, DiskFiles(atmosphere.file()));
+}
+
+std::shared_ptr<const Atmosphere> readAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid, const Sun& sun,
+                                                 const FileSource& files) {
+  return atmosphereModels().get(atmosphere, "model")(atmosphere, grid, sun, files);
 }
 
 }  // namespace plenoscene

@@ -5,6 +5,7 @@
 #include "atmosphere/sun.h"
 #include "core/json_reader.h"
 #include "core/spectral_grid.h"
+#include "io/file_source.h"
 
 #include <memory>
 
@@ -12,8 +13,14 @@ namespace plenoscene {
 
 Sun readSun(const JsonReader& sun);
 
-// The atmosphere sampled on the grid; checks that it covers the sun's position.
+// The atmosphere sampled on the grid, by its "model" (atmosphere_models.h); checks that it
+// covers the sun's position. Files it names resolve against the folder of the
+// atmosphere's file.
 std::shared_ptr<const Atmosphere> readAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid,
                                                  const Sun& sun);
+
+// The same with every file read through `files`.
+std::shared_ptr<const Atmosphere> readAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid, const Sun& sun,
+                                                 const FileSource& files);
 
 }  // namespace plenoscene

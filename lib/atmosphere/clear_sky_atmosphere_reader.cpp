@@ -111,4 +111,9 @@ std::unique_ptr<ClearSkyAtmosphere> readClearSkyAtmosphere(const JsonReader& a, 
   }
 }
 
+std::shared_ptr<const Atmosphere> readClearSkyAtmosphereModel(const JsonReader& a, const SpectralGrid& grid,
+                                                              const Sun& sun, const FileSource&) {
+  return readClearSkyAtmosphere(a, grid, sun);
+}
+
 }  // namespace plenoscene

@@ -3,6 +3,7 @@
 
 #include "atmosphere/clear_sky_atmosphere.h"
 #include "core/json_reader.h"
+#include "io/file_source.h"
 
 namespace plenoscene {
 
@@ -10,5 +11,9 @@ namespace plenoscene {
 // defaults when it was given by date, time and location.
 std::unique_ptr<ClearSkyAtmosphere> readClearSkyAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid,
                                                            const Sun& sun);
+
+// The "clear_sky" entry of atmosphereModels(); the model names no file.
+std::shared_ptr<const Atmosphere> readClearSkyAtmosphereModel(const JsonReader& atmosphere, const SpectralGrid& grid,
+                                                              const Sun& sun, const FileSource& files);
 
 }  // namespace plenoscene

@@ -3,7 +3,8 @@
 // this; `plenoscene query` rebuilds the atmosphere from it). Every file the atmosphere
 // names ("file" and "libradtran" keys: E0, tau_d, sky_radiance, path tables) is read and
 // carried along as text under a file name of its own; the rebuilt atmosphere reads those
-// texts through the ordinary readers (atmosphere_reader.h), so it is the same model.
+// texts from memory through the ordinary readers (atmosphere_reader.h with a MemoryFiles
+// source, io/file_source.h), so it is the same model, bit for bit, and no file is written.
 #pragma once
 
 #include "atmosphere/atmosphere.h"

@@ -1,10 +1,10 @@
 #include "atmosphere/libradtran_output.h"
 
 #include "core/error.h"
+#include "io/file_source.h"
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <sstream>
 
 namespace plenoscene {
@@ -18,8 +18,11 @@ struct Line {
 }  // namespace
 
 std::vector<LibradtranSpectrum> readLibradtranOutput(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the file", path));
+  return parseLibradtranOutput(readTextFile(path, "uvspec output"), path);
+}
+
+std::vector<LibradtranSpectrum> parseLibradtranOutput(const std::string& contents, const std::string& path) {
+  std::istringstream in(contents);
   std::vector<Line> lines;
   std::string text;
   int number = 0;

@@ -25,4 +25,7 @@ struct LibradtranSpectrum {
 // Throws InputError naming file and line for a layout it does not recognise.
 std::vector<LibradtranSpectrum> readLibradtranOutput(const std::string& path);
 
+// The same from the text of a file; `file` names it in messages.
+std::vector<LibradtranSpectrum> parseLibradtranOutput(const std::string& contents, const std::string& file);
+
 }  // namespace plenoscene

@@ -24,7 +24,11 @@ std::pair<std::size_t, double> bracket(const std::vector<double>& v, double x) {
 }  // namespace
 
 std::unique_ptr<PathTable> PathTable::fromCsv(const std::string& path, const SpectralGrid& grid) {
-  const CsvTable t = readCsvTable(path);
+  return fromCsvTable(readCsvTable(path), grid);
+}
+
+std::unique_ptr<PathTable> PathTable::fromCsvTable(const CsvTable& t, const SpectralGrid& grid) {
+  const std::string& path = t.file;
   t.requireHeader({"view_zenith_deg", "sensor_height_m", "wavelength_nm", "tau_u", "L_path_W_m2_sr_nm"});
   const auto groups = groupByKeys(t, 3, 2);
   std::set<double> zeniths, heights;

@@ -6,6 +6,7 @@
 
 #include "atmosphere/atmosphere.h"
 #include "core/spectral_grid.h"
+#include "io/csv_table.h"
 
 #include <memory>
 #include <string>
@@ -17,6 +18,8 @@ class PathTable {
   // CSV with the header view_zenith_deg,sensor_height_m,wavelength_nm,tau_u,L_path_W_m2_sr_nm,
   // a full grid of (view zenith, height) pairs.
   static std::unique_ptr<PathTable> fromCsv(const std::string& path, const SpectralGrid& grid);
+  // The same from a table already read (its `file` names it).
+  static std::unique_ptr<PathTable> fromCsvTable(const CsvTable& table, const SpectralGrid& grid);
 
   // Throws InputError outside the tabulated zenith or height range.
   PathTerms at(double viewZenith_rad, double height_m) const;

@@ -1,7 +1,6 @@
 #include "atmosphere/table_atmosphere_reader.h"
 
 #include "atmosphere/builtin_tables.h"
-#include "io/csv_table.h"
 #include "atmosphere/gridded_sky.h"
 #include "atmosphere/isotropic_sky.h"
 #include "atmosphere/libradtran_output.h"
@@ -9,6 +8,7 @@
 #include "core/error.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
+#include "io/csv_table.h"
 
 #include <fmt/format.h>
 
@@ -35,11 +35,11 @@ struct Context {
   const JsonReader& a;
   const SpectralGrid& grid;
   const Sun& sun;
+  const FileSource& files;
   double distanceFactor = 1;
   std::vector<double> wavelengths() const { return a.numbers("wavelengths_nm"); }  // inline parts only
-  std::string file(const JsonReader& r, const std::string& key) const {
-    return resolveScenePath(a.file(), r.string(key));
-  }
+  std::string file(const JsonReader& r, const std::string& key) const { return files.resolve(r.string(key)); }
+  CsvTable csv(const std::string& file) const { return parseCsvTable(files.text(file, "CSV"), file); }
 };
 
 // libRadtran values are in the units of the run's solar file.
@@ -52,7 +52,8 @@ double libradtranUnit(const JsonReader& r) {
 
 std::vector<LibradtranSpectrum> readLibradtran(const Context& ctx, const JsonReader& r) {
   try {
-    return readLibradtranOutput(ctx.file(r, "libradtran"));
+    const std::string file = ctx.file(r, "libradtran");
+    return parseLibradtranOutput(ctx.files.text(file, "uvspec output"), file);
   } catch (const InputError& e) {
     throw InputError(r.where("libradtran") + ": " + e.what());
   }
@@ -77,7 +78,7 @@ TabulatedSpectrum readE0(const Context& ctx) {
   }
   const std::string path = ctx.file(e, "file");
   e.finish();
-  const CsvTable t = readCsvTable(path);
+  const CsvTable t = ctx.csv(path);
   t.requireHeader({"wavelength_nm", "E0_W_m2_nm"});
   std::vector<double> w, v;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -106,7 +107,7 @@ DirectTransmittanceTable readDirectTransmittance(const Context& ctx, const Tabul
     // CSV: sun_zenith_deg,wavelength_nm,tau_d; linear in sun zenith as the inline form.
     const std::string path = ctx.file(t, "file");
     t.finish();
-    const CsvTable csv = readCsvTable(path);
+    const CsvTable csv = ctx.csv(path);
     csv.requireHeader({"sun_zenith_deg", "wavelength_nm", "tau_d"});
     for (std::size_t r = 0; r < csv.rows.size(); ++r) {
       if (csv.rows[r][0] < 0 || csv.rows[r][0] > 90 || csv.rows[r][2] < 0 || csv.rows[r][2] > 1) {
@@ -239,7 +240,7 @@ std::unique_ptr<SkyRadiance> readSky(const Context& ctx) {
     // CSV: zenith_deg,azimuth_deg,wavelength_nm,L_W_m2_sr_nm on a full grid.
     const std::string path = ctx.file(s, "file");
     s.finish();
-    const CsvTable csv = readCsvTable(path);
+    const CsvTable csv = ctx.csv(path);
     csv.requireHeader({"zenith_deg", "azimuth_deg", "wavelength_nm", "L_W_m2_sr_nm"});
     const auto groups = groupByKeys(csv, 3, 1);
     std::set<double> zs, as;
@@ -285,8 +286,13 @@ std::unique_ptr<SkyRadiance> readSky(const Context& ctx) {
 }  // namespace
 
 std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& a, const SpectralGrid& grid, const Sun& sun) {
+  return readTableAtmosphere(a, grid, sun, DiskFiles(a.file()));
+}
+
+std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& a, const SpectralGrid& grid, const Sun& sun,
+                                                     const FileSource& files) {
   a.string("model");
-  Context ctx{a, grid, sun};
+  Context ctx{a, grid, sun, files};
   const std::string source = a.string("source", "not stated");
   // E0 tables are at 1 AU; "day_of_year" scales them to the date (Spencer 1971).
   const long day = a.integer("day_of_year", 0, 366, 0);
@@ -301,10 +307,23 @@ std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& a, const 
     const JsonReader p = a.object("path");
     const std::string file = ctx.file(p, "file");
     p.finish();
-    path = PathTable::fromCsv(file, grid);
+    path = PathTable::fromCsvTable(ctx.csv(file), grid);
   }
   a.finish();
   return std::make_unique<TableAtmosphere>(source, std::move(E0), std::move(tau_d), std::move(sky), std::move(path));
+}
+
+std::shared_ptr<const Atmosphere> readTableAtmosphereModel(const JsonReader& a, const SpectralGrid& grid,
+                                                           const Sun& sun, const FileSource& files) {
+  auto table = readTableAtmosphere(a, grid, sun, files);
+  if (sun.zenith_rad < kPi / 2) {  // check the table's sun-zenith range now
+    try {
+      table->directTransmittance(sun.zenith_rad);
+    } catch (const InputError& e) {
+      throw InputError(a.where("tau_d") + ": " + e.what() + " (the sun's zenith, /sun/zenith_deg)");
+    }
+  }
+  return table;
 }
 
 }  // namespace plenoscene

@@ -7,10 +7,20 @@
 #include "atmosphere/table_atmosphere.h"
 #include "core/json_reader.h"
 #include "core/spectral_grid.h"
+#include "io/file_source.h"
 
 namespace plenoscene {
 
+// Files the tables name resolve against the folder of the atmosphere's file.
 std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid,
                                                      const Sun& sun = Sun{});
+
+// The same with every file read through `files`.
+std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& atmosphere, const SpectralGrid& grid,
+                                                     const Sun& sun, const FileSource& files);
+
+// The "table" entry of atmosphereModels(): the table, checked to cover the sun's zenith.
+std::shared_ptr<const Atmosphere> readTableAtmosphereModel(const JsonReader& atmosphere, const SpectralGrid& grid,
+                                                           const Sun& sun, const FileSource& files);
 
 }  // namespace plenoscene

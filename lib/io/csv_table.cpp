@@ -1,17 +1,15 @@
 #include "io/csv_table.h"
 
 #include "core/error.h"
+#include "io/file_source.h"
 
 #include <fmt/format.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 namespace plenoscene {
 namespace {
@@ -122,15 +120,6 @@ double numberOf(const std::string& field, const std::string& what) {
   return v;
 }
 
-std::string fileText(const std::string& path, const std::string& kind) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open the {} file ({})", path, kind, std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(fmt::format("{}: cannot read the {} file", path, kind));
-  return text.str();
-}
-
 }  // namespace
 
 CsvText parseCsvText(const std::string& text, const std::string& file) {
@@ -187,7 +176,7 @@ CsvText parseCsvText(const std::string& text, const std::string& file) {
 }
 
 CsvText readCsvText(const std::string& path, const std::string& kind) {
-  return parseCsvText(fileText(path, kind), path);
+  return parseCsvText(readTextFile(path, kind), path);
 }
 
 void CsvTable::requireHeader(const std::vector<std::string>& expected) const {
@@ -224,7 +213,7 @@ CsvTable parseCsvTable(const std::string& text, const std::string& file) {
 }
 
 CsvTable readCsvTable(const std::string& path, const std::string& kind) {
-  return parseCsvTable(fileText(path, kind), path);
+  return parseCsvTable(readTextFile(path, kind), path);
 }
 
 std::vector<double> parseCsvNumbers(const std::string& line, const std::string& where) {

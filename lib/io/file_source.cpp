@@ -1,0 +1,34 @@
+#include "io/file_source.h"
+
+#include "core/error.h"
+#include "io/csv_table.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace plenoscene {
+
+std::string DiskFiles::resolve(const std::string& name) const { return resolveScenePath(inputFile_, name); }
+
+std::string DiskFiles::text(const std::string& path, const std::string& kind) const { return readTextFile(path, kind); }
+
+std::string MemoryFiles::text(const std::string& name, const std::string& kind) const {
+  const auto found = texts_.find(name);
+  if (found == texts_.end()) throw InputError(fmt::format("{}: cannot open the {} file (not among the embedded files)", name, kind));
+  return found->second;
+}
+
+std::string readTextFile(const std::string& path, const std::string& kind) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open the {} file ({})", path, kind, std::strerror(errno)));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(fmt::format("{}: cannot read the {} file", path, kind));
+  return text.str();
+}
+
+}  // namespace plenoscene
