@@ -3,7 +3,8 @@ file(GLOB PLENOSCENE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 add_executable(plenoscene_tests ${PLENOSCENE_TESTS})
 target_link_libraries(plenoscene_tests PRIVATE ${PLENOSCENE_LAYERS} Catch2::Catch2WithMain OpenVDB::openvdb
   OpenEXR::OpenEXR GDAL::GDAL PNG::PNG)
-target_compile_definitions(plenoscene_tests PRIVATE PLENOSCENE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(plenoscene_tests PRIVATE PLENOSCENE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+                           PLENOSCENE_DOCS="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(plenoscene_tests)
 
 # No file includes a header of a layer its own does not depend on (lib/CMakeLists.txt).

@@ -24,6 +24,10 @@ std::function<void()> addInspectCommand(CLI::App& app);
 
 // Adds `query` (at-sensor radiance from a light-field store; docs/query.md).
 std::function<void()> addQueryCommand(CLI::App& app);
+
+// Adds `list` (the names of every family of models: BRF models, atmosphere models, ...).
+std::function<void()> addListCommand(CLI::App& app);
+
 // Adds `study` (accuracy against time: sweeps, CSV, plots, study.md; docs/accuracy.md).
 std::function<void()> addStudyCommand(CLI::App& app);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       plenoscene::cli::addQueryCommand(app),
       plenoscene::cli::addStudyCommand(app),
       plenoscene::cli::addGenerateCommand(app),
+      plenoscene::cli::addListCommand(app),
   };
   try {
     app.parse(argc, argv);
