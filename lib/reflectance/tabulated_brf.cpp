@@ -162,7 +162,7 @@ double TabulatedBrf::evaluate(const BrfGeometry& g, std::size_t channel) const {
   const auto [v, wv] = locate(axes_.view_deg, zo);
   const auto [a, wa] = locate(axes_.azimuth_deg, phi);
   const double* t = &values_[channel * ni * nv * na];
-  const auto at = [&](std::size_t di, std::size_t dv, std::size_t da) {
+  const auto at = [&, i = i, v = v, a = a](std::size_t di, std::size_t dv, std::size_t da) {
     const std::size_t ii = std::min(i + di, ni - 1), vv = std::min(v + dv, nv - 1), aa = std::min(a + da, na - 1);
     return t[(ii * nv + vv) * na + aa];
   };
