@@ -195,7 +195,7 @@ TEST_CASE("the exact pair sum is reciprocal: s_i F_ij = s_j F_ji", "[background]
 
 TEST_CASE("an open flat ground receives no background at all", "[background]") {
   json s = baseScene();
-  s["geometry"] = {rectangle(10, 10, 800)};
+  s["geometry"] = json::array({rectangle(10, 10, 800)});
   const Scene scene = makeScene(s);
   const RayTracer tracer(scene.mesh, scene.facets);
   CHECK(buildExactTransport(scene, tracer, 10, ignored, false).entries() == 0);

@@ -104,7 +104,7 @@ json occluderScene() {
 TEST_CASE("Planner: a flat open ground traces no ray and equals every effect forced on", "[effects_planner]") {
   json d = gathering(baseScene(), 64);
   d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 40}};
-  d["geometry"] = {rectangle(10, 10, 800)};
+  d["geometry"] = json::array({rectangle(10, 10, 800)});
   const Run automatic = run(d), forced = run(withEffects(d, "on"));
   // Reference for the rays: nothing lies above a plane's facets, so no ray can meet anything.
   CHECK(automatic.rays("direct") == 0);
@@ -132,7 +132,7 @@ TEST_CASE("Planner: a flat open ground traces no ray and equals every effect for
 TEST_CASE("Planner: the exact estimator on a flat ground is skipped and gives what tracing gives", "[effects_planner]") {
   json d = baseScene();
   d["accuracy"]["background"] = {{"estimator", "exact"}};
-  d["geometry"] = {rectangle(4, 4, 200)};
+  d["geometry"] = json::array({rectangle(4, 4, 200)});
   const Run automatic = run(d), forced = run(withEffects(d, "on"));
   // Reference: coplanar facets exchange nothing (the pair sum culls every pair): E_bkg = 0.
   CHECK(automatic.stage("background transport") == nullptr);

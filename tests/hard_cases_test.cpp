@@ -44,7 +44,7 @@ TEST_CASE("Hard cases: a grazing sun over centimetre facets far from the origin 
   json d = baseScene();
   d["sun"] = {{"zenith_deg", 89.5}, {"azimuth_deg", 37}};
   d["effects"] = {{"shadows", "on"}, {"sky_view", "on"}};
-  d["geometry"] = {rectangle(2, 2, 20000, {3000, 2000, 100})};
+  d["geometry"] = json::array({rectangle(2, 2, 20000, {3000, 2000, 100})});
   const Scene scene = makeScene(d);
   const IrradianceResult r = irradianceOf(scene);
   REQUIRE(allFinite(r.E_in));
@@ -75,7 +75,7 @@ TEST_CASE("Hard cases: a sun lying in a wall's plane gives the wall no beam and 
   json d = baseScene();
   d["sun"] = {{"zenith_deg", 60}, {"azimuth_deg", 0}};
   d["effects"] = {{"shadows", "on"}, {"sky_view", "on"}};  // traced, not proved
-  d["geometry"] = {rectangle(4, 2, 200, {0, 0, 2}, {90, 0, 0})};
+  d["geometry"] = json::array({rectangle(4, 2, 200, {0, 0, 2}, {90, 0, 0})});
   const Scene scene = makeScene(d);
   const IrradianceResult r = irradianceOf(scene);
   REQUIRE(allFinite(r.E_in));

@@ -54,7 +54,7 @@ json openPlate(const json& rotate_deg, const json& material) {
   json d = baseScene();
   d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 40}};
   d["materials"] = {{"grey", material}};
-  d["geometry"] = {rectangle(1, 1, 2, {0, 0, 0}, rotate_deg)};
+  d["geometry"] = json::array({rectangle(1, 1, 2, {0, 0, 0}, rotate_deg)});
   d["accuracy"]["background"] = {{"estimator", "none"}};
   return d;
 }

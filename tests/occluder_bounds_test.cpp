@@ -31,7 +31,7 @@ Scene mixedScene() {
 
 TEST_CASE("Occluder bounds: a flat ground has nothing above any facet", "[occluder_bounds]") {
   json d = baseScene();
-  d["geometry"] = {rectangle(10, 10, 5000, {1000, -2000, 0})};  // far from the origin: float rounding
+  d["geometry"] = json::array({rectangle(10, 10, 5000, {1000, -2000, 0})});  // far from the origin: float rounding
   const Scene s = makeScene(d);
   const OccluderBounds bounds(s.mesh, s.facets);
   // Reference: coplanar facets, so no vertex lies above any facet's plane.

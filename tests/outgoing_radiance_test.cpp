@@ -76,7 +76,7 @@ TEST_CASE("a directional BRF under an isotropic sky and the sun follows the anal
   // sun: (a + b·μs·μo)·E_dir/π, μs = cos 30°.
   json d = baseScene();
   d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 0}};
-  d["geometry"] = {rectangle(1, 1, 2)};
+  d["geometry"] = json::array({rectangle(1, 1, 2)});
   d["accuracy"]["sky"] = {{"rule", "gauss"}, {"zenith_samples", 16}, {"azimuth_samples", 8}};
   auto s = simulate(d);
   const double a = 0.2, b = 0.3;
