@@ -210,7 +210,8 @@ TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
   // Visibility 23 km (Koschmieder): aerosol extinction 3.912/23 − 0.0121 km⁻¹ over a 1.5 km
   // scale height ≈ 0.237 at 550 nm.
   document["atmosphere"] = {{"model", "clear_sky"}, {"aerosol", {{"visibility_km", 23}}}};
-  const auto* v = dynamic_cast<const ClearSkyAtmosphere*>(makeScene(document).atmosphere.get());
+  const Scene visibility = makeScene(document);
+  const auto* v = dynamic_cast<const ClearSkyAtmosphere*>(visibility.atmosphere.get());
   CHECK(v->parameters().tau500 * std::pow(0.55 / 0.5, -1.14) == Approx((3.912 / 23 - 0.0969 / 8.0) * 1.5).epsilon(0.01));
 
   document["atmosphere"] = {{"model", "clear_sky"}, {"profile", "mars"}};
