@@ -1,11 +1,14 @@
 # The two entry points of the README. Both install missing Debian packages
 # (as root, via apt-get), configure a Release build in build/ and build it.
+# `make sanitize` builds the `sanitizers` preset (clang, ASan + UBSan, build-asan/) and runs
+# its tests; `make format-check` lists what clang-format would change; `make format` formats
+# the lines changed against HEAD.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 SCENE ?= assets/scenes/sphere-over-ground/scene.json
 OUT   ?= results/sphere-over-ground
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test bench clean sanitize format format-check
 
 deps:
 	@scripts/install-deps.sh
@@ -26,6 +29,20 @@ test: build
 
 bench: build
 	$(BUILD)/apps/bench/bench_direct_sky
+
+sanitize:
+	@scripts/install-deps.sh sanitizers
+	@cmake --preset sanitizers > /dev/null
+	@cmake --build --preset sanitizers -j $(JOBS) --target plenoscene_tests
+	ctest --preset sanitizers -j $(JOBS)
+
+format-check:
+	@scripts/install-deps.sh format
+	@scripts/format.sh check
+
+format:
+	@scripts/install-deps.sh format
+	@scripts/format.sh changed
 
 clean:
 	rm -rf $(BUILD)

@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages plenoscene builds with, if any is missing.
+#   scripts/install-deps.sh              the build (g++) and its libraries
+#   scripts/install-deps.sh sanitizers   also clang, its ASan/UBSan runtimes and llvm-symbolizer
+#   scripts/install-deps.sh format       also clang-format (14)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config python3
@@ -11,6 +14,13 @@ packages=(
   libhealpix-cxx-dev
   libgdal-dev
 )
+for extra in "$@"; do
+  case "$extra" in
+    sanitizers) packages+=(clang libclang-rt-14-dev llvm) ;;
+    format) packages+=(clang-format) ;;
+    *) echo "install-deps.sh: unknown group '$extra' (expected: sanitizers, format)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
