@@ -3,9 +3,9 @@
 // atmosphere's own path terms, the Embree ray tracer on the mesh, and geometry.
 #include "core/error.h"
 #include "core/units.h"
-#include "query_fixture.h"
 #include "query/orthographic_camera.h"
 #include "query/pinhole_camera.h"
+#include "query_fixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -76,7 +76,8 @@ TEST_CASE("at-sensor radiance: a nadir view at zero distance returns each voxel'
     REQUIRE(top != topOfColumn.end());
     CHECK(out.voxel[i] == Voxel{column[0], column[1], top->second});
     ++surface;
-    const VoxelSamples direct = sampleVoxel(scene, *f.simulated->radiance, members, memberOf.at(out.voxel[i]), {Vec3d(0, 0, 1)});
+    const VoxelSamples direct =
+        sampleVoxel(scene, *f.simulated->radiance, members, memberOf.at(out.voxel[i]), {Vec3d(0, 0, 1)});
     for (std::size_t c = 0; c < C; ++c) {
       const std::size_t k = i * C + c;
       worst = std::max(worst, std::abs(out.Lo[k] - direct.radiance[c]) / peak);
@@ -103,7 +104,8 @@ TEST_CASE("at-sensor radiance: a sensor moved away follows Lo·τu + L_path of t
   const Vec3d axis = directionFromAngles(radiansFromDegrees(30), radiansFromDegrees(120));
   for (int i = 0; i < 60; ++i) {
     const Vec3d target(2.5 * unit(random) - 0.5, -2.8 + unit(random), 0);  // on the plate, clear of the sphere
-    const double zenith = radiansFromDegrees(10 + 40 * unit(random)), azimuth = radiansFromDegrees(80 + 80 * unit(random));
+    const double zenith = radiansFromDegrees(10 + 40 * unit(random)),
+                 azimuth = radiansFromDegrees(80 + 80 * unit(random));
     const Vec3d toSensor = directionFromAngles(zenith, azimuth);
     REQUIRE((toSensor ^ axis) > std::cos(radiansFromDegrees(45)));
     const double distance = 5 * std::pow(100.0, unit(random));
@@ -165,7 +167,7 @@ TEST_CASE("at-sensor radiance: a sensor placed along a facet's normal sees that 
     }
     const RayTracer::Hit hit = f.simulated->tracer->firstHit(Vec3f(sensor), Vec3f(-n), 20.f);
     if (!clear || hit.facet < 0 || std::abs(hit.distance_m - 15.0) > 1e-3) continue;
-    if (sensor.z < f.store->lowerCorner_m().z) continue;                                                     // below ground
+    if (sensor.z < f.store->lowerCorner_m().z) continue;  // below ground
     rays.push_back({sensor, -n});
     facets.push_back(facet);
   }

@@ -30,7 +30,8 @@ json sceneAt(const json& atmosphere, const std::vector<double>& wavelengths, dou
 TEST_CASE("Importers: CSV tables for E0, tau_d, sky radiance and path terms", "[atmosphere_importer]") {
   TempDirectory dir;
   const auto e0 = dir.write("e0.csv", "# E0\nwavelength_nm,E0_W_m2_nm\n400,1.0\n700,2.0\n");
-  const auto tau = dir.write("tau.csv", "sun_zenith_deg,wavelength_nm,tau_d\n0,400,0.6\n0,700,0.8\n60,400,0.3\n60,700,0.5\n");
+  const auto tau =
+      dir.write("tau.csv", "sun_zenith_deg,wavelength_nm,tau_d\n0,400,0.6\n0,700,0.8\n60,400,0.3\n60,700,0.5\n");
   const auto sky = dir.write("sky.csv",
                              "zenith_deg,azimuth_deg,wavelength_nm,L_W_m2_sr_nm\n"
                              "0,0,400,0.1\n0,0,700,0.1\n0,180,400,0.1\n0,180,700,0.1\n"
@@ -62,7 +63,8 @@ TEST_CASE("Importers: CSV tables for E0, tau_d, sky radiance and path terms", "[
   CHECK(scene.atmosphere->path(ground, ground).transmittance[0] == 1.0);
   CHECK_THAT(scene.atmosphere->description(), Catch::Contains("path.csv"));
   // Outside the tables: clear errors.
-  CHECK_THROWS_WITH(scene.atmosphere->path(ground, Vec3d(0, 0, 2000)), Catch::Contains("sensor height") && Catch::Contains("0..1000"));
+  CHECK_THROWS_WITH(scene.atmosphere->path(ground, Vec3d(0, 0, 2000)),
+                    Catch::Contains("sensor height") && Catch::Contains("0..1000"));
   CHECK_THROWS_WITH(scene.atmosphere->path(ground, Vec3d(1000, 0, 100)), Catch::Contains("view zenith"));
   CHECK_THROWS_WITH(makeScene(sceneAt(atmosphere, {800}, 30)), Catch::Contains("e0.csv") && Catch::Contains("800"));
   CHECK_THROWS_WITH(makeScene(sceneAt(atmosphere, {550}, 70)), Catch::Contains("0..60 deg"));
@@ -114,8 +116,8 @@ TEST_CASE("Importers: libRadtran uvspec samples, values as in the files", "[atmo
   sky["sky_radiance"] = {{"libradtran", sample("libradtran_UVSPEC_RADIANCES.out")}, {"phi0_deg", 40}};
   const Scene withSky = makeScene(sceneAt(sky, {320}, 32, 100));
   CHECK(withSky.atmosphere->sky().radiance(Vec3d(0, 0, 1))[0] == Approx(6.144154358e-2));
-  CHECK(withSky.atmosphere->sky().radiance(directionFromAngles(radiansFromDegrees(60), radiansFromDegrees(100 - 5)))[0] ==
-        Approx(7.857379913e-2));
+  CHECK(withSky.atmosphere->sky().radiance(
+            directionFromAngles(radiansFromDegrees(60), radiansFromDegrees(100 - 5)))[0] == Approx(7.857379913e-2));
   // extend_to_horizon repeats the last umu row (84.26°) at 90°.
   CHECK(withSky.atmosphere->sky().radiance(directionFromAngles(radiansFromDegrees(89.9), radiansFromDegrees(95)))[0] ==
         Approx(4.370707321e-2));

@@ -123,11 +123,12 @@ TEST_CASE("Path: hard geometries stay finite and non-negative", "[atmosphere_pat
   const SpectralGrid grid = SpectralGrid::fromList({300, 550, 4000});
   for (double zenith : {0.0, 89.9, 90.0, 100.0}) {
     const ClearSkyAtmosphere a(ClearSkyParameters{}, grid, sunAt(zenith, 30));
-    for (const Vec3d& sensor : {Vec3d(0, 0, 1e-3), Vec3d(0, 0, 8e5), Vec3d(5e3, 0, 0), Vec3d(3e5, 0, 1e3),
-                                Vec3d(0, 1e6, 8e5)}) {
+    for (const Vec3d& sensor :
+         {Vec3d(0, 0, 1e-3), Vec3d(0, 0, 8e5), Vec3d(5e3, 0, 0), Vec3d(3e5, 0, 1e3), Vec3d(0, 1e6, 8e5)}) {
       const PathTerms t = a.path(Vec3d(0, 0, 0), sensor);
       for (std::size_t c = 0; c < grid.size(); ++c) {
-        INFO("sun zenith " << zenith << ", sensor " << sensor.x << " " << sensor.y << " " << sensor.z << ", channel " << c);
+        INFO("sun zenith " << zenith << ", sensor " << sensor.x << " " << sensor.y << " " << sensor.z << ", channel "
+                           << c);
         CHECK((std::isfinite(t.transmittance[c]) && t.transmittance[c] >= 0 && t.transmittance[c] <= 1));
         CHECK((std::isfinite(t.radiance[c]) && t.radiance[c] >= 0));
         if (zenith >= 90) CHECK(t.radiance[c] == 0);

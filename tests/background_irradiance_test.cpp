@@ -129,7 +129,8 @@ TEST_CASE("both estimators converge to Howell's factor for an element below a re
     CHECK(defaultError < 2e-3);  // ratio 10: the point form from r = 10·√s on costs ~1e-3
     CHECK(contourError < 2e-4);
     if (cells == 512) {
-      const Gathered g = gatherUnitRadiance(scene, buildGatheringTransport(scene, tracer, 8192, 5, ignored, false), "white");
+      const Gathered g =
+          gatherUnitRadiance(scene, buildGatheringTransport(scene, tracer, 8192, 5, ignored, false), "white");
       INFO("gathered F = " << g.E.at(0, 0) / M_PI << " ± " << g.stderr_.at(0, 0) / M_PI);
       CHECK(std::abs(g.E.at(0, 0) / M_PI - reference) < 4 * g.stderr_.at(0, 0) / M_PI);
     }
@@ -172,7 +173,8 @@ TEST_CASE("the exact pair sum is reciprocal: s_i F_ij = s_j F_ji", "[background]
   const TransportMatrix matrix = buildExactTransport(scene, tracer, 3, ignored, false);
   std::map<std::pair<std::uint32_t, std::uint32_t>, float> weight;
   for (std::size_t t = 0; t < matrix.rows(); ++t) {
-    for (auto e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) weight[{std::uint32_t(t), matrix.source[e]}] = matrix.weightOf(e);
+    for (auto e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e)
+      weight[{std::uint32_t(t), matrix.source[e]}] = matrix.weightOf(e);
   }
   std::size_t far = 0;
   double near_ts = 0, near_st = 0;
@@ -205,8 +207,7 @@ TEST_CASE("an open flat ground receives no background at all", "[background]") {
   for (float v : bkg.E_bkg.values) CHECK(v == 0.f);
 }
 
-TEST_CASE("sphere over ground: no background on the top, growing toward the bottom; estimators agree",
-          "[background]") {
+TEST_CASE("sphere over ground: no background on the top, growing toward the bottom; estimators agree", "[background]") {
   json s = baseScene();
   s["geometry"] = {rectangle(10, 10, 2000), sphere(2, 600, {0, 0, 12})};
   s["accuracy"]["background"] = {{"estimator", "exact"}, {"bounces", 1}};

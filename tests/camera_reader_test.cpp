@@ -4,9 +4,9 @@
 // origin and bounds, and flat-ground trigonometry for the pointed pushbroom.
 #include "core/units.h"
 #include "input_error_message.h"
-#include "query_fixture.h"
 #include "query/camera_models.h"
 #include "query/camera_reader.h"
+#include "query_fixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -26,8 +26,11 @@ std::string errorOf(const json& camera) {
 
 TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint, geo-referenced", "[sensor]") {
   const QueryFixture& f = sharedQueryFixture();
-  const CameraFile c = cameraFromJson({{"model", "orthographic"}, {"view_zenith_deg", 20}, {"view_azimuth_deg", 90},
-                                       {"footprint_m", {-2, -1, 2, 1}}, {"ground_sample_distance_m", 0.5},
+  const CameraFile c = cameraFromJson({{"model", "orthographic"},
+                                       {"view_zenith_deg", 20},
+                                       {"view_azimuth_deg", 90},
+                                       {"footprint_m", {-2, -1, 2, 1}},
+                                       {"ground_sample_distance_m", 0.5},
                                        {"sensor_altitude_m", 800}},
                                       "camera.json", *f.store);
   REQUIRE(c.camera);
@@ -51,15 +54,24 @@ TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint
 
 TEST_CASE("camera file: pinhole and pushbroom rays", "[sensor]") {
   const QueryFixture& f = sharedQueryFixture();
-  const CameraFile pinhole = cameraFromJson({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}},
-                                             {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}},
+  const CameraFile pinhole = cameraFromJson({{"model", "pinhole"},
+                                             {"position_m", {0, -20, 10}},
+                                             {"look_at_m", {0, 0, 0}},
+                                             {"vertical_fov_deg", 30},
+                                             {"width_px", 3},
+                                             {"height_px", 3}},
                                             "camera.json", *f.store);
   CHECK(!pinhole.geo);
   const SensorRay centre = pinhole.camera->ray(4);  // the middle pixel looks at the look-at point
   CHECK((centre.direction - Vec3d(0, 20, -10).normalized()).length() < 1e-12);
   CHECK(centre.origin_m == Vec3d(0, -20, 10));
-  const CameraFile broom = cameraFromJson({{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}},
-                                           {"altitude_m", 100}, {"swath_m", 4}, {"pixels", 4}, {"lines", 6}},
+  const CameraFile broom = cameraFromJson({{"model", "pushbroom"},
+                                           {"track_start_m", {0, -3}},
+                                           {"track_end_m", {0, 3}},
+                                           {"altitude_m", 100},
+                                           {"swath_m", 4},
+                                           {"pixels", 4},
+                                           {"lines", 6}},
                                           "camera.json", *f.store);
   CHECK(broom.camera->width() == 4);
   CHECK(broom.camera->height() == 6);
@@ -75,8 +87,13 @@ TEST_CASE("camera file: a pushbroom's roll_deg and pitch_deg point its line of s
   // Flying North at 100 m over z = 0: right is East. Reference: the centre ray meets the
   // ground H·tan r East of the platform and H·tan p / cos r North of it (pitch, then roll).
   const QueryFixture& f = sharedQueryFixture();
-  json broom = {{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}}, {"altitude_m", 100},
-                {"swath_m", 4}, {"pixels", 3}, {"lines", 6}};
+  json broom = {{"model", "pushbroom"},
+                {"track_start_m", {0, -3}},
+                {"track_end_m", {0, 3}},
+                {"altitude_m", 100},
+                {"swath_m", 4},
+                {"pixels", 3},
+                {"lines", 6}};
   const CameraFile nadir = cameraFromJson(broom, "camera.json", *f.store);
   broom["roll_deg"] = 20;
   broom["pitch_deg"] = -10;
@@ -97,24 +114,45 @@ TEST_CASE("camera file: errors name the file and key", "[sensor]") {
   CHECK_THAT(errorOf({{"model", "fisheye"}}), Contains("camera.json: /model"));
   // The registry's message (query/camera_models.h): every camera model with what it is.
   CHECK_THAT(errorOf({{"model", "fisheye"}}),
-             Contains("camera.json: /model: expected \"pinhole\", \"orthographic\" or \"pushbroom\", got \"fisheye\"") &&
+             Contains(
+                 "camera.json: /model: expected \"pinhole\", \"orthographic\" or \"pushbroom\", got \"fisheye\"") &&
                  Contains("camera models:") && Contains("\n    pushbroom "));
-  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, -5}}, {"look_at_m", {0, 0, 0}},
-                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+  CHECK_THAT(errorOf({{"model", "pinhole"},
+                      {"position_m", {0, 0, -5}},
+                      {"look_at_m", {0, 0, 0}},
+                      {"vertical_fov_deg", 30},
+                      {"width_px", 3},
+                      {"height_px", 3}}),
              Contains("/position_m") && Contains("lowest surface"));
-  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, 0, 5}}, {"look_at_m", {0, 0, 5}},
-                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+  CHECK_THAT(errorOf({{"model", "pinhole"},
+                      {"position_m", {0, 0, 5}},
+                      {"look_at_m", {0, 0, 5}},
+                      {"vertical_fov_deg", 30},
+                      {"width_px", 3},
+                      {"height_px", 3}}),
              Contains("camera.json") && Contains("look_at_m"));
   CHECK_THAT(errorOf({{"model", "orthographic"}, {"footprint_m", {0, 0, 1, 1}}, {"ground_sample_distance_m", 0.1}}),
              Contains("sensor_distance_m"));
-  CHECK_THAT(errorOf({{"model", "orthographic"}, {"footprint_m", {0, 0, 1, 1}}, {"ground_sample_distance_m", 0.1},
+  CHECK_THAT(errorOf({{"model", "orthographic"},
+                      {"footprint_m", {0, 0, 1, 1}},
+                      {"ground_sample_distance_m", 0.1},
                       {"sensor_altitude_m", 1}}),
              Contains("/sensor_altitude_m") && Contains("highest surface"));
-  CHECK_THAT(errorOf({{"model", "pushbroom"}, {"track_start_m", {0, 0}}, {"track_end_m", {0, 0}}, {"altitude_m", 100},
-                      {"swath_m", 4}, {"pixels", 4}, {"lines", 6}}),
+  CHECK_THAT(errorOf({{"model", "pushbroom"},
+                      {"track_start_m", {0, 0}},
+                      {"track_end_m", {0, 0}},
+                      {"altitude_m", 100},
+                      {"swath_m", 4},
+                      {"pixels", 4},
+                      {"lines", 6}}),
              Contains("camera.json") && Contains("coincide"));
-  const json broom = {{"model", "pushbroom"}, {"track_start_m", {0, -3}}, {"track_end_m", {0, 3}}, {"altitude_m", 100},
-                      {"swath_m", 4}, {"pixels", 3}, {"lines", 6}};
+  const json broom = {{"model", "pushbroom"},
+                      {"track_start_m", {0, -3}},
+                      {"track_end_m", {0, 3}},
+                      {"altitude_m", 100},
+                      {"swath_m", 4},
+                      {"pixels", 3},
+                      {"lines", 6}};
   json rolled = broom;
   rolled["roll_deg"] = 90;
   CHECK_THAT(errorOf(rolled), Contains("camera.json: /roll_deg") && Contains("between -90 and 90"));
@@ -126,12 +164,17 @@ TEST_CASE("camera file: errors name the file and key", "[sensor]") {
   json wide = broom;  // a 400 m swath at 100 m spans ±63.4°: a roll of 30° lifts its right edge above the horizon
   wide["swath_m"] = 400;
   wide["roll_deg"] = 30;
-  CHECK_THAT(errorOf(wide), Contains("camera.json") && Contains("roll_deg = 30") && Contains("right edge") &&
-                                Contains("horizon"));
+  CHECK_THAT(errorOf(wide),
+             Contains("camera.json") && Contains("roll_deg = 30") && Contains("right edge") && Contains("horizon"));
   json yawed = broom;
   yawed["yaw_deg"] = 5;
   CHECK_THAT(errorOf(yawed), Contains("yaw_deg"));
-  CHECK_THAT(errorOf({{"model", "pinhole"}, {"position_m", {0, -20, 10}}, {"look_at_m", {0, 0, 0}}, {"fov", 3},
-                      {"vertical_fov_deg", 30}, {"width_px", 3}, {"height_px", 3}}),
+  CHECK_THAT(errorOf({{"model", "pinhole"},
+                      {"position_m", {0, -20, 10}},
+                      {"look_at_m", {0, 0, 0}},
+                      {"fov", 3},
+                      {"vertical_fov_deg", 30},
+                      {"width_px", 3},
+                      {"height_px", 3}}),
              Contains("fov"));
 }

@@ -80,9 +80,11 @@ TEST_CASE("Clear sky: Bodhaine Rayleigh optical depth at 550 nm is 0.097 within 
   CHECK(clearsky::rayleighOpticalDepth(550, 1013.25, 45, 360) == Approx(0.097).epsilon(0.02));
   CHECK(clearsky::rayleighOpticalDepth(550, 1013.25, 45, 360) == Approx(0.0969).epsilon(0.002));
   // λ⁻⁴ roughly (λ^−4.08 in the visible), and linear in pressure.
-  const double ratio = clearsky::rayleighOpticalDepth(400, 1013.25, 45, 360) / clearsky::rayleighOpticalDepth(800, 1013.25, 45, 360);
+  const double ratio =
+      clearsky::rayleighOpticalDepth(400, 1013.25, 45, 360) / clearsky::rayleighOpticalDepth(800, 1013.25, 45, 360);
   CHECK(ratio == Approx(std::pow(2.0, 4.08)).epsilon(0.02));
-  CHECK(clearsky::rayleighOpticalDepth(550, 506.625, 45, 360) == Approx(0.5 * clearsky::rayleighOpticalDepth(550, 1013.25, 45, 360)));
+  CHECK(clearsky::rayleighOpticalDepth(550, 506.625, 45, 360) ==
+        Approx(0.5 * clearsky::rayleighOpticalDepth(550, 1013.25, 45, 360)));
 }
 
 TEST_CASE("Clear sky: direct normal irradiance under G173 conditions against the G173 direct table", "[clear_sky]") {
@@ -105,7 +107,7 @@ TEST_CASE("Clear sky: direct normal irradiance under G173 conditions against the
   WARN("G173 DNI 300-4000 nm: model " << total << " W m-2, G173 " << totalRef);
   CHECK(total == Approx(totalRef).epsilon(0.015));
   // Band integrals outside the strong absorption bands.
-  const std::vector<std::pair<double, double>> bands{{400, 500}, {500, 600}, {600, 700}, {700, 800}, {800, 900},
+  const std::vector<std::pair<double, double>> bands{{400, 500},   {500, 600},   {600, 700},   {700, 800},  {800, 900},
                                                      {1000, 1100}, {1200, 1300}, {1500, 1700}, {2000, 2200}};
   for (const auto& [from, to] : bands) {
     const double model = trapezoid(wavelengths, dni, from, to), ref = trapezoid(wavelengths, reference, from, to);
@@ -139,8 +141,8 @@ TEST_CASE("Clear sky: the CIE sky integrates (cosine-weighted) to the diffuse ir
           const double theta = radiansFromDegrees(90.0 * (i + qz.nodes[a]) / nz);
           for (std::size_t b = 0; b < qz.nodes.size(); ++b) {
             const double phi = radiansFromDegrees(123 + 360.0 * (j + qz.nodes[b]) / na);
-            const double w = qz.weights[a] * qz.weights[b] * radiansFromDegrees(90.0 / nz) * radiansFromDegrees(360.0 / na) *
-                             std::cos(theta) * std::sin(theta);
+            const double w = qz.weights[a] * qz.weights[b] * radiansFromDegrees(90.0 / nz) *
+                             radiansFromDegrees(360.0 / na) * std::cos(theta) * std::sin(theta);
             const std::vector<double> L = sky.radiance(directionFromAngles(theta, phi));
             for (int c = 0; c < 2; ++c) sum[c] += w * L[c];
           }
@@ -184,7 +186,8 @@ TEST_CASE("Clear sky: hard cases stay finite and non-negative", "[clear_sky]") {
   // Outside 300–4000 nm the model refuses, naming the channel.
   CHECK_THROWS_WITH(ClearSkyAtmosphere(ClearSkyParameters{}, SpectralGrid::fromList({299}), sunAt(0)),
                     Catch::Contains("299 nm") && Catch::Contains("300..4000"));
-  CHECK_THROWS_WITH(ClearSkyAtmosphere(ClearSkyParameters{}, SpectralGrid({{3990, 20}}), sunAt(0)), Catch::Contains("3990 nm"));
+  CHECK_THROWS_WITH(ClearSkyAtmosphere(ClearSkyParameters{}, SpectralGrid({{3990, 20}}), sunAt(0)),
+                    Catch::Contains("3990 nm"));
 }
 
 TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
@@ -192,7 +195,8 @@ TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
   document["geometry"] = json::array({rectangle(1, 1, 2)});
   document["atmosphere"] = {{"model", "clear_sky"}};
   const Scene defaults = makeScene(document);
-  CHECK_THAT(defaults.atmosphere->description(), Catch::Contains("Gueymard 2004") && Catch::Contains("us_standard_1976"));
+  CHECK_THAT(defaults.atmosphere->description(),
+             Catch::Contains("Gueymard 2004") && Catch::Contains("us_standard_1976"));
   // Reference: E0 with D = 1 equals the Gueymard table at 450 nm (monochromatic channel).
   const auto* clear = dynamic_cast<const ClearSkyAtmosphere*>(defaults.atmosphere.get());
   REQUIRE(clear != nullptr);
@@ -212,10 +216,12 @@ TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
   document["atmosphere"] = {{"model", "clear_sky"}, {"aerosol", {{"visibility_km", 23}}}};
   const Scene visibility = makeScene(document);
   const auto* v = dynamic_cast<const ClearSkyAtmosphere*>(visibility.atmosphere.get());
-  CHECK(v->parameters().tau500 * std::pow(0.55 / 0.5, -1.14) == Approx((3.912 / 23 - 0.0969 / 8.0) * 1.5).epsilon(0.01));
+  CHECK(v->parameters().tau500 * std::pow(0.55 / 0.5, -1.14) ==
+        Approx((3.912 / 23 - 0.0969 / 8.0) * 1.5).epsilon(0.01));
 
   document["atmosphere"] = {{"model", "clear_sky"}, {"profile", "mars"}};
-  CHECK_THROWS_WITH(makeScene(document), Catch::Contains("/atmosphere/profile") && Catch::Contains("mid_latitude_summer"));
+  CHECK_THROWS_WITH(makeScene(document),
+                    Catch::Contains("/atmosphere/profile") && Catch::Contains("mid_latitude_summer"));
   document["atmosphere"] = {{"model", "clear_sky"}, {"aerosol", {{"tau500", 0.1}, {"beta", 0.1}}}};
   CHECK_THROWS_WITH(makeScene(document), Catch::Contains("/atmosphere/aerosol/tau500"));
   document["atmosphere"] = {{"model", "clear_sky"}, {"sky", {{"type", 16}}}};
@@ -231,7 +237,8 @@ TEST_CASE("Clear sky: scene keys, defaults and errors", "[clear_sky]") {
                                              Catch::Contains("\n    clear_sky ") && Catch::Contains("\n    table "));
 }
 
-TEST_CASE("Clear sky: the sky stage on the built-in sky equals pi L for a horizontal facet of a uniform sky", "[clear_sky]") {
+TEST_CASE("Clear sky: the sky stage on the built-in sky equals pi L for a horizontal facet of a uniform sky",
+          "[clear_sky]") {
   // Reference: with CIE type 5 (uniform luminance) the sky is isotropic, so an unoccluded
   // horizontal facet receives exactly the diffuse horizontal irradiance (formula 5, Gauss rule
   // exact for the constant radiance on every grid cell).
@@ -252,7 +259,8 @@ TEST_CASE("Clear sky: the gridded accumulator reuses directions correctly", "[cl
   const ClearSkyAtmosphere a(ClearSkyParameters{}, grid, sunAt(35, 200));
   auto acc = a.sky().makeAccumulator();
   std::vector<Vec3d> d;
-  for (int k = 0; k < 40; ++k) d.push_back(directionFromAngles(radiansFromDegrees(2.0 * k + 1), radiansFromDegrees(37.0 * k)));
+  for (int k = 0; k < 40; ++k)
+    d.push_back(directionFromAngles(radiansFromDegrees(2.0 * k + 1), radiansFromDegrees(37.0 * k)));
   std::vector<double> w(d.size());
   std::vector<std::uint8_t> occluded(d.size());
   for (int call = 0; call < 4; ++call) {

@@ -1,8 +1,8 @@
 // The one CSV reader (io/csv_table.h): comments, blank lines, CRLF, quoted fields, and the
 // message of every malformed input naming the file, the line and what was expected.
-#include "io/csv_table.h"
 #include "core/error.h"
 #include "input_error_message.h"
+#include "io/csv_table.h"
 
 #include <catch2/catch.hpp>
 
@@ -43,7 +43,9 @@ TEST_CASE("CSV: comments, blank lines, spaces, CRLF and a byte-order mark", "[cs
   CHECK(t.lineOfRow == std::vector<int>{5, 7, 9});
   CHECK(t.where(1) == "e0.csv:7");
   CHECK_NOTHROW(t.requireHeader({"wavelength_nm", "E0_W_m2_nm"}));
-  CHECK_THAT(inputErrorOf([&] { t.requireHeader({"wavelength_nm", "tau_d"}); }),
+  CHECK_THAT(inputErrorOf([&] {
+               t.requireHeader({"wavelength_nm", "tau_d"});
+             }),
              Contains("e0.csv:4") && Contains("wavelength_nm,tau_d") && Contains("wavelength_nm,E0_W_m2_nm"));
 }
 
@@ -102,9 +104,9 @@ TEST_CASE("CSV: values that are not finite numbers", "[csv]") {
 }
 
 TEST_CASE("CSV: the header row", "[csv]") {
-  CHECK_THAT(tableError("# c\na,b,a\n1,2,3\n"),
-             Contains("t.csv:2") && Contains("column 3") && Contains("unique column name") && Contains("\"a\"") &&
-                 Contains("column 1"));
+  CHECK_THAT(tableError("# c\na,b,a\n1,2,3\n"), Contains("t.csv:2") && Contains("column 3") &&
+                                                    Contains("unique column name") && Contains("\"a\"") &&
+                                                    Contains("column 1"));
   CHECK_THAT(tableError("a,,c\n1,2,3\n"), Contains("t.csv:1") && Contains("column 2") && Contains("column name"));
   CHECK_THAT(tableError("# only comments\n\n"), Contains("t.csv") && Contains("header row"));
   CHECK_THAT(tableError(""), Contains("t.csv") && Contains("header row"));
@@ -118,8 +120,7 @@ TEST_CASE("CSV: files, and lists of numbers", "[csv]") {
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "tau_d.csv").string();
   std::ofstream(path) << "sun_zenith_deg,wavelength_nm,tau_d\r\n0,550,0.8\r\n30,550,inf\r\n";
-  CHECK_THAT(inputErrorOf([&] { readCsvTable(path); }),
-             Contains(path + ":3: column 3 (tau_d)") && Contains("finite"));
+  CHECK_THAT(inputErrorOf([&] { readCsvTable(path); }), Contains(path + ":3: column 3 (tau_d)") && Contains("finite"));
   CHECK_THAT(inputErrorOf([&] { readCsvTable((dir / "missing.csv").string(), "tabulated BRF"); }),
              Contains("missing.csv") && Contains("cannot open the tabulated BRF file"));
   std::filesystem::remove_all(dir);

@@ -30,9 +30,9 @@ TEST_CASE("Direct: an open facet gets tau_d E0 cos(theta_s')", "[direct_irradian
   json document = baseScene();
   document["sun"] = {{"zenith_deg", 40}, {"azimuth_deg", 30}};
   // Squares far apart (no mutual shadowing): flat, tilted about x and about y, facing down.
-  document["geometry"] = json::array({rectangle(1, 1, 2, {0, 0, 0}), rectangle(1, 1, 2, {10, 0, 0}, {35, 0, 0}),
-                                      rectangle(1, 1, 2, {20, 0, 0}, {0, -50, 0}),
-                                      rectangle(1, 1, 2, {30, 0, 0}, {180, 0, 0})});
+  document["geometry"] =
+      json::array({rectangle(1, 1, 2, {0, 0, 0}), rectangle(1, 1, 2, {10, 0, 0}, {35, 0, 0}),
+                   rectangle(1, 1, 2, {20, 0, 0}, {0, -50, 0}), rectangle(1, 1, 2, {30, 0, 0}, {180, 0, 0})});
   const Scene scene = makeScene(document);
   const Irradiance r = computeIrradiance(scene, false);
   const Vec3d s = directionFromAngles(radiansFromDegrees(40), radiansFromDegrees(30));
@@ -51,7 +51,7 @@ TEST_CASE("Direct: an open facet gets tau_d E0 cos(theta_s')", "[direct_irradian
     }
   }
   CHECK(r.E_dir.at(0, 0) == Approx(beam(0) * std::cos(radiansFromDegrees(40))).epsilon(1e-6));
-  CHECK(r.E_dir.at(6, 0) == 0);  // facing down
+  CHECK(r.E_dir.at(6, 0) == 0);    // facing down
   CHECK(r.directStats.rays == 6);  // one shadow ray per facet facing the sun
 }
 

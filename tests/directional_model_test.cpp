@@ -36,7 +36,8 @@ double largestRelativeDifference(const DirectionalModel& m, std::size_t c) {
     const double diffuseOverPi = m.diffuseFactorByQuadrature(zenith, c) / kPi;
     const double albedoTable = m.directionalAlbedo(directionFromAngles(zenith, 1.1), c);
     const double diffuseTable = diffuseOverPiFromTable(m, zenith)[c];
-    worst = std::max({worst, std::abs(albedoTable - albedo) / albedo, std::abs(diffuseTable - diffuseOverPi) / diffuseOverPi});
+    worst = std::max(
+        {worst, std::abs(albedoTable - albedo) / albedo, std::abs(diffuseTable - diffuseOverPi) / diffuseOverPi});
   }
   return worst;
 }
@@ -77,14 +78,16 @@ TEST_CASE("Channels with equal parameters get equal tables, and RPV tables scale
   // Reference: a table is a function of the channel's parameters alone, so equal parameters
   // give bit-equal tables; and for a fixed ρ_c, ρ is ρ0 times a function of the geometry
   // (Rahman et al. 1993, eq. 4), so doubling ρ0 doubles both tables (to float rounding).
-  const Rpv rpv({{0.1, 0.780, -0.1, 0.3}, {0.076, 0.648, -0.290, 0.076}, {0.1, 0.780, -0.1, 0.3}, {0.2, 0.780, -0.1, 0.3}});
+  const Rpv rpv(
+      {{0.1, 0.780, -0.1, 0.3}, {0.076, 0.648, -0.290, 0.076}, {0.1, 0.780, -0.1, 0.3}, {0.2, 0.780, -0.1, 0.3}});
   const RossLi rossLi({{0.3, 0.1, 0.03}, {0.05, 0.02, 0.2}, {0.3, 0.1, 0.03}}, RossLiShape{});
   for (int node = 0; node <= DirectionalModel::kTableIntervals; node += 3) {
     const double zenith = node * kNodeStep_rad + 0.2 * kNodeStep_rad;  // between nodes: interpolated
     const Vec3d in = directionFromAngles(zenith, 2.0);
     CHECK(rpv.directionalAlbedo(in, 0) == rpv.directionalAlbedo(in, 2));
     CHECK(rossLi.directionalAlbedo(in, 0) == rossLi.directionalAlbedo(in, 2));
-    const std::vector<float> dRpv = diffuseOverPiFromTable(rpv, zenith), dRossLi = diffuseOverPiFromTable(rossLi, zenith);
+    const std::vector<float> dRpv = diffuseOverPiFromTable(rpv, zenith),
+                             dRossLi = diffuseOverPiFromTable(rossLi, zenith);
     CHECK(dRpv[0] == dRpv[2]);
     CHECK(dRossLi[0] == dRossLi[2]);
     CHECK(rpv.directionalAlbedo(in, 3) == Approx(2 * rpv.directionalAlbedo(in, 0)).epsilon(1e-6));

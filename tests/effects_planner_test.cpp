@@ -129,7 +129,8 @@ TEST_CASE("Planner: a flat open ground traces no ray and equals every effect for
   }
 }
 
-TEST_CASE("Planner: the exact estimator on a flat ground is skipped and gives what tracing gives", "[effects_planner]") {
+TEST_CASE("Planner: the exact estimator on a flat ground is skipped and gives what tracing gives",
+          "[effects_planner]") {
   json d = baseScene();
   d["accuracy"]["background"] = {{"estimator", "exact"}};
   d["geometry"] = json::array({rectangle(4, 4, 200)});
@@ -162,7 +163,8 @@ TEST_CASE("Planner: an occluder turns shadow, sky-view and gathering rays on onl
     facing += forced.scene.facets.valid[f] && forced.scene.facets.normal[f].z > 0;
   }
   CHECK(automatic.effect("shadows")["facets_traced"].get<std::uint64_t>() +
-            automatic.effect("shadows")["facets_skipped"].get<std::uint64_t>() == facing);
+            automatic.effect("shadows")["facets_skipped"].get<std::uint64_t>() ==
+        facing);
   CHECK(forced.effect("shadows")["facets_traced"] == facing);
   CHECK(forced.effect("shadows")["facets_skipped"] == 0);
   CHECK(forced.rays("direct") == facing);

@@ -34,11 +34,11 @@ TEST_CASE("Facet table: degenerate OBJ faces are counted and get E_dir = E_sky =
   // triangle: E_dir = τd E0 (zenith sun) and E_sky = π Ls (formula 5 with V = 1).
   TempDirectory dir;
   dir.write("faces.obj",
-            "v 0 0 0\nv 1 0 0\nv 0 1 0\n"           // 1-3: a good triangle
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\n"              // 1-3: a good triangle
             "v 0.1 0.1 1\nv 0.2 0.2 1\nv 0.3 0.3 1\n"  // 4-6: collinear points above it
             "f 1 2 3\n"
-            "f 4 5 6\n"                              // zero area (collinear)
-            "f 1 1 2\n");                            // zero area (repeated vertex)
+            "f 4 5 6\n"    // zero area (collinear)
+            "f 1 1 2\n");  // zero area (repeated vertex)
   json document = baseScene();
   document["accuracy"] = skySampling("gauss", 12, 8);
   document["geometry"] = json::array({{{"type", "obj"}, {"file", "faces.obj"}, {"material", "grey"}}});
@@ -63,6 +63,6 @@ TEST_CASE("Facet table: degenerate OBJ faces are counted and get E_dir = E_sky =
   }
   for (float x : r.E_dir.values) CHECK(std::isfinite(x));
   for (float x : r.E_sky.values) CHECK(std::isfinite(x));
-  CHECK(r.directStats.rays == 1);       // no shadow ray for a degenerate facet
-  CHECK(r.skyStats.rays == 12u * 8u);   // sky rays for the good facet only
+  CHECK(r.directStats.rays == 1);      // no shadow ray for a degenerate facet
+  CHECK(r.skyStats.rays == 12u * 8u);  // sky rays for the good facet only
 }

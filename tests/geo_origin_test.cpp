@@ -15,8 +15,7 @@ namespace {
 
 json sphereOverGround(double dx, double dy, double dz) {
   json document = baseScene();
-  document["geometry"] =
-      json::array({rectangle(10, 10, 20000, {dx, dy, dz}), sphere(2, 2400, {dx, dy, dz + 12})});
+  document["geometry"] = json::array({rectangle(10, 10, 20000, {dx, dy, dz}), sphere(2, 2400, {dx, dy, dz + 12})});
   return document;
 }
 
@@ -56,8 +55,8 @@ TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 400000
     for (std::size_t c = 0; c < 2; ++c) {
       if (differs(a.E_dir.at(f, c), b.E_dir.at(f, c)) || differs(a.E_sky.at(f, c), b.E_sky.at(f, c))) {
         ++mismatches;
-        UNSCOPED_INFO("facet " << f << " channel " << c << ": E_dir " << a.E_dir.at(f, c) << " vs "
-                               << b.E_dir.at(f, c) << ", E_sky " << a.E_sky.at(f, c) << " vs " << b.E_sky.at(f, c));
+        UNSCOPED_INFO("facet " << f << " channel " << c << ": E_dir " << a.E_dir.at(f, c) << " vs " << b.E_dir.at(f, c)
+                               << ", E_sky " << a.E_sky.at(f, c) << " vs " << b.E_sky.at(f, c));
       }
     }
     if (f < 20000 && a.E_dir.at(f, 0) == 0) ++shadowed;

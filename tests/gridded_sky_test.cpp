@@ -56,8 +56,7 @@ TEST_CASE("GriddedSky: bilinear inside a cell, node values at nodes", "[gridded_
   // Reference: bilinear interpolation in (θ, φ) by hand. The sky finds θ and φ with the
   // polynomial acos and atan2 (2.5e-8 rad, core/polynomial_angles.h): values between nodes
   // agree to 1e-7 relative, not to the last bit.
-  GriddedSky sky({0, deg(30), deg(90)}, {0, deg(120), deg(240)},
-                 {{1}, {1}, {1}, {2}, {3}, {4}, {5}, {6}, {7}});
+  GriddedSky sky({0, deg(30), deg(90)}, {0, deg(120), deg(240)}, {{1}, {1}, {1}, {2}, {3}, {4}, {5}, {6}, {7}});
   CHECK(sky.radiance(directionFromAngles(deg(30), deg(120)))[0] == Approx(3));
   CHECK(sky.radiance(directionFromAngles(deg(90), deg(240)))[0] == Approx(7));
   // θ = 60° is halfway between rows 30° (2, 3, 4) and 90° (5, 6, 7); φ = 60° halfway
@@ -81,8 +80,7 @@ TEST_CASE("GriddedSky: azimuth wraps continuously through 360 degrees", "[gridde
   // wrap cell runs from 280° to 370° (= 10°), 90° wide. Row θ = 0° holds 1, 2, 3, 4 and
   // row θ = 90° holds 5, 6, 7, 8; at θ = 45° both rows count half. Angles from the
   // polynomial acos and atan2: 1e-7 relative.
-  GriddedSky sky({0, deg(90)}, {deg(10), deg(100), deg(190), deg(280)},
-                 {{1}, {2}, {3}, {4}, {5}, {6}, {7}, {8}});
+  GriddedSky sky({0, deg(90)}, {deg(10), deg(100), deg(190), deg(280)}, {{1}, {2}, {3}, {4}, {5}, {6}, {7}, {8}});
   const auto L = [&](double azimuth_deg) { return sky.radiance(directionFromAngles(deg(45), deg(azimuth_deg)))[0]; };
   const auto expected = [](double t) {  // t: fraction of the way from 280° to 370°
     return 0.5 * ((4 + (1 - 4) * t) + (8 + (5 - 8) * t));

@@ -34,8 +34,7 @@ double beamAt(double wavelength_nm) {
 
 }  // namespace
 
-TEST_CASE("Hard cases: a grazing sun over centimetre facets far from the origin shadows none of them",
-          "[hard_cases]") {
+TEST_CASE("Hard cases: a grazing sun over centimetre facets far from the origin shadows none of them", "[hard_cases]") {
   // 2 × 2 m of 2 cm cells (20 000 facets) 3 km East, 2 km North and 100 m up, the sun 89.5°
   // from the zenith: every shadow ray leaves at 0.5° over its own plane among neighbours
   // that share its edges. Reference: a plane cannot shadow itself, so E_dir = τd E0 cos θs

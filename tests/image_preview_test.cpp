@@ -8,8 +8,8 @@
 
 #include "scene_fixtures.h"
 
-#include <catch2/catch.hpp>
 #include <png.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <set>
@@ -38,7 +38,8 @@ Xyz monochromatic(double peak_nm) {
 // 3 × 3 inverse by cofactors.
 std::array<std::array<double, 3>, 3> inverse(const std::array<std::array<double, 3>, 3>& m) {
   std::array<std::array<double, 3>, 3> r{};
-  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
@@ -124,8 +125,8 @@ TEST_CASE("Tristimulus: equal-energy white gives X = Y = Z and the published int
   const TristimulusWeights weights({550});
   const Xyz e = weights(std::vector<double>{1});
   // The integral of ybar over the CIE 1 nm table, 360–830 nm, is 106.856895 (the value behind
-  // the normalising constant of CIE 015); the 5 nm table agrees to 2e-4. The table is normalised so that illuminant E has x = y = 1/3; its
-  // published values (4–7 significant digits) keep X, Y, Z equal to 4e-4.
+  // the normalising constant of CIE 015); the 5 nm table agrees to 2e-4. The table is normalised so that illuminant E
+  // has x = y = 1/3; its published values (4–7 significant digits) keep X, Y, Z equal to 4e-4.
   CHECK(e[1] == Approx(106.856895).margin(1e-3));
   CHECK(e[0] / e[1] == Approx(1).margin(4e-4));
   CHECK(e[2] / e[1] == Approx(1).margin(4e-4));
@@ -239,6 +240,7 @@ TEST_CASE("Preview: an unwritable path gives a clear error and leaves no file", 
   std::filesystem::create_directory(folder.path() / "taken");
   CHECK_THROWS_WITH(writeImagePreviewPng((folder.path() / "taken").string(), image), Catch::Contains("taken"));
   std::set<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(folder.path())) names.insert(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::directory_iterator(folder.path()))
+    names.insert(entry.path().filename().string());
   CHECK(names == std::set<std::string>{"plain.txt", "taken"});
 }

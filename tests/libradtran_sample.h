@@ -10,9 +10,9 @@
 namespace plenoscene::test {
 
 struct UvspecBlock {
-  std::vector<double> phi_deg;               // sensor azimuth minus solar azimuth (libRadtran)
-  std::vector<double> umu;                   // cosine of the view zenith (> 0: looking down)
-  std::vector<std::vector<double>> uu;       // [umu][phi]
+  std::vector<double> phi_deg;          // sensor azimuth minus solar azimuth (libRadtran)
+  std::vector<double> umu;              // cosine of the view zenith (> 0: looking down)
+  std::vector<std::vector<double>> uu;  // [umu][phi]
 };
 
 inline UvspecBlock readUvspecBlock(const std::string& path) {

@@ -2,9 +2,9 @@
 // the grids in parallel and appends them with their stream offsets moved. Reference:
 // OpenVDB's own writer — the same grids, read back and written again by io::File::write,
 // give the same bytes apart from the file's random UUID.
+#include "lightfield/lightfield_file.h"
 #include "openvdb_direct.h"
 #include "simulated_scene.h"
-#include "lightfield/lightfield_file.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
@@ -59,14 +59,15 @@ TEST_CASE("lightfield file: the writer's bytes are those of OpenVDB's io::File::
     std::stable_partition(grids.begin(), grids.end(),
                           [](const openvdb::GridBase::Ptr& g) { return g->getName() == "surface_area"; });
     for (auto& g : grids) {  // what the writer adds again, from the grid itself
-      for (const char* key : {"file_bbox_min", "file_bbox_max", "file_mem_bytes", "file_voxel_count", "file_compression"}) {
+      for (const char* key :
+           {"file_bbox_min", "file_bbox_max", "file_mem_bytes", "file_voxel_count", "file_compression"}) {
         g->removeMeta(key);
       }
     }
     openvdb::io::File out(theirs.string());
-    out.setCompression(openvdb::io::COMPRESS_ACTIVE_MASK | (openvdb::io::Archive::hasBloscCompression()
-                                                                ? openvdb::io::COMPRESS_BLOSC
-                                                                : openvdb::io::COMPRESS_ZIP));
+    out.setCompression(
+        openvdb::io::COMPRESS_ACTIVE_MASK |
+        (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC : openvdb::io::COMPRESS_ZIP));
     out.write(grids, *meta);
     out.close();
 

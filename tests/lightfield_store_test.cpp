@@ -3,15 +3,15 @@
 // naming the file, never a crash; a geo-referenced scene stores the same lobes as the
 // centred one. References: the values written (round trip), translation invariance (offset).
 #include "input_error_message.h"
+#include "lightfield/lightfield_store.h"
 #include "openvdb_direct.h"
 #include "radiance/outgoing_radiance.h"
 #include "simulate/simulation.h"
 #include "simulated_scene.h"
-#include "lightfield/lightfield_store.h"
 #include "store/voxel_lobe_builder.h"
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -30,8 +30,8 @@ namespace {
 // decimals (so a writer that rounds the metadata text would be caught).
 json plateAndSphere(double dx = 0, double dy = 0, double dz = 0) {
   json d = baseScene();
-  d["wavelengths"] = {{"bands", {{{"centre_nm", 450}, {"fwhm_nm", 10}},
-                                 {{"centre_nm", 532.1234567891234}, {"fwhm_nm", 1.0 / 3}}}}};
+  d["wavelengths"] = {
+      {"bands", {{{"centre_nm", 450}, {"fwhm_nm", 10}}, {{"centre_nm", 532.1234567891234}, {"fwhm_nm", 1.0 / 3}}}}};
   d["sun"] = {{"zenith_deg", 25}, {"azimuth_deg", 130}};
   d["accuracy"]["background"] = {{"estimator", "gathering"}, {"rays", 64}, {"bounces", 2}};
   d["geometry"] = {rectangle(4, 4, 32, {dx, dy, dz}), sphere(1, 200, {dx + 0.3, dy - 0.2, dz + 2.5})};
@@ -52,8 +52,8 @@ StoreDescription describe(const Scene& scene, const LobeBasis& basis) {
   return d;
 }
 
-std::string writeStore(const std::filesystem::path& path, const Simulated& s, const std::string& basisName,
-                       int order, bool halfFloats = false) {
+std::string writeStore(const std::filesystem::path& path, const Simulated& s, const std::string& basisName, int order,
+                       bool halfFloats = false) {
   const auto basis = makeLobeBasis(basisName, order);
   const VoxelLobes lobes = buildVoxelLobes(s.scene, *s.radiance, *basis, 0.5);
   StoreDescription d = describe(s.scene, *basis);
@@ -224,7 +224,8 @@ TEST_CASE("lightfield store: damaged and foreign files give a clear InputError, 
       meta.removeMeta("plenoscene_format_version");
       meta.insertMeta("plenoscene_format_version", openvdb::Int32Metadata(kStoreFormatVersion + 1));
     });
-    CHECK_THAT(openError(path), Catch::Contains(path) && Catch::Contains(fmt::format("version {} is newer", kStoreFormatVersion + 1)));
+    CHECK_THAT(openError(path),
+               Catch::Contains(path) && Catch::Contains(fmt::format("version {} is newer", kStoreFormatVersion + 1)));
   }
   SECTION("a grid missing") {
     const std::string path = (dir.path() / "missing.vdb").string();
@@ -279,15 +280,18 @@ TEST_CASE("lightfield store: a geo-referenced scene stores the same lobes as the
   REQUIRE(a.voxels == b.voxels);
   double scale = 0, worst = 0;
   for (float x : a.radiance) scale = std::max(scale, double(std::abs(x)));
-  for (std::size_t i = 0; i < a.radiance.size(); ++i) worst = std::max(worst, double(std::abs(a.radiance[i] - b.radiance[i])));
+  for (std::size_t i = 0; i < a.radiance.size(); ++i)
+    worst = std::max(worst, double(std::abs(a.radiance[i] - b.radiance[i])));
   double areaWorst = 0;
-  for (std::size_t i = 0; i < a.area.size(); ++i) areaWorst = std::max(areaWorst, double(std::abs(a.area[i] - b.area[i])));
+  for (std::size_t i = 0; i < a.area.size(); ++i)
+    areaWorst = std::max(areaWorst, double(std::abs(a.area[i] - b.area[i])));
   CAPTURE(worst, scale, areaWorst);
   CHECK(worst <= 1e-5 * scale);
   CHECK(areaWorst <= 1e-6);
 }
 
-TEST_CASE("lightfield store: the first surface voxel along a ray is the one a brute-force search finds", "[lightfield]") {
+TEST_CASE("lightfield store: the first surface voxel along a ray is the one a brute-force search finds",
+          "[lightfield]") {
   // Reference: every active voxel's cell [c − h/2, c + h/2]³ intersected with the ray by
   // the slab method; the first is the one entered first (distance 0 if the ray starts in it).
   const auto s = simulate(plateAndSphere());

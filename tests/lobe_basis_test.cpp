@@ -5,11 +5,11 @@
 // HEALPix basis returns its node values; the SH error falls as the order rises for the
 // RPV grass BRF (measured against direct evaluation of formula 13 by measureLobeError).
 #include "core/units.h"
+#include "lightfield/healpix_basis.h"
+#include "lightfield/spherical_harmonics_basis.h"
 #include "radiance/outgoing_radiance.h"
 #include "simulated_scene.h"
-#include "lightfield/healpix_basis.h"
 #include "store/lobe_error.h"
-#include "lightfield/spherical_harmonics_basis.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
@@ -63,7 +63,8 @@ const json kGrass = {{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", 
 
 }  // namespace
 
-TEST_CASE("lobe basis: real spherical harmonics are orthonormal on the sphere and match Sloan's closed forms", "[lobe]") {
+TEST_CASE("lobe basis: real spherical harmonics are orthonormal on the sphere and match Sloan's closed forms",
+          "[lobe]") {
   // Reference: ∫ Y_i Y_j dω = δ_ij, by a product rule exact for the degree-2ℓ_max integrand:
   // Gauss–Legendre in cos θ (24 nodes, exact to degree 47) × 48 uniform azimuths (exact for
   // cos/sin up to order 47).
@@ -119,7 +120,8 @@ TEST_CASE("lobe basis: a voxel of one Lambertian facet is constant where it can 
   const Vec3f nf = s->scene.facets.normal[0];
   const Vec3d n(nf.x, nf.y, nf.z);
   const std::vector<Vec3d> checks = goldenSpiralDirections(4000);
-  for (const auto& [name, order] : std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 8}, {"healpix", 2}, {"healpix", 8}}) {
+  for (const auto& [name, order] :
+       std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 8}, {"healpix", 2}, {"healpix", 8}}) {
     CAPTURE(name, order);
     const auto basis = makeLobeBasis(name, order);
     const VoxelLobes lobes = buildVoxelLobes(s->scene, *s->radiance, *basis, 4.0);  // one voxel holds the plate
@@ -198,13 +200,13 @@ TEST_CASE("lobe basis: the SH reconstruction error falls as the order rises for 
   CHECK(rms.back() < 0.045);
 }
 
-
 TEST_CASE("lobe bases: the lobe form toward a direction evaluates every lobe as evaluate() does", "[lobe]") {
   // Reference: LobeBasis::evaluate, the direct evaluation (SH: the harmonics by
   // evaluateBasis; HEALPix: get_interpol weights, area-weighted for radiance lobes).
   std::mt19937 random(11);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  for (const auto& [name, order] : std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 11}, {"healpix", 2}, {"healpix", 8}}) {
+  for (const auto& [name, order] :
+       std::vector<std::pair<std::string, int>>{{"sh", 0}, {"sh", 4}, {"sh", 11}, {"healpix", 2}, {"healpix", 8}}) {
     CAPTURE(name, order);
     const auto basis = makeLobeBasis(name, order);
     std::vector<float> lobe(basis->size()), area(basis->size());
@@ -215,7 +217,9 @@ TEST_CASE("lobe bases: the lobe form toward a direction evaluates every lobe as 
     LobeForm form;
     double worst = 0;
     for (int i = 0; i < 200; ++i) {
-      const Vec3d d = i == 0 ? Vec3d(0, 0, 1) : (i == 1 ? Vec3d(0, 0, -1) : Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
+      const Vec3d d =
+          i == 0 ? Vec3d(0, 0, 1)
+                 : (i == 1 ? Vec3d(0, 0, -1) : Vec3d(uniform(random), uniform(random), uniform(random)).normalized());
       basis->formToward(d, form);
       double A = 0;
       for (std::size_t j = 0; j < form.index.size(); ++j) A += form.weight[j] * area[form.index[j]];
@@ -282,7 +286,8 @@ TEST_CASE("lobe basis: fitting several channels at once gives each channel's lea
   const SphericalHarmonicsBasis sh(3);
   const std::size_t n = sh.size(), S = sh.sampleDirections().size(), C = 3;
   std::vector<float> values(S * C);
-  for (std::size_t j = 0; j < values.size(); ++j) values[j] = static_cast<float>(std::sin(1.7 * j) + 0.3 * std::cos(0.31 * j * j));
+  for (std::size_t j = 0; j < values.size(); ++j)
+    values[j] = static_cast<float>(std::sin(1.7 * j) + 0.3 * std::cos(0.31 * j * j));
   std::vector<std::vector<float>> weightSets(2, std::vector<float>(S, 0.f));
   for (std::size_t j = 0; j < S; ++j) {
     weightSets[0][j] = sh.sampleDirections()[j].z > -0.2 ? 1.f : 0.f;

@@ -37,11 +37,16 @@ void requireRightHandedOrthonormal(const LocalFrame& f, const Vec3d& n, double t
 
 }  // namespace
 
-TEST_CASE("LocalFrame::fromNormal is right-handed orthonormal for random normals and the axes",
-          "[local_frame]") {
-  std::vector<Vec3d> normals = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
+TEST_CASE("LocalFrame::fromNormal is right-handed orthonormal for random normals and the axes", "[local_frame]") {
+  std::vector<Vec3d> normals = {{1, 0, 0},
+                                {-1, 0, 0},
+                                {0, 1, 0},
+                                {0, -1, 0},
+                                {0, 0, 1},
+                                {0, 0, -1},
                                 // within 1e-7 rad of ±x: the fallback branch
-                                Vec3d(1, 1e-7, 0).normalized(), Vec3d(-1, 0, 1e-7).normalized(),
+                                Vec3d(1, 1e-7, 0).normalized(),
+                                Vec3d(-1, 0, 1e-7).normalized(),
                                 // just outside the fallback threshold
                                 Vec3d(1, 0, 2e-6).normalized()};
   std::mt19937 random(12345);

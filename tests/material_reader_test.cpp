@@ -26,12 +26,14 @@ std::vector<Material> read(const json& materials, const std::vector<double>& wav
 }  // namespace
 
 TEST_CASE("Materials: rpv and ross_li models with spectral parameters", "[material_reader]") {
-  const auto m = read({{"grass", {{"model", "rpv"},
-                                  {"rho0", {{"wavelengths_nm", {400, 700}}, {"values", {0.1, 0.4}}}},
-                                  {"k", 0.78},
-                                  {"theta", -0.1}}},
-                       {"modis", {{"model", "ross_li"}, {"f_iso", 0.3}, {"f_vol", 0.1}, {"f_geo", 0.03}, {"hotspot", true}}},
-                       {"grey", {{"reflectance", 0.5}}}});
+  const auto m =
+      read({{"grass",
+             {{"model", "rpv"},
+              {"rho0", {{"wavelengths_nm", {400, 700}}, {"values", {0.1, 0.4}}}},
+              {"k", 0.78},
+              {"theta", -0.1}}},
+            {"modis", {{"model", "ross_li"}, {"f_iso", 0.3}, {"f_vol", 0.1}, {"f_geo", 0.03}, {"hotspot", true}}},
+            {"grey", {{"reflectance", 0.5}}}});
   REQUIRE(m.size() == 3);
   const auto& rpv = dynamic_cast<const Rpv&>(*m[0].reflectance);
   // Linear interpolation by hand: ρ0(450) = 0.1 + 0.3·50/300 = 0.15, ρ0(650) = 0.35; ρc defaults to ρ0.
@@ -66,8 +68,11 @@ TEST_CASE("Materials: errors point at the key and list the valid choices", "[mat
                       Contains("/materials/x/rho0") && Contains("[0, 1]"));
   REQUIRE_THROWS_WITH(read({{"x", {{"model", "rpv"}, {"rho0", 0.1}, {"k", 0.8}}}}), Contains("/materials/x/theta"));
   REQUIRE_THROWS_WITH(read({{"x", {{"model", "ross_li"}, {"f_iso", 0.1}, {"f_volume", 0.1}}}}), Contains("f_volume"));
-  REQUIRE_THROWS_WITH(read({{"x", {{"model", "rpv"}, {"rho0", {{"wavelengths_nm", {500, 600}}, {"values", {0.1, 0.2}}}},
-                                   {"k", 0.8}, {"theta", 0}}}}),
+  REQUIRE_THROWS_WITH(read({{"x",
+                             {{"model", "rpv"},
+                              {"rho0", {{"wavelengths_nm", {500, 600}}, {"values", {0.1, 0.2}}}},
+                              {"k", 0.8},
+                              {"theta", 0}}}}),
                       Contains("/materials/x/rho0") && Contains("outside"));
   REQUIRE_THROWS_WITH(read({{"x", {{"model", "tabulated"}, {"file", "missing.csv"}}}}),
                       Contains("/materials/x/file") && Contains("cannot open"));

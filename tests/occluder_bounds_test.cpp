@@ -23,7 +23,8 @@ bool inside(const Vec3f& p, const Box3f& b) {
 // A ground, a sphere above it and a tilted wall: planes that cut through each other.
 Scene mixedScene() {
   json d = baseScene();
-  d["geometry"] = {rectangle(6, 6, 288), sphere(1, 120, {0.5, -0.5, 2.5}), rectangle(3, 2, 24, {-2, 1, 1}, {70, 0, 25})};
+  d["geometry"] = {rectangle(6, 6, 288), sphere(1, 120, {0.5, -0.5, 2.5}),
+                   rectangle(3, 2, 24, {-2, 1, 1}, {70, 0, 25})};
   return makeScene(d);
 }
 

@@ -97,16 +97,15 @@ TEST_CASE("a directional BRF under an isotropic sky and the sun follows the anal
   CHECK(L[0] != Approx(L[s->scene.grid.size()]).epsilon(1e-3));
 }
 
-TEST_CASE("the paper's three view directions differ over a grass ground and not over a Lambertian one",
-          "[radiance]") {
+TEST_CASE("the paper's three view directions differ over a grass ground and not over a Lambertian one", "[radiance]") {
   // Sphere over ground, coarse. With the RPV grass set (Rahman et al. 1993, k < 1, backward
   // scattering) the ground's Lo toward (0°, 0°), (30°, 120°), (60°, 240°) must differ by more
   // than rounding; with a Lambertian ground (ρ·E_in/π, direction-free) it must not.
   for (const bool grass : {true, false}) {
     json d = baseScene();
     d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 0}};
-    d["materials"]["grass"] = grass ? json{{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}}
-                                    : json{{"reflectance", 0.3}};
+    d["materials"]["grass"] =
+        grass ? json{{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}} : json{{"reflectance", 0.3}};
     json ground = rectangle(10, 10, 200);
     ground["material"] = "grass";
     d["geometry"] = {ground, sphere(2, 200, {0, 0, 4})};
@@ -140,17 +139,18 @@ TEST_CASE("Lo of a directional BRF equals formula (13) summed node by node under
   d["sun"] = {{"zenith_deg", 35}, {"azimuth_deg", 300}};
   d["materials"] = {{"grass", {{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}}},
                     {"grey", {{"reflectance", 0.5}}}};
-  d["atmosphere"] = {{"model", "clear_sky"},       {"profile", "mid_latitude_summer"},
-                     {"day_of_year", 172},         {"latitude_deg", 45},
-                     {"surface_altitude_m", 0},    {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
-                     {"ground_albedo", 0.2},       {"sky", {{"model", "cie"}, {"type", 12}}}};
+  d["atmosphere"] = {{"model", "clear_sky"},    {"profile", "mid_latitude_summer"},
+                     {"day_of_year", 172},      {"latitude_deg", 45},
+                     {"surface_altitude_m", 0}, {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
+                     {"ground_albedo", 0.2},    {"sky", {{"model", "cie"}, {"type", 12}}}};
   d["accuracy"]["background"] = {{"estimator", "none"}};
   json ground = rectangle(3, 3, 72);
   ground["material"] = "grass";
   d["geometry"] = {ground, sphere(0.6, 200, {0.2, -0.1, 1.0})};
   const auto s = simulate(d);
   const std::size_t C = s->scene.grid.size(), K = s->quadrature.size();
-  const std::vector<Vec3d> views{directionFromAngles(0, 0), directionFromAngles(0.4, 2.0), directionFromAngles(1.1, 5.0)};
+  const std::vector<Vec3d> views{directionFromAngles(0, 0), directionFromAngles(0.4, 2.0),
+                                 directionFromAngles(1.1, 5.0)};
   const ReflectanceModel& grass = *s->scene.materials[s->scene.facets.material[0]].reflectance;
   std::vector<float> L(views.size() * C);
   std::size_t partlyHidden = 0;

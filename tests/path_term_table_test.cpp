@@ -2,8 +2,8 @@
 // on paths it was not checked on. Reference: the built-in clear sky's own path integral.
 #include "atmosphere/atmosphere_reader.h"
 #include "core/units.h"
-#include "scene_fixtures.h"
 #include "query/path_term_table.h"
+#include "scene_fixtures.h"
 
 #include <catch2/catch.hpp>
 
@@ -54,13 +54,16 @@ TEST_CASE("path-term table: a pinhole's paths, checked on 150 paths it did not c
   std::vector<PathGeometry> paths;
   for (int i = 0; i < 20000; ++i) {
     const bool onSphere = i % 5 == 0;
-    const Vec3d surface = onSphere ? Vec3d(0, 0, 12) + directionFromAngles(kPi * unit(random), 2 * kPi * unit(random)) * 2.0
-                                   : Vec3d(10 * unit(random) - 5, 10 * unit(random) - 5, 0);
+    const Vec3d surface = onSphere
+                              ? Vec3d(0, 0, 12) + directionFromAngles(kPi * unit(random), 2 * kPi * unit(random)) * 2.0
+                              : Vec3d(10 * unit(random) - 5, 10 * unit(random) - 5, 0);
     paths.push_back({surface, sensor});
   }
-  const PathTermTable table(*atmosphere, Vec3d(0, 0, 0), paths.size(), [&](std::size_t i) { return paths[i]; }, {0, 1, 2});
+  const PathTermTable table(*atmosphere, Vec3d(0, 0, 0), paths.size(), [&](std::size_t i) { return paths[i]; },
+                            {0, 1, 2});
   const PathTableQuality& q = table.quality();
-  CAPTURE(q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2], q.nodes[3], q.largestTauError, q.largestPathRadianceError);
+  CAPTURE(q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2], q.nodes[3], q.largestTauError,
+          q.largestPathRadianceError);
   CHECK(q.nodes[3] == 1);  // one sensor height: no height axis
   CHECK(q.largestTauError <= 1e-4);
   CHECK(q.largestPathRadianceError <= 1e-4);

@@ -4,9 +4,9 @@
 #include "core/error.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
+#include "scene_fixtures.h"
 #include "simulate/invariants.h"
 #include "simulate/pipeline.h"
-#include "scene_fixtures.h"
 
 #include <catch2/catch.hpp>
 
@@ -40,7 +40,8 @@ std::vector<std::string> namesOf(const std::vector<const Stage*>& stages) {
 
 bool sameRows(const SpectralField& a, const SpectralField& b, WorkRange rows) {
   const std::size_t C = a.channels();
-  return std::equal(a.values.begin() + rows.begin * C, a.values.begin() + rows.end * C, b.values.begin() + rows.begin * C);
+  return std::equal(a.values.begin() + rows.begin * C, a.values.begin() + rows.end * C,
+                    b.values.begin() + rows.begin * C);
 }
 
 }  // namespace
@@ -139,7 +140,8 @@ TEST_CASE("Transport rows over ranges join to the rows of all facets", "[pipelin
     using Entry = std::tuple<std::size_t, std::uint32_t, float>;
     const auto entriesOf = [&](const TransportMatrix& m, std::vector<Entry>& out) {
       for (std::size_t t = 0; t < n; ++t) {
-        for (std::uint64_t e = m.rowStart[t]; e < m.rowStart[t + 1]; ++e) out.emplace_back(t, m.source[e], m.entryWeight[e]);
+        for (std::uint64_t e = m.rowStart[t]; e < m.rowStart[t + 1]; ++e)
+          out.emplace_back(t, m.source[e], m.entryWeight[e]);
       }
     };
     std::vector<Entry> all, joined;
@@ -164,7 +166,8 @@ TEST_CASE("Invariant checks name the stage, field, facet, wavelength and value",
   CHECK_NOTHROW(requireFiniteNonNegative("sky", E, {0, 7}));  // facet 7 lies outside the range
   E.values[7 * 2 + 1] = 0;
   E.values[3 * 2] = -1e-3f;
-  CHECK_THROWS_WITH(requireFiniteNonNegative("sky", E, WorkRange::all(10)), Catch::Contains("facet 3 at 450nm is -0.001"));
+  CHECK_THROWS_WITH(requireFiniteNonNegative("sky", E, WorkRange::all(10)),
+                    Catch::Contains("facet 3 at 450nm is -0.001"));
 
   SpectralField E_bkg("E_bkg", "W m-2 nm-1", grid, 10), stderrOf("E_bkg_stderr", "W m-2 nm-1", grid, 10);
   EffectBound bound;

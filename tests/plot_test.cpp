@@ -124,15 +124,23 @@ TEST_CASE("Plot: a figure's text stays inside the canvas and apart, whatever its
                   line("direct", {{400, 1.2}, {550, 1.5}, {700, 1.2}})},
                  {"a note under the entries"}};
   left.y.includeZero = true;
-  PlotPanel right{"log axes", {"rays (count)", AxisScale::Log}, {"|relative error| (dimensionless)", AxisScale::Log},
+  PlotPanel right{"log axes",
+                  {"rays (count)", AxisScale::Log},
+                  {"|relative error| (dimensionless)", AxisScale::Log},
                   {line("rectangle", {{10, 0.3}, {100, 0.03}, {1000, 0.003}, {1e4, 3e-4}}),
                    line("not drawable", {{0, 1}, {-1, 2}})},
                   {}};
-  PlotPanel small{"tiny values", {"x (m)"}, {"L (" + unitText("W m-2 sr-1 nm-1") + ")"},
-                  {line("L", {{0, 1.2e-5}, {1, 3.4e-5}, {2, 2.2e-5}})}, {}};
-  const Figure figure{"plenoscene atmosphere: a description of the atmosphere that goes on and on, naming every "
-                      "part of the model, its sources and its parameters, far longer than the figure is wide",
-                      960, 760, {{left, right}, {small}}};
+  PlotPanel small{"tiny values",
+                  {"x (m)"},
+                  {"L (" + unitText("W m-2 sr-1 nm-1") + ")"},
+                  {line("L", {{0, 1.2e-5}, {1, 3.4e-5}, {2, 2.2e-5}})},
+                  {}};
+  const Figure figure{
+      "plenoscene atmosphere: a description of the atmosphere that goes on and on, naming every "
+      "part of the model, its sources and its parameters, far longer than the figure is wide",
+      960,
+      760,
+      {{left, right}, {small}}};
   Canvas canvas(figure.width_px, figure.height_px);
   const FigureLayout layout = drawFigure(canvas, figure);
   REQUIRE(layout.panels.size() == 3);
@@ -155,8 +163,11 @@ TEST_CASE("Plot: a figure's text stays inside the canvas and apart, whatever its
 
 TEST_CASE("Plot: the legend goes where it covers no data", "[plot]") {
   // A curve rising into the top-right corner: the legend goes to the top-left, inside.
-  PlotPanel rising{"", {"x (m)"}, {"y (m)"},
-                   {line("rising", {{0, 0}, {0.5, 0.1}, {1, 1}}), line("flat", {{0, 0.2}, {1, 0.25}})}, {}};
+  PlotPanel rising{"",
+                   {"x (m)"},
+                   {"y (m)"},
+                   {line("rising", {{0, 0}, {0.5, 0.1}, {1, 1}}), line("flat", {{0, 0.2}, {1, 0.25}})},
+                   {}};
   FigureLayout layout;
   {
     Canvas canvas(700, 450);
@@ -194,7 +205,9 @@ TEST_CASE("Plot: the legend goes where it covers no data", "[plot]") {
   checkTextInsideAndApart(layout);
 
   // Curves near the top with a free y range: the axis makes room above them.
-  PlotPanel high{"", {"x (m)"}, {"y (m)"},
+  PlotPanel high{"",
+                 {"x (m)"},
+                 {"y (m)"},
                  {line("a", {{0, 1}, {0.5, 0.95}, {1, 1}}), line("b", {{0, 0.9}, {1, 0.92}}),
                   line("c", {{0, 0.1}, {0.5, 0.5}, {1, 0.1}}), line("d", {{0, 0.5}, {0.5, 0.1}, {1, 0.5}})},
                  {}};

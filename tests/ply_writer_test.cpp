@@ -1,7 +1,7 @@
 // facets.ply against the PLY format (Turk 1994, as MeshLab and CloudCompare read it):
 // the header declares what follows, and the binary body has exactly the declared size.
-#include "simulate/ply_writer.h"
 #include "scene_fixtures.h"
+#include "simulate/ply_writer.h"
 
 #include <catch2/catch.hpp>
 

@@ -2,14 +2,14 @@
 // References: the engine's per-ray results (at_sensor_radiance_test checks those against
 // the atmosphere and the mesh), the input values written back, and the messages' contract
 // (file, line, column).
-#include "io/csv_table.h"
 #include "core/units.h"
 #include "input_error_message.h"
-#include "query_fixture.h"
+#include "io/csv_table.h"
 #include "query/point_query.h"
+#include "query_fixture.h"
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 using namespace plenoscene;
 using namespace plenoscene::test;
@@ -23,10 +23,11 @@ TEST_CASE("points query: targets and view directions give the same radiance for 
   const Vec3d target(1.5, -1.5, 0);
   const double zenith = 40, azimuth = 300;
   const Vec3d sensor = target + directionFromAngles(radiansFromDegrees(zenith), radiansFromDegrees(azimuth)) * 50.0;
-  const std::string toTarget = dir.write("targets.csv", fmt::format("# two sensors\nx_m,y_m,z_m,tx_m,ty_m,tz_m\n"
-                                                                    "{0},{1},{2},{3},{4},{5}\n0,0,30,0,0,0\n",
-                                                                    sensor.x, sensor.y, sensor.z, target.x, target.y, target.z))
-                                   .string();
+  const std::string toTarget =
+      dir.write("targets.csv", fmt::format("# two sensors\nx_m,y_m,z_m,tx_m,ty_m,tz_m\n"
+                                           "{0},{1},{2},{3},{4},{5}\n0,0,30,0,0,0\n",
+                                           sensor.x, sensor.y, sensor.z, target.x, target.y, target.z))
+          .string();
   const std::string alongView = dir.write("views.csv", fmt::format("x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\n"
                                                                    "{},{},{},{},{}\n",
                                                                    sensor.x, sensor.y, sensor.z, zenith, azimuth))
@@ -37,14 +38,22 @@ TEST_CASE("points query: targets and view directions give the same radiance for 
   const CsvTable a = readCsvTable(out1), b = readCsvTable(out2);
   REQUIRE(a.rows.size() == 2);
   REQUIRE(b.rows.size() == 1);
-  const std::vector<std::string> expectedStart{"line", "surface_seen", "sky_seen", "distance_m", "voxel_i", "voxel_j", "voxel_k",
-                                               "L_sensor_450nm_W_m2_sr_nm", "Lo_450nm_W_m2_sr_nm", "tau_u_450nm",
+  const std::vector<std::string> expectedStart{"line",
+                                               "surface_seen",
+                                               "sky_seen",
+                                               "distance_m",
+                                               "voxel_i",
+                                               "voxel_j",
+                                               "voxel_k",
+                                               "L_sensor_450nm_W_m2_sr_nm",
+                                               "Lo_450nm_W_m2_sr_nm",
+                                               "tau_u_450nm",
                                                "L_path_450nm_W_m2_sr_nm"};
   CHECK(std::vector<std::string>(a.header.begin(), a.header.begin() + 11) == expectedStart);
   CHECK(a.header.size() == 7 + 4 * 2);
   CHECK(a.rows[0][0] == 3);  // the input's line
   CHECK(a.rows[1][0] == 4);
-  CHECK(a.rows[0][1] == 1);  // surface seen
+  CHECK(a.rows[0][1] == 1);                       // surface seen
   CHECK(a.rows[0][3] == Approx(50).margin(0.5));  // enters the ground voxel layer ≤ h/(2 cos 40°) early
   const auto voxel = f.store->voxelOf(target);
   CHECK(a.rows[0][4] == voxel[0]);

@@ -16,7 +16,7 @@ TEST_CASE("Polynomial angles: acos within 2e-8 rad of std::acos over [-1, 1]", "
     largest = std::max(largest, std::abs(polynomialAcos(x) - std::acos(x)));
   }
   CHECK(largest < 2.5e-8);
-  CHECK(largest > 0);  // an approximation, not libm itself
+  CHECK(largest > 0);                     // an approximation, not libm itself
   CHECK(polynomialAcos(1.0000001) == 0);  // clamped, as the sky's rounding may need
   CHECK(polynomialAcos(-1.0000001) == Approx(kPi).margin(2.5e-8));
 }

@@ -75,8 +75,7 @@ TEST_CASE("UV sphere: triangle count as requested", "[primitives]") {
   }
 }
 
-TEST_CASE("UV sphere: vertices on the sphere, outward normals, area approaches 4 pi R^2 from below",
-          "[primitives]") {
+TEST_CASE("UV sphere: vertices on the sphere, outward normals, area approaches 4 pi R^2 from below", "[primitives]") {
   // Reference: a polyhedron inscribed in a sphere is convex and lies inside it, so its
   // surface area is below 4πR² (surface area is monotone for nested convex bodies).
   // Bound from the other side: a triangle with its vertices on the sphere lies in a plane

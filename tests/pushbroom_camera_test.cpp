@@ -4,9 +4,9 @@
 // the query fixture against the fixture's known plate and sphere.
 #include "core/units.h"
 #include "input_error_message.h"
-#include "query_fixture.h"
 #include "query/image_query.h"
 #include "query/pushbroom_camera.h"
+#include "query_fixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -51,7 +51,8 @@ TEST_CASE("pushbroom: roll 0 and pitch 0 give the nadir model's rays bit for bit
   for (std::size_t index = 0; index < camera.size(); ++index) {
     const double column = static_cast<double>(index % 7) + 0.5, line = static_cast<double>(index / 7) + 0.5;
     const double f = line / s.lines;
-    const Vec3d platform(s.startX_m + f * (s.endX_m - s.startX_m), s.startY_m + f * (s.endY_m - s.startY_m), s.altitude_m);
+    const Vec3d platform(s.startX_m + f * (s.endX_m - s.startX_m), s.startY_m + f * (s.endY_m - s.startY_m),
+                         s.altitude_m);
     const double across = (column - 0.5 * s.pixels) * s.swath_m / s.pixels;
     const Vec3d onGround = Vec3d(platform.x, platform.y, s.groundZ_m) + right * across;
     const SensorRay ray = camera.ray(index);

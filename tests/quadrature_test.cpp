@@ -51,8 +51,8 @@ TEST_CASE("Gauss-Legendre is not exact at degree 2n: the error is the A&S 25.4.3
   // enough against rounding for n <= 8 on [0, 1].
   for (int n = 1; n <= 8; ++n) {
     const Quadrature1D q = makeQuadrature(QuadratureRule::GaussLegendre, n, 0.0, 1.0);
-    const double remainder = std::pow(factorial(n), 4) / ((2 * n + 1) * std::pow(factorial(2 * n), 3)) *
-                             factorial(2 * n);
+    const double remainder =
+        std::pow(factorial(n), 4) / ((2 * n + 1) * std::pow(factorial(2 * n), 3)) * factorial(2 * n);
     const double error = exactMonomial(2 * n, 0, 1) - integrate(q, 2 * n);
     CAPTURE(n, error, remainder);
     CHECK(error > 0);

@@ -5,10 +5,10 @@
 #pragma once
 
 #include "atmosphere/embedded_atmosphere.h"
+#include "lightfield/lightfield_file.h"
 #include "query/at_sensor_radiance.h"
 #include "query/store_atmosphere.h"
 #include "simulated_scene.h"
-#include "lightfield/lightfield_file.h"
 #include "store/lobe_error.h"
 #include "store/voxel_lobe_builder.h"
 

@@ -7,9 +7,9 @@
 #include "scene_fixtures.h"
 #include "spectral_image_fixture.h"
 
-#include <catch2/catch.hpp>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
+#include <catch2/catch.hpp>
 
 #include <cstring>
 #include <fstream>

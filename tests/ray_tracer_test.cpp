@@ -42,7 +42,8 @@ TEST_CASE("Ray tracer: first hit on a plane at the distance of ray-plane geometr
 
   const Vec3d d = Vec3d(0.5, 0.2, -1).normalized();
   const RayTracer::Hit oblique =
-      tracer.firstHit({0, 0, 1}, Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z)), 100.f);
+      tracer.firstHit({0, 0, 1}, Vec3f(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z)),
+                      100.f);
   REQUIRE(oblique.facet >= 0);
   CHECK(oblique.distance_m == Approx(std::sqrt(0.25 + 0.04 + 1)).epsilon(1e-6));
   CHECK(containsXY(scene, static_cast<std::size_t>(oblique.facet), 0.5, 0.2));

@@ -121,8 +121,8 @@ TEST_CASE("registry: an unknown name names the input and lists the registered na
   // From a JSON object: the key's pointer, with or without a fallback.
   const json object = {{"colour", "violet"}};
   const JsonReader reader(object, "test.json", "/paint");
-  CHECK_THROWS_WITH(r.get(reader, "colour"), Contains("test.json: /paint/colour: expected \"red\"") &&
-                                                 Contains("got \"violet\""));
+  CHECK_THROWS_WITH(r.get(reader, "colour"),
+                    Contains("test.json: /paint/colour: expected \"red\"") && Contains("got \"violet\""));
   const json empty = json::object();
   CHECK(r.get(JsonReader(empty, "test.json"), "colour", "blue") == 3);
   // A value of the wrong type is the reader's own message.

@@ -71,8 +71,8 @@ TEST_CASE("Scene file: sky sampling splits a total sample count as n_theta x n_p
           "[scene_file]") {
   // Reference: the rule stated in scene_file.cpp (n_θ the divisor of N closest to √(N/4));
   // the paper's Table 1 counts 180 and 720 become 6 × 30 and 12 × 60, and 1620 = 20 × 81.
-  for (const auto& [samples, zenith, azimuth] : {std::tuple{180, 6, 30}, std::tuple{720, 12, 60},
-                                                 std::tuple{1620, 20, 81}, std::tuple{24, 2, 12}}) {
+  for (const auto& [samples, zenith, azimuth] :
+       {std::tuple{180, 6, 30}, std::tuple{720, 12, 60}, std::tuple{1620, 20, 81}, std::tuple{24, 2, 12}}) {
     json document = withGround(baseScene());
     document["accuracy"] = {{"sky", {{"rule", "rectangle"}, {"samples", samples}}}};
     const Scene scene = makeScene(document);
@@ -93,7 +93,8 @@ TEST_CASE("Scene file: placement scales, rotates and translates geometry", "[sce
   // Reference: geometry — a 4 × 1 m rectangle turned 90° about z spans 1 m in x and 4 m in y
   // (either sense of rotation); turned 90° about x its normal is ±y.
   json document = baseScene();
-  document["geometry"] = json::array({rectangle(4, 1, 2, {10, 20, 3}, {0, 0, 90}), rectangle(1, 1, 2, {0, 0, 0}, {90, 0, 0})});
+  document["geometry"] =
+      json::array({rectangle(4, 1, 2, {10, 20, 3}, {0, 0, 90}), rectangle(1, 1, 2, {0, 0, 0}, {90, 0, 0})});
   const Scene scene = makeScene(document);
   REQUIRE(scene.facets.size() == 4);
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
@@ -159,8 +160,8 @@ TEST_CASE("Scene file: each bad input is rejected with a message naming file and
   SECTION("wrong type") {
     json d = good;
     d["sun"]["zenith_deg"] = "high";
-    REQUIRE_THROWS_WITH(makeScene(d), Contains("/sun/zenith_deg") && Contains("expected a number") &&
-                                          Contains("\"high\""));
+    REQUIRE_THROWS_WITH(makeScene(d),
+                        Contains("/sun/zenith_deg") && Contains("expected a number") && Contains("\"high\""));
     d = good;
     d["geometry"][0]["facets"] = 20.5;
     REQUIRE_THROWS_WITH(makeScene(d), Contains("/geometry/0/facets") && Contains("integer"));
@@ -195,8 +196,8 @@ TEST_CASE("Scene file: each bad input is rejected with a message naming file and
   SECTION("missing OBJ file") {
     json d = good;
     d["geometry"] = json::array({{{"type", "obj"}, {"file", "nope.obj"}, {"material", "grey"}}});
-    REQUIRE_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/0") && Contains("nope.obj") &&
-                                          Contains("no such OBJ file"));
+    REQUIRE_THROWS_WITH(makeScene(d),
+                        Contains("test.json: /geometry/0") && Contains("nope.obj") && Contains("no such OBJ file"));
   }
   SECTION("negative E0") {
     json d = good;
@@ -206,8 +207,7 @@ TEST_CASE("Scene file: each bad input is rejected with a message naming file and
   SECTION("reflectance above 1") {
     json d = good;
     d["materials"]["grey"]["reflectance"] = 1.5;
-    REQUIRE_THROWS_WITH(makeScene(d), Contains("/materials/grey/reflectance") && Contains("[0, 1]") &&
-                                          Contains("1.5"));
+    REQUIRE_THROWS_WITH(makeScene(d), Contains("/materials/grey/reflectance") && Contains("[0, 1]") && Contains("1.5"));
     d["materials"]["grey"]["reflectance"] = {{"wavelengths_nm", {400, 700}}, {"values", {0.5, 1.2}}};
     REQUIRE_THROWS_WITH(makeScene(d), Contains("/materials/grey/reflectance/values") && Contains("[0, 1]"));
   }
@@ -221,14 +221,14 @@ TEST_CASE("Scene file: each bad input is rejected with a message naming file and
     // FWHM 20 nm: σ = 8.49 nm, so the band at 410 nm reaches down to 384.5 nm.
     json d = good;
     d["wavelengths"] = {{"bands", {{{"centre_nm", 410}, {"fwhm_nm", 20}}}}};
-    REQUIRE_THROWS_WITH(makeScene(d), Contains("/atmosphere/E0") && Contains("band 410 nm") &&
-                                          Contains("outside the table's range"));
+    REQUIRE_THROWS_WITH(makeScene(d),
+                        Contains("/atmosphere/E0") && Contains("band 410 nm") && Contains("outside the table's range"));
   }
   SECTION("odd rectangle facet count") {
     json d = good;
     d["geometry"][0]["facets"] = 201;
-    REQUIRE_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/0") && Contains("even facet count") &&
-                                          Contains("201"));
+    REQUIRE_THROWS_WITH(makeScene(d),
+                        Contains("test.json: /geometry/0") && Contains("even facet count") && Contains("201"));
   }
   SECTION("wavelength forms") {
     json d = good;
@@ -269,7 +269,8 @@ TEST_CASE("Scene file: errors raised below the reader still name file and key", 
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /atmosphere/tau_d") && Contains("70"));
 
   d = good;
-  d["atmosphere"]["sky_radiance"] = {{"zenith_deg", {10, 90}}, {"azimuth_deg", {0}},
+  d["atmosphere"]["sky_radiance"] = {{"zenith_deg", {10, 90}},
+                                     {"azimuth_deg", {0}},
                                      {"values", {{{0.1, 0.1}}, {{0.1, 0.1}}}}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /atmosphere/sky_radiance") && Contains("zenith_deg") &&
                                       Contains("start at 0"));
@@ -305,7 +306,8 @@ TEST_CASE("Scene file: the effects key sets the planner's tolerance and modes", 
   CHECK(scene.effects.furtherBounces == EffectMode::Off);
 
   document["effects"] = {{"sky_view", "sometimes"}};
-  CHECK_THROWS_WITH(makeScene(document), Contains("test.json: /effects/sky_view: expected \"auto\", \"on\" or \"off\""));
+  CHECK_THROWS_WITH(makeScene(document),
+                    Contains("test.json: /effects/sky_view: expected \"auto\", \"on\" or \"off\""));
   document["effects"] = {{"shadow", "off"}};
   CHECK_THROWS_WITH(makeScene(document), Contains("/effects/shadow: unknown key"));
   document["effects"] = {{"background", "on"}};
@@ -313,7 +315,8 @@ TEST_CASE("Scene file: the effects key sets the planner's tolerance and modes", 
   CHECK_THROWS_WITH(makeScene(document), Contains("/effects/background: contradicts /accuracy/background/estimator"));
   document["effects"] = {{"further_bounces", "on"}};
   document["accuracy"]["background"] = {{"bounces", 2}};
-  CHECK_THROWS_WITH(makeScene(document), Contains("/effects/further_bounces: contradicts /accuracy/background/bounces"));
+  CHECK_THROWS_WITH(makeScene(document),
+                    Contains("/effects/further_bounces: contradicts /accuracy/background/bounces"));
 }
 
 TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimator lists the registered ones",
@@ -323,10 +326,11 @@ TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimato
   const json good = withGround(baseScene());
   json d = good;
   d["geometry"][0]["type"] = "cube";
-  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/0/type: expected \"rectangle\", \"sphere\" or \"obj\", "
-                                           "got \"cube\"") &&
-                                      Contains("geometry types:") && Contains("\n    obj ") &&
-                                      Contains(geometryTypes().entries().front().doc));
+  CHECK_THROWS_WITH(makeScene(d),
+                    Contains("test.json: /geometry/0/type: expected \"rectangle\", \"sphere\" or \"obj\", "
+                             "got \"cube\"") &&
+                        Contains("geometry types:") && Contains("\n    obj ") &&
+                        Contains(geometryTypes().entries().front().doc));
   d = good;
   d["accuracy"] = {{"sky", {{"rule", "simpson"}}}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/rule: expected \"rectangle\", \"trapezoid\" or "

@@ -27,9 +27,9 @@ using nlohmann::json;
 // Table atmosphere tabulated at 400 and 700 nm, linear in between (so the values at the
 // scene's wavelengths follow from linear interpolation, see linear() below).
 struct AtmosphereValues {
-  double E0_400 = 1.2, E0_700 = 1.8;      // W m-2 nm-1
-  double tau_400 = 0.5, tau_700 = 0.8;    // direct transmittance
-  double Ls_400 = 0.09, Ls_700 = 0.03;    // W m-2 sr-1 nm-1
+  double E0_400 = 1.2, E0_700 = 1.8;    // W m-2 nm-1
+  double tau_400 = 0.5, tau_700 = 0.8;  // direct transmittance
+  double Ls_400 = 0.09, Ls_700 = 0.03;  // W m-2 sr-1 nm-1
 };
 
 inline double linear(double at_400, double at_700, double wavelength_nm) {
@@ -65,8 +65,8 @@ inline json rectangle(double size_x, double size_y, long facets, const json& cen
 }
 
 inline json sphere(double radius, long triangles, const json& centre) {
-  return json{{"type", "sphere"}, {"material", "grey"}, {"radius_m", radius}, {"triangles", triangles},
-              {"centre_m", centre}};
+  return json{
+      {"type", "sphere"}, {"material", "grey"}, {"radius_m", radius}, {"triangles", triangles}, {"centre_m", centre}};
 }
 
 inline json skySampling(const std::string& rule, int zenithSamples, int azimuthSamples) {

@@ -30,8 +30,8 @@ inline std::unique_ptr<Simulated> simulate(const json& document) {
   s->E_dir = computeDirectIrradiance(s->scene, *s->tracer, ignored);
   s->E_sky = computeSkyIrradiance(s->scene, *s->tracer, s->quadrature, ignored, false, &s->visibility);
   s->background = computeBackgroundIrradiance(s->scene, *s->tracer, s->E_dir, s->E_sky, false);
-  s->radiance = std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky,
-                                                   s->background);
+  s->radiance =
+      std::make_unique<OutgoingRadiance>(s->scene, s->quadrature, s->visibility, s->E_dir, s->E_sky, s->background);
   return s;
 }
 

@@ -104,8 +104,7 @@ TEST_CASE("Sky: with radiance below the horizon too, every open facet gets pi Ls
   }
 }
 
-TEST_CASE("Sky: the ground facet below a sphere loses the sphere's view factor (Gauss converges)",
-          "[sky_irradiance]") {
+TEST_CASE("Sky: the ground facet below a sphere loses the sphere's view factor (Gauss converges)", "[sky_irradiance]") {
   // Reference: a sphere of radius R whose centre is at distance d from a differential
   // facet, at angle α from its normal, and wholly above the facet's plane has view factor
   // F = (R/d)² cos α (Howell's catalogue of configuration factors, differential planar

@@ -14,8 +14,8 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <catch2/catch.hpp>
 #include <ogr_spatialref.h>
+#include <catch2/catch.hpp>
 
 #include <cstring>
 #include <regex>
@@ -70,8 +70,8 @@ TEST_CASE("Spectral EXR: channel names, layout attributes and units", "[exr]") {
     names.insert(c.name());
     CHECK(c.channel().type == (std::string(c.name()) == "plenoscene.surface_seen" ? Imf::HALF : Imf::FLOAT));
   }
-  CHECK(names == std::set<std::string>{"S0.450,000000nm", "S0.550,500000nm", "S0.700,000000nm",
-                                       "plenoscene.surface_seen"});
+  CHECK(names ==
+        std::set<std::string>{"S0.450,000000nm", "S0.550,500000nm", "S0.700,000000nm", "plenoscene.surface_seen"});
   CHECK(wavelengthOfEmissiveChannel("S0.550,500000nm") == 550.5);
   CHECK(stringAttribute(file.header(), "spectralLayoutVersion") == "1.0");
   CHECK(stringAttribute(file.header(), "emissiveUnits") == "W.m^-2.sr^-1");

@@ -25,8 +25,8 @@ inline SpectralImage makeWriterTestImage() {
   image.radiance[5] = std::numeric_limits<float>::denorm_min();
   image.radiance[6] = 0.0f;
   image.surfaceSeen.assign(pixels, 1);
-  image.surfaceSeen[0] = 0;                    // column 0, row 0
-  image.surfaceSeen[pixels - 1] = 0;           // column 3, row 2
+  image.surfaceSeen[0] = 0;           // column 0, row 0
+  image.surfaceSeen[pixels - 1] = 0;  // column 3, row 2
   image.geo = GeoReference{500000, 4649776, 0.5, 0.25, "EPSG:32631"};
   image.metadata = {{"camera", {{"type", "orthographic"}, {"gsd_m", 0.5}, {"view", {0, 0, -1}}}},
                     {"store", "/data/run {a}=b/lightfield.vdb"}};

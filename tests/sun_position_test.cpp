@@ -50,7 +50,9 @@ TEST_CASE("Earth-Sun distance factor: perihelion and aphelion", "[sun_position]"
 TEST_CASE("Sun keys: date and place instead of angles; errors name the key", "[sun_position]") {
   json document = baseScene();
   document["geometry"] = json::array({rectangle(1, 1, 2)});
-  document["sun"] = {{"date_time_utc", "2003-10-17T19:30:30Z"}, {"latitude_deg", 39.742476}, {"longitude_deg", -105.1786}};
+  document["sun"] = {{"date_time_utc", "2003-10-17T19:30:30Z"},
+                     {"latitude_deg", 39.742476},
+                     {"longitude_deg", -105.1786}};
   const Scene scene = makeScene(document);
   CHECK(degreesFromRadians(scene.sun.zenith_rad) == Approx(50.128).margin(0.01));
   CHECK(scene.sun.dayOfYear == 290);

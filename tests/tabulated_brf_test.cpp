@@ -20,7 +20,9 @@ namespace {
 
 // A multilinear function of (θi, θv, φ, λ): trilinear interpolation reproduces it exactly
 // between nodes (reference: the interpolant of a multilinear function is itself).
-double linearBrf(double i, double v, double a, double w) { return 0.1 + 0.001 * i + 0.002 * v + 0.0002 * a + 0.0001 * (w - 500); }
+double linearBrf(double i, double v, double a, double w) {
+  return 0.1 + 0.001 * i + 0.002 * v + 0.0002 * a + 0.0001 * (w - 500);
+}
 
 std::string writeTable(const std::string& name, const std::vector<double>& zi, const std::vector<double>& zv,
                        const std::vector<double>& az, const std::vector<double>& wl,
@@ -43,8 +45,7 @@ double at(const TabulatedBrf& m, double zi, double zo, double phi, std::size_t c
 }  // namespace
 
 TEST_CASE("Tabulated BRF interpolates trilinearly and samples wavelengths like a spectrum", "[tabulated_brf]") {
-  const std::string path = writeTable("wrap", {0, 30, 60, 90}, {0, 45, 90}, {0, 90, 180, 270}, {500, 600},
-                                      linearBrf);
+  const std::string path = writeTable("wrap", {0, 30, 60, 90}, {0, 45, 90}, {0, 90, 180, 270}, {500, 600}, linearBrf);
   const auto m = TabulatedBrf::fromCsv(path, SpectralGrid::fromList({550, 600}), false);
   REQUIRE(m->channels() == 2);
   // Between nodes: the multilinear function itself.
@@ -67,7 +68,7 @@ TEST_CASE("Tabulated BRF to 180 degrees is mirror-symmetric about the principal 
   const auto f = [](double i, double v, double a, double) { return 0.2 + 0.001 * i + 0.001 * v + 0.0005 * a; };
   const std::string path = writeTable("mirror", {0, 45, 90}, {0, 45, 90}, {0, 60, 120, 180}, {550}, f);
   const auto m = TabulatedBrf::fromCsv(path, SpectralGrid::fromList({450, 550}), false);  // one λ: every λ
-  CHECK(at(*m, 20, 30, 300) == Approx(f(20, 30, 60, 0)).epsilon(1e-9));  // 300° ≡ 60°
+  CHECK(at(*m, 20, 30, 300) == Approx(f(20, 30, 60, 0)).epsilon(1e-9));                   // 300° ≡ 60°
   CHECK(at(*m, 20, 30, 200) == Approx(f(20, 30, 160, 0)).epsilon(1e-9));
   CHECK(at(*m, 20, 30, 100, 0) == at(*m, 20, 30, 100, 1));
 }

@@ -3,15 +3,15 @@
 // the areas of the primitives the layout describes (closed-form areas computed here), a
 // flat sports ground, the embedded albedo tables against their CSV sources, and a small
 // generated scene through every stage of simulate with finite results.
-#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "generate/surface_spectra.h"
 #include "generate/town_scene.h"
+#include "io/csv_table.h"
 #include "irradiance/background_irradiance.h"
+#include "lightfield/spherical_harmonics_basis.h"
 #include "radiance/outgoing_radiance.h"
 #include "scene_fixtures.h"
-#include "lightfield/spherical_harmonics_basis.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
@@ -150,8 +150,8 @@ TEST_CASE("generate: read back, every material present, areas of the primitives"
   // The terrain is a height field: its cells project onto the site less the sports ground
   // and the cells left out under buildings, whatever the relief.
   const double cell = town.mesh.cell_m;
-  const double soilProjected = town.layout.site.area() - town.mesh.sportsGround.area() -
-                               double(town.mesh.cellsUnderBuildings) * cell * cell;
+  const double soilProjected =
+      town.layout.site.area() - town.mesh.sportsGround.area() - double(town.mesh.cellsUnderBuildings) * cell * cell;
   CHECK(areas.projected.at("soil") == Approx(soilProjected).epsilon(2e-4));
   CHECK(areas.total.at("soil") > soilProjected);  // the relief adds area
   // Crowns are UV spheres scaled into spheroids: inscribed polyhedra of the spheroids,
@@ -182,10 +182,10 @@ TEST_CASE("generate: too few facets and wavelengths outside the tables are input
 
 TEST_CASE("generate: the embedded albedo tables equal their CSV files", "[generate]") {
   // Reference: the CSV copies in assets/data/surface (sources named in their headers).
-  const std::vector<std::pair<AlbedoTable, std::string>> tables{
-      {loamAlbedo(), "feister1995_loam_albedo.csv"},
-      {grassAlbedo(), "feister1995_grass_albedo.csv"},
-      {bluegrassAlbedo(), "bowker1985_kentucky_bluegrass_albedo.csv"}};
+  const std::vector<std::pair<AlbedoTable, std::string>> tables{{loamAlbedo(), "feister1995_loam_albedo.csv"},
+                                                                {grassAlbedo(), "feister1995_grass_albedo.csv"},
+                                                                {bluegrassAlbedo(),
+                                                                 "bowker1985_kentucky_bluegrass_albedo.csv"}};
   for (const auto& [table, file] : tables) {
     INFO(file);
     const CsvTable csv = readCsvTable(std::string(PLENOSCENE_ASSETS) + "/data/surface/" + file);

@@ -3,8 +3,8 @@
 // all channels at once. Reference: sampleVoxel, the direct evaluation of formula (13) facet
 // by facet (each facet's Lo weighted by its projected area), and towardSum against the sum
 // of the facets' own toward().
-#include "simulated_scene.h"
 #include "lightfield/healpix_basis.h"
+#include "simulated_scene.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <catch2/catch.hpp>
@@ -27,14 +27,10 @@ json groundUnderSphere() {
   d["sun"] = {{"zenith_deg", 35}, {"azimuth_deg", 300}};
   d["materials"] = {{"grass", {{"model", "rpv"}, {"rho0", 0.183}, {"k", 0.780}, {"theta", -0.1}}},
                     {"grey", {{"reflectance", 0.5}}}};
-  d["atmosphere"] = {{"model", "clear_sky"},
-                     {"profile", "mid_latitude_summer"},
-                     {"day_of_year", 172},
-                     {"latitude_deg", 45},
-                     {"surface_altitude_m", 0},
-                     {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
-                     {"ground_albedo", 0.2},
-                     {"sky", {{"model", "cie"}, {"type", 12}}}};
+  d["atmosphere"] = {{"model", "clear_sky"},    {"profile", "mid_latitude_summer"},
+                     {"day_of_year", 172},      {"latitude_deg", 45},
+                     {"surface_altitude_m", 0}, {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
+                     {"ground_albedo", 0.2},    {"sky", {{"model", "cie"}, {"type", 12}}}};
   d["accuracy"]["background"] = {{"estimator", "gathering"}, {"rays", 64}, {"bounces", 2}};
   json ground = rectangle(3, 3, 1152);
   ground["material"] = "grass";
@@ -44,13 +40,13 @@ json groundUnderSphere() {
 
 }  // namespace
 
-TEST_CASE("voxel lobes: towardSum over facets of one normal equals the weighted sum of their own Lo",
-          "[voxel_lobes]") {
+TEST_CASE("voxel lobes: towardSum over facets of one normal equals the weighted sum of their own Lo", "[voxel_lobes]") {
   // Reference: toward() facet by facet, weighted and summed (formula 13 is linear in each
   // facet's incident light).
   const auto s = simulate(groundUnderSphere());
   const std::size_t C = s->scene.grid.size();
-  const std::vector<Vec3d> views{directionFromAngles(0, 0), directionFromAngles(0.5, 1.0), directionFromAngles(1.2, 4.0),
+  const std::vector<Vec3d> views{directionFromAngles(0, 0), directionFromAngles(0.5, 1.0),
+                                 directionFromAngles(1.2, 4.0),
                                  directionFromAngles(2.0, 2.0)};  // the last one below the ground's horizon
   const std::vector<std::uint32_t> group{0, 1, 2, 40, 41, 300, 301, 576, 577, 1000};  // ground facets
   const std::vector<float> weights{0.5f, 1.f, 2.f, 0.25f, 1.f, 3.f, 0.1f, 1.f, 0.7f, 1.5f};

@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
 
   StageStats exactStats;
   TransportMatrix exact;
-  const double exactBuild_s = secondsOf([&] { exact = buildExactTransport(scene, tracer, scene.background.nearFieldRatio, exactStats, false); });
+  const double exactBuild_s = secondsOf(
+      [&] { exact = buildExactTransport(scene, tracer, scene.background.nearFieldRatio, exactStats, false); });
   SpectralField reference;
   const double exactGather_s = secondsOf([&] { reference = oneBounce(exact, true).total; });
   row("exact pair sum: build (pair tests + visibility rays)", exactBuild_s, "s", "lower",
@@ -102,8 +103,8 @@ int main(int argc, char** argv) {
   }
   row("sky via background: bounce time with / without (K = 256)", sky_s / sun_s, "ratio", "lower",
       "the paper: 70x, tracing the sky again from each background facet");
-  row("sky via background: on / off, whole stage (trace included)", (gather256_s - sun_s + sky_s) / gather256_s, "ratio",
-      "lower");
+  row("sky via background: on / off, whole stage (trace included)", (gather256_s - sun_s + sky_s) / gather256_s,
+      "ratio", "lower");
 
   SimulateOptions quiet;
   quiet.showProgress = false;
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
   const double run_s = secondsOf([&] { report = runSimulate(scenePath, folder, quiet); });
   row("whole simulate run, default settings (K = 256, auto bounces)", run_s, "s", "lower", "target < 1 s");
   row("bounces done by auto mode", report["background"]["bounces_done"].get<double>(), "", "-",
-      fmt::format("last bounce's largest share {:.2e}", report["background"]["last_bounce_largest_share"].get<double>()));
+      fmt::format("last bounce's largest share {:.2e}",
+                  report["background"]["last_bounce_largest_share"].get<double>()));
   return 0;
 }

@@ -4,8 +4,8 @@
 // 211 wavelengths. Prints one table; every
 // figure states its unit and whether higher is better. Not a test: numbers depend on the
 // machine, so compare the ratios, which are measured side by side.
-#include "core/local_frame.h"
 #include "core/json_reader.h"
+#include "core/local_frame.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "irradiance/sky_quadrature.h"
@@ -83,13 +83,13 @@ struct BareEmbree {
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          12, s.mesh.vertices_m.size()));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, s.mesh.vertices_m.size()));
     for (std::size_t i = 0; i < s.mesh.vertices_m.size(); ++i) {
       v[3 * i] = s.mesh.vertices_m[i].x, v[3 * i + 1] = s.mesh.vertices_m[i].y, v[3 * i + 2] = s.mesh.vertices_m[i].z;
     }
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12,
-                                                             s.mesh.triangles.size()));
+    auto* t = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, s.mesh.triangles.size()));
     for (std::size_t i = 0; i < s.mesh.triangles.size(); ++i) std::copy_n(s.mesh.triangles[i].begin(), 3, t + 3 * i);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
@@ -116,7 +116,8 @@ struct BareEmbree {
           for (std::size_t k = 0; k < 16; ++k) {
             const std::size_t i = first + std::min(k, n - 1);
             valid[k] = k < n ? -1 : 0;
-            packet.org_x[k] = rays.origins[i].x, packet.org_y[k] = rays.origins[i].y, packet.org_z[k] = rays.origins[i].z;
+            packet.org_x[k] = rays.origins[i].x, packet.org_y[k] = rays.origins[i].y,
+            packet.org_z[k] = rays.origins[i].z;
             packet.dir_x[k] = rays.directions[i].x, packet.dir_y[k] = rays.directions[i].y;
             packet.dir_z[k] = rays.directions[i].z;
             packet.tnear[k] = 0, packet.tfar[k] = std::numeric_limits<float>::infinity();

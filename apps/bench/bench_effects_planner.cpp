@@ -64,8 +64,8 @@ void compare(const std::string& title, nlohmann::json document, int repeats) {
     measureOnce(everything, tracer, on);
   }
   fmt::print("\n{}: {} facets; median of {} alternating runs\n\n", title, automatic.facets.size(), repeats);
-  fmt::print("| {:<34} | {:>12} | {:>12} | {:>10} | {:>10} | {:>8} |\n", "stage", "rays, on", "rays, auto",
-             "s, on", "s, auto", "s ratio");
+  fmt::print("| {:<34} | {:>12} | {:>12} | {:>10} | {:>10} | {:>8} |\n", "stage", "rays, on", "rays, auto", "s, on",
+             "s, auto", "s ratio");
   fmt::print("|{:-<36}|{:->14}|{:->14}|{:->12}|{:->12}|{:->10}|\n", "", "", "", "", "", "");
   std::vector<std::string> names;
   for (const auto& [name, ignored] : on.seconds) names.push_back(name);
@@ -81,7 +81,8 @@ void compare(const std::string& title, nlohmann::json document, int repeats) {
   const double tOn = median(on.total), tAuto = median(a.total);
   fmt::print("| {:<34} | {:>12} | {:>12} | {:>10.4f} | {:>10.4f} | {:>8.3f} |\n", "formulas (1)-(12), all stages", "",
              "", tOn, tAuto, tAuto / tOn);
-  fmt::print("\nlargest relative difference of E_in, auto against on: {:.3g}\n", largestRelativeDifference(a.E_in, on.E_in));
+  fmt::print("\nlargest relative difference of E_in, auto against on: {:.3g}\n",
+             largestRelativeDifference(a.E_in, on.E_in));
 }
 
 }  // namespace

@@ -21,8 +21,8 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <random>
 
 using namespace plenoscene;
@@ -44,9 +44,9 @@ Run medianOf(std::vector<Run> runs) {
 void printRow(const std::string& name, const Run& r, double target_s) {
   const QueryTimes& t = r.times;
   const PathTableQuality& q = t.pathTable;
-  fmt::print("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} ({} calls, {}×{}×{}×{}) | {:.3f} | {:.1e} / {:.1e} | {} |\n", name,
-             r.total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
-             q.nodes[3], t.pathTerms_s, q.largestTauError, q.largestPathRadianceError,
+  fmt::print("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} ({} calls, {}×{}×{}×{}) | {:.3f} | {:.1e} / {:.1e} | {} |\n",
+             name, r.total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1],
+             q.nodes[2], q.nodes[3], t.pathTerms_s, q.largestTauError, q.largestPathRadianceError,
              r.total_s < target_s ? fmt::format("< {} s: met", target_s) : fmt::format("< {} s: not met", target_s));
 }
 
@@ -58,7 +58,8 @@ std::string writePoints(const std::filesystem::path& file, bool flightLine) {
   for (int i = 0; i < 10000; ++i) {
     // Targets: ground points, and every fifth a point on the sphere (centre (0, 0, 12), r 2).
     Vec3d target(10 * unit(random) - 5, 10 * unit(random) - 5, 0);
-    if (i % 5 == 0) target = Vec3d(0, 0, 12) + directionFromAngles(0.5 * kPi * unit(random), 2 * kPi * unit(random)) * 2.0;
+    if (i % 5 == 0)
+      target = Vec3d(0, 0, 12) + directionFromAngles(0.5 * kPi * unit(random), 2 * kPi * unit(random)) * 2.0;
     Vec3d sensor;
     if (flightLine) {
       sensor = Vec3d(-100 + 200 * unit(random), 30, 300);
@@ -78,7 +79,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(folder);
   std::string storePath = argc > 1 ? argv[1] : "";
   if (storePath.empty()) {
-    runSimulate("assets/scenes/sphere-over-ground/scene.json", (folder / "default").string(), SimulateOptions{false, false});
+    runSimulate("assets/scenes/sphere-over-ground/scene.json", (folder / "default").string(),
+                SimulateOptions{false, false});
     storePath = (folder / "default" / "lightfield.vdb").string();
   }
   auto t = Clock::now();
@@ -90,7 +92,8 @@ int main(int argc, char** argv) {
   SensorQuery query;
   query.store = &store;
   query.atmosphere = rebuilt.atmosphere.get();
-  for (std::size_t c = 0; c < std::min<std::size_t>(3, store.description().grid.size()); ++c) query.channels.push_back(c);
+  for (std::size_t c = 0; c < std::min<std::size_t>(3, store.description().grid.size()); ++c)
+    query.channels.push_back(c);
 
   // The first direct call (the clear sky builds its sun-ward column table there), then one
   // call as the path table makes them (a 40 m path and a 300 m one).
@@ -140,14 +143,16 @@ int main(int argc, char** argv) {
     wideLoose.push_back(timed(loose, points(hemisphere, "hemisphere_out.csv")));
   }
   const Run img = medianOf(image);
-  fmt::print("Query on {} ({} voxels of {} m, {} {} lobes, {} channels queried); open {:.3f} s, atmosphere rebuilt "
-             "in {:.3f} s; first Atmosphere::path call {:.2f} ms, then {:.3f} ms per call (40 m path), {:.3f} ms "
-             "(300 m); first surface voxel {:.2f} Mrays/s (2 threads, pinhole rays). Median of 3 runs.\n\n",
-             storePath, store.activeVoxels(), store.voxelSize_m(), store.basis().name(), store.basis().order(),
-             query.channels.size(), open_s, atmosphere_s, first_ms, call_ms, longCall_ms,
-             1e-6 * img.times.rays / img.times.marching_s);
-  fmt::print("| query | total (s, lower is better) | marching (s) | lobes (s) | path table (s) | path terms (s) | "
-             "table error τu / L_path (relative, at its check paths) | target |\n|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "Query on {} ({} voxels of {} m, {} {} lobes, {} channels queried); open {:.3f} s, atmosphere rebuilt "
+      "in {:.3f} s; first Atmosphere::path call {:.2f} ms, then {:.3f} ms per call (40 m path), {:.3f} ms "
+      "(300 m); first surface voxel {:.2f} Mrays/s (2 threads, pinhole rays). Median of 3 runs.\n\n",
+      storePath, store.activeVoxels(), store.voxelSize_m(), store.basis().name(), store.basis().order(),
+      query.channels.size(), open_s, atmosphere_s, first_ms, call_ms, longCall_ms,
+      1e-6 * img.times.rays / img.times.marching_s);
+  fmt::print(
+      "| query | total (s, lower is better) | marching (s) | lobes (s) | path table (s) | path terms (s) | "
+      "table error τu / L_path (relative, at its check paths) | target |\n|---|---|---|---|---|---|---|---|\n");
   printRow("pinhole 1024 × 1024, 3 wavelengths", img, 1.0);
   printRow("10 000 points, flight line 300 m up (CSV in and out)", medianOf(line), 0.2);
   printRow("10 000 points, hemisphere 30–60 m (CSV in and out)", medianOf(wide), 0.2);

@@ -12,21 +12,21 @@
 #include "core/process_usage.h"
 #include "core/wall_clock.h"
 #include "generate/town_scene.h"
+#include "io/plot.h"
 #include "irradiance/cosine_weighted_lattice.h"
 #include "irradiance/direct_irradiance.h"
 #include "irradiance/sky_rays.h"
-#include "io/plot.h"
 #include "simulate/effects_planner.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -98,7 +98,8 @@ Cost bareFacetRays(const Scene& scene, const RayFilter& filter, std::size_t K, D
         if (!scene.facets.valid[f]) continue;
         const std::size_t n = directionsOf(f, &directions[i * K]);
         origins[i] = rayOriginAbove(scene.facets, f);
-        count[i] = static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], n, selected.local()));
+        count[i] =
+            static_cast<std::uint32_t>(keepSelected(filter, f, origins[i], &directions[i * K], n, selected.local()));
         rays.local() += count[i];
       }
     });
@@ -136,7 +137,8 @@ Cost bareDirect(const Scene& scene, const RayTracer& tracer, const std::vector<s
       enableFlushToZeroForThisThread();
       for (std::size_t first = r.begin(); first < r.end(); first += 64) {
         const std::size_t n = std::min<std::size_t>(64, r.end() - first);
-        tracer.occluded(&origins[first], &directions[first], n, std::numeric_limits<float>::infinity(), &occluded[first]);
+        tracer.occluded(&origins[first], &directions[first], n, std::numeric_limits<float>::infinity(),
+                        &occluded[first]);
       }
     });
   });
@@ -161,8 +163,11 @@ nlohmann::json repeatedDirect(const Scene& scene, const RayTracer& tracer, const
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];
   };
-  return {{"repeats", kRepeats},      {"stage_wall", median(stageWall)}, {"stage_cpu", median(stageCpu)},
-          {"bare_wall", median(bareWall)}, {"bare_cpu", median(bareCpu)}};
+  return {{"repeats", kRepeats},
+          {"stage_wall", median(stageWall)},
+          {"stage_cpu", median(stageCpu)},
+          {"bare_wall", median(bareWall)},
+          {"bare_cpu", median(bareCpu)}};
 }
 
 // Sky rays: each facet's covered quadrature directions that the planner keeps, from its ray
@@ -182,7 +187,8 @@ Cost bareSky(const Scene& scene, const RayTracer& tracer, const RayFilter& filte
         return n;
       },
       [&](const Vec3f& origin, const Vec3f* directions, std::size_t count, std::size_t slot) {
-        tracer.occludedFromPoint(origin, directions, count, std::numeric_limits<float>::infinity(), &occluded[slot * K]);
+        tracer.occludedFromPoint(origin, directions, count, std::numeric_limits<float>::infinity(),
+                                 &occluded[slot * K]);
       });
 }
 
@@ -272,7 +278,8 @@ nlohmann::json runInChild(const Options& options, long facets) {
   int status = 0;
   waitpid(child, &status, 0);
   nlohmann::json result;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) result = nlohmann::json::parse(std::ifstream(folder / "result.json"));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    result = nlohmann::json::parse(std::ifstream(folder / "result.json"));
   if (!options.keep.empty()) {
     fs::create_directories(options.keep);
     fs::rename(folder, fs::path(options.keep) / fmt::format("town-{}", facets));
@@ -355,9 +362,8 @@ void printTables(const std::vector<nlohmann::json>& runs) {
     return cpu;
   });
   row("**peak memory (MiB, lower is better)**", [](const nlohmann::json& r) { return r["peak_MiB"].get<double>(); });
-  row("peak memory per facet (bytes)", [](const nlohmann::json& r) {
-    return r["peak_MiB"].get<double>() * 1048576.0 / r["facets"].get<double>();
-  });
+  row("peak memory per facet (bytes)",
+      [](const nlohmann::json& r) { return r["peak_MiB"].get<double>() * 1048576.0 / r["facets"].get<double>(); });
   for (const std::string& s : kRayStages) {
     row(fmt::format("{}: rays (millions)", s), [&](const nlohmann::json& r) {
       for (const auto& st : r["stages"]) {
@@ -373,13 +379,14 @@ void printTables(const std::vector<nlohmann::json>& runs) {
   for (const std::string& s : kRayStages) {
     row(fmt::format("{}: bare loop, rays (millions; the stage's above)", s),
         [&](const nlohmann::json& r) { return r["bare"][s].value("rays", 0.0) / 1e6; });
-    row(fmt::format("{}: bare loop, wall s", s), [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>(); });
-    row(fmt::format("{}: bare loop, processor s", s), [&](const nlohmann::json& r) { return r["bare"][s]["cpu"].get<double>(); });
+    row(fmt::format("{}: bare loop, wall s", s),
+        [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>(); });
+    row(fmt::format("{}: bare loop, processor s", s),
+        [&](const nlohmann::json& r) { return r["bare"][s]["cpu"].get<double>(); });
     row(fmt::format("**{}: throughput ratio, wall (bare / stage; higher is better, target >= 0.7)**", s),
         [&](const nlohmann::json& r) { return r["bare"][s]["wall"].get<double>() / stageSeconds(r, s); });
-    row(fmt::format("{}: throughput ratio, processor time", s), [&](const nlohmann::json& r) {
-      return r["bare"][s]["cpu"].get<double>() / stageSeconds(r, s, "cpu_seconds");
-    });
+    row(fmt::format("{}: throughput ratio, processor time", s),
+        [&](const nlohmann::json& r) { return r["bare"][s]["cpu"].get<double>() / stageSeconds(r, s, "cpu_seconds"); });
   }
   const auto repeated = [](const nlohmann::json& r, const char* key) {
     return r["direct_repeated"][key].get<double>();
@@ -452,7 +459,9 @@ void drawPlot(const std::string& path, const std::vector<nlohmann::json>& runs) 
     t.push_back(r["simulate_seconds"].get<double>());
     m.push_back(r["peak_MiB"].get<double>());
   }
-  writeFigure(path, Figure{"plenoscene simulate against the facet count (generated towns)", 1100, 480,
+  writeFigure(path, Figure{"plenoscene simulate against the facet count (generated towns)",
+                           1100,
+                           480,
                            {{scalePanel(n, t, "simulate wall time", "wall time (s)"),
                              scalePanel(n, m, "peak memory (VmHWM)", "peak resident memory (MiB)")}}});
 }
@@ -483,10 +492,11 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "bench_scale: {}\n", e.what());
     return 1;
   }
-  fmt::print("bench_scale: town scenes (seed {}, {}), 3 wavelengths, Gauss 6 x 30 sky, gathering K = 64, 1 bounce, "
-             "SH-4 store; {} threads; each size in its own process\n",
-             options.seed, options.constantDensity ? "site growing with the facets" : "one 160 m site refined",
-             tbb::info::default_concurrency());
+  fmt::print(
+      "bench_scale: town scenes (seed {}, {}), 3 wavelengths, Gauss 6 x 30 sky, gathering K = 64, 1 bounce, "
+      "SH-4 store; {} threads; each size in its own process\n",
+      options.seed, options.constantDensity ? "site growing with the facets" : "one 160 m site refined",
+      tbb::info::default_concurrency());
   printTables(runs);
   printMemoryTable(runs);
   if (!options.plot.empty() && runs.size() > 1) drawPlot(options.plot, runs);

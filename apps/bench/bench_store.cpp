@@ -6,14 +6,14 @@
 // (< 1 s for lobes and file together, < 50 MB). Prints a markdown table; wall and CPU times
 // are the fastest of --repeat runs. Not a test: times depend on the machine.
 #include "core/wall_clock.h"
-#include "simulate/simulation.h"
 #include "lightfield/lightfield_file.h"
 #include "lightfield/lightfield_store.h"
+#include "simulate/simulation.h"
 #include "store/lobe_error.h"
 #include "store/voxel_lobe_builder.h"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -104,7 +104,9 @@ int main(int argc, char** argv) {
     return best;
   };
   std::vector<Row> rows;
-  const auto wanted = [&](const std::string& name, int order) { return only.empty() || only == fmt::format("{}:{}", name, order); };
+  const auto wanted = [&](const std::string& name, int order) {
+    return only.empty() || only == fmt::format("{}:{}", name, order);
+  };
   for (int order : {2, 4, 6, 8}) {
     if (wanted("sh", order)) rows.push_back(fastest("sh", order).first);
   }
@@ -113,16 +115,18 @@ int main(int argc, char** argv) {
   }
   const auto [defaults, voxels] = fastest(scene.store.basis, scene.store.order);
 
-  fmt::print("Light-field store on {} ({} facets, {} channels; irradiance stages {:.2f} s): voxel size {:.4g} m "
-             "(default), {} active voxels, Blosc, {} floats. Error: lobe vs direct formula (13) at 256 "
-             "golden-spiral directions on every 4th voxel, relative to the voxel's largest radiance.\n\n",
-             scenePath, scene.facets.size(), scene.grid.size(), irradianceSeconds, voxelSize, voxels,
-             scene.store.halfFloats ? "half" : "32-bit");
-  fmt::print("| basis | order | coefficients per lobe | lobe build (s, lower is better) | lobe build CPU (s, lower is "
-             "better) | write (s, lower is better) | write CPU (s, lower is better) | open (s, lower is better) "
-             "| file (MB, lower is better) | bytes per voxel (lower is better) | RMS error (%, lower is better) "
-             "| largest error (%, lower is better) |\n"
-             "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "Light-field store on {} ({} facets, {} channels; irradiance stages {:.2f} s): voxel size {:.4g} m "
+      "(default), {} active voxels, Blosc, {} floats. Error: lobe vs direct formula (13) at 256 "
+      "golden-spiral directions on every 4th voxel, relative to the voxel's largest radiance.\n\n",
+      scenePath, scene.facets.size(), scene.grid.size(), irradianceSeconds, voxelSize, voxels,
+      scene.store.halfFloats ? "half" : "32-bit");
+  fmt::print(
+      "| basis | order | coefficients per lobe | lobe build (s, lower is better) | lobe build CPU (s, lower is "
+      "better) | write (s, lower is better) | write CPU (s, lower is better) | open (s, lower is better) "
+      "| file (MB, lower is better) | bytes per voxel (lower is better) | RMS error (%, lower is better) "
+      "| largest error (%, lower is better) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.0f} | {:.2f} | {:.1f} |\n",
                r.basis, r.order, r.coefficients, r.buildSeconds, r.buildCpuSeconds, r.writeSeconds, r.writeCpuSeconds,
@@ -131,10 +135,11 @@ int main(int argc, char** argv) {
   // The store costs its lobes and its file: the target holds for both together.
   const double storeSeconds = defaults.buildSeconds + defaults.writeSeconds;
   const bool timeOk = storeSeconds < 1, sizeOk = defaults.bytes < 50e6;
-  fmt::print("\nDefault settings ({} order {}): lobes {:.3f} s + write {:.3f} s = {:.3f} s (target < 1 s: {}; CPU "
-             "{:.3f} s), file {:.2f} MB (target < 50 MB: {}).\n",
-             defaults.basis, defaults.order, defaults.buildSeconds, defaults.writeSeconds, storeSeconds,
-             timeOk ? "met" : "MISSED", defaults.buildCpuSeconds + defaults.writeCpuSeconds, defaults.bytes / 1e6,
-             sizeOk ? "met" : "MISSED");
+  fmt::print(
+      "\nDefault settings ({} order {}): lobes {:.3f} s + write {:.3f} s = {:.3f} s (target < 1 s: {}; CPU "
+      "{:.3f} s), file {:.2f} MB (target < 50 MB: {}).\n",
+      defaults.basis, defaults.order, defaults.buildSeconds, defaults.writeSeconds, storeSeconds,
+      timeOk ? "met" : "MISSED", defaults.buildCpuSeconds + defaults.writeCpuSeconds, defaults.bytes / 1e6,
+      sizeOk ? "met" : "MISSED");
   return 0;
 }

@@ -22,8 +22,12 @@ std::function<void()> addAtmosphereCommand(CLI::App& app) {
       "atmosphere", "E0, tau_d, direct and diffuse irradiance, tau_u and L_path of a scene's atmosphere (CSV, PNG)");
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
-  command->add_option("--surface", args->surface, "Surface point x y z of the path, world metres")->expected(3)->capture_default_str();
-  command->add_option("--sensor", args->sensor, "Sensor position x y z, world metres")->expected(3)->capture_default_str();
+  command->add_option("--surface", args->surface, "Surface point x y z of the path, world metres")
+      ->expected(3)
+      ->capture_default_str();
+  command->add_option("--sensor", args->sensor, "Sensor position x y z, world metres")
+      ->expected(3)
+      ->capture_default_str();
   return [command, args] {
     if (!command->parsed()) return;
     const Scene scene = loadScene(args->scene);

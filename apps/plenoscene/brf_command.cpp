@@ -26,8 +26,8 @@ namespace plenoscene::cli {
 namespace {
 
 double brfAt(const ReflectanceModel& m, double zi_deg, double zo_deg, double phi_deg, std::size_t c) {
-  const auto [in, out] = directionsFromAngles(radiansFromDegrees(zi_deg), radiansFromDegrees(zo_deg),
-                                              radiansFromDegrees(phi_deg));
+  const auto [in, out] =
+      directionsFromAngles(radiansFromDegrees(zi_deg), radiansFromDegrees(zo_deg), radiansFromDegrees(phi_deg));
   return m.brf(in, out, c);
 }
 
@@ -55,7 +55,9 @@ void addParameter(nlohmann::json& material, const std::string& text) {
       throw InputError(fmt::format("--param {}: not valid JSON: {}", text, e.what()));
     }
   }
-  material[key] = value == "true" ? nlohmann::json(true) : value == "false" ? nlohmann::json(false) : nlohmann::json(value);
+  material[key] = value == "true"    ? nlohmann::json(true)
+                  : value == "false" ? nlohmann::json(false)
+                                     : nlohmann::json(value);
 }
 
 // BRF against signed view zenith in the principal plane: negative = forward (φ = 180°),
@@ -82,7 +84,8 @@ void writePrincipalPlane(const std::string& path, const ReflectanceModel& m, std
 
 // BRF over the view hemisphere for one incidence: radius ∝ view zenith, φ = 0
 // (backscatter, toward the sun) to the right, counter-clockwise.
-void writePolar(const std::string& path, const ReflectanceModel& m, std::size_t c, double zi, const std::string& title) {
+void writePolar(const std::string& path, const ReflectanceModel& m, std::size_t c, double zi,
+                const std::string& title) {
   const int radius = 220, margin = 40, side = 2 * (radius + margin), centre = radius + margin;
   std::vector<double> values(std::size_t(side) * side, -1);
   double lo = INFINITY, hi = -INFINITY;
@@ -145,8 +148,8 @@ std::function<void()> addBrfCommand(CLI::App& app) {
     std::string output = "brf";
   };
   auto args = std::make_shared<Arguments>();
-  CLI::App* command = app.add_subcommand(
-      "brf", "Evaluate a reflectance model (BRF, formula 7) on an angle grid: CSV and PNG plots");
+  CLI::App* command =
+      app.add_subcommand("brf", "Evaluate a reflectance model (BRF, formula 7) on an angle grid: CSV and PNG plots");
   command->add_option("scene", args->scene, "Scene file whose material to evaluate (with --material)");
   command->add_option("--material", args->material, "Name of the material in the scene file");
   command->add_option("--model", args->model, "Without a scene: lambertian, rpv, ross_li or tabulated");
@@ -154,9 +157,11 @@ std::function<void()> addBrfCommand(CLI::App& app) {
                       "Without a scene: a model parameter key=value as in the scene format, e.g. rho0=0.183 "
                       "(repeat the option)");
   command->add_option("--wavelengths-nm", args->wavelengths_nm, "Without a scene: wavelengths to evaluate")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->capture_default_str();
   command->add_option("--incidence-deg", args->incidences_deg, "Incidence zeniths (CSV and principal plane)")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->capture_default_str();
   command->add_option("--view-step-deg", args->viewStep_deg, "View zenith step of the CSV")->capture_default_str();
   command->add_option("--azimuth-step-deg", args->azimuthStep_deg, "Relative azimuth step of the CSV")
       ->capture_default_str();
@@ -168,7 +173,8 @@ std::function<void()> addBrfCommand(CLI::App& app) {
   return [command, args] {
     if (!command->parsed()) return;
     const auto inRange = [](const char* what, double v, double lo, double hi) {
-      if (!(v >= lo && v <= hi)) throw InputError(fmt::format("{}: expected a value in [{}, {}], got {}", what, lo, hi, v));
+      if (!(v >= lo && v <= hi))
+        throw InputError(fmt::format("{}: expected a value in [{}, {}], got {}", what, lo, hi, v));
     };
     for (double zi : args->incidences_deg) inRange("--incidence-deg", zi, 0, 90);
     inRange("--polar-incidence-deg", args->polarIncidence_deg, 0, 90);
@@ -219,7 +225,8 @@ std::function<void()> addBrfCommand(CLI::App& app) {
         for (int a = 0; a < nAzimuth; ++a) {
           const double phi = a * args->azimuthStep_deg;
           for (std::size_t c = 0; c < grid.size(); ++c) {
-            csv += fmt::format("{:g},{:g},{:g},{:g},{:.6g}\n", zi, zo, phi, grid[c].centre_nm, brfAt(*model, zi, zo, phi, c));
+            csv += fmt::format("{:g},{:g},{:g},{:g},{:.6g}\n", zi, zo, phi, grid[c].centre_nm,
+                               brfAt(*model, zi, zo, phi, c));
           }
         }
       }
@@ -231,8 +238,7 @@ std::function<void()> addBrfCommand(CLI::App& app) {
                         fmt::format("{} at {}: BRF in the principal plane", label, wl));
     writePolar(base + fmt::format("_polar_{:g}deg_", args->polarIncidence_deg) + wl + ".png", *model, args->channel,
                args->polarIncidence_deg,
-               fmt::format("{} at {}: BRF over the view hemisphere, θi = {:g}°", label, wl,
-                           args->polarIncidence_deg));
+               fmt::format("{} at {}: BRF over the view hemisphere, θi = {:g}°", label, wl, args->polarIncidence_deg));
     std::string albedo;
     for (std::size_t c = 0; c < grid.size(); ++c) {
       albedo += fmt::format(" {}: {:.4f}", grid.label(c), model->directionalAlbedo({0, 0, 1}, c));

@@ -69,8 +69,8 @@ std::function<void()> addInspectCommand(CLI::App& app) {
     const std::size_t V = lobes.voxels.size();
     const double bytes = static_cast<double>(std::filesystem::file_size(*path));
 
-    fmt::print("{}: plenoscene light-field store, format {} (written by plenoscene {})\n", *path,
-               store.formatVersion(), store.writtenBy().empty() ? "?" : store.writtenBy());
+    fmt::print("{}: plenoscene light-field store, format {} (written by plenoscene {})\n", *path, store.formatVersion(),
+               store.writtenBy().empty() ? "?" : store.writtenBy());
     fmt::print("  size          {:.2f} MB, {} active voxels, {:.1f} bytes per voxel ({} values of {} bytes)\n",
                bytes / 1e6, V, V ? bytes / V : 0.0, (lobes.channels + 1) * lobes.coefficients + 1,
                d.halfFloats ? "2 (half)" : "4");
@@ -108,7 +108,8 @@ std::function<void()> addInspectCommand(CLI::App& app) {
         const double A = basis.evaluate(lobes.areaLobe(v), nullptr, toViewer);
         if (A <= 0) continue;  // not seen from this direction
         area.add(A);
-        for (std::size_t c = 0; c < lobes.channels; ++c) L[c].add(basis.evaluate(lobes.lobe(v, c), lobes.areaLobe(v), toViewer));
+        for (std::size_t c = 0; c < lobes.channels; ++c)
+          L[c].add(basis.evaluate(lobes.lobe(v, c), lobes.areaLobe(v), toViewer));
       }
       fmt::print("  {:<28} {:<22} {} {:>8}  m2\n", "projected area A", label, rangeText(area), area.count);
       for (std::size_t c = 0; c < lobes.channels; ++c) {

@@ -30,7 +30,8 @@ void print(const Registry<T>& registry) {
 
 std::function<void()> addListCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
-      "list", "The names each family of models accepts (BRF models, atmosphere models, cameras, ...), with what each is");
+      "list",
+      "The names each family of models accepts (BRF models, atmosphere models, cameras, ...), with what each is");
   return [command] {
     if (!command->parsed()) return;
     print(brfModels());

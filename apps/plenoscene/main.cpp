@@ -14,14 +14,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // Each subcommand registers its options and returns what runs it once parsed.
   const std::vector<std::function<void()>> commands{
-      plenoscene::cli::addSimulateCommand(app),
-      plenoscene::cli::addBrfCommand(app),
-      plenoscene::cli::addAtmosphereCommand(app),
-      plenoscene::cli::addInspectCommand(app),
-      plenoscene::cli::addQueryCommand(app),
-      plenoscene::cli::addStudyCommand(app),
-      plenoscene::cli::addGenerateCommand(app),
-      plenoscene::cli::addListCommand(app),
+      plenoscene::cli::addSimulateCommand(app),   plenoscene::cli::addBrfCommand(app),
+      plenoscene::cli::addAtmosphereCommand(app), plenoscene::cli::addInspectCommand(app),
+      plenoscene::cli::addQueryCommand(app),      plenoscene::cli::addStudyCommand(app),
+      plenoscene::cli::addGenerateCommand(app),   plenoscene::cli::addListCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -22,14 +22,14 @@ namespace {
 
 void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
   const PathTableQuality& q = t.pathTable;
-  fmt::print(stderr,
-             "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls on "
-             "{}×{}×{}×{} nodes, "
-             "path terms {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error {:.2g} (tau_u), "
-             "{:.2g} (L_path) relative\n",
-             what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
-             q.nodes[3], t.pathTerms_s, t.rays,
-             t.surfaceRays, t.skyRays, q.largestTauError, q.largestPathRadianceError);
+  fmt::print(
+      stderr,
+      "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls on "
+      "{}×{}×{}×{} nodes, "
+      "path terms {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error {:.2g} (tau_u), "
+      "{:.2g} (L_path) relative\n",
+      what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
+      q.nodes[3], t.pathTerms_s, t.rays, t.surfaceRays, t.skyRays, q.largestTauError, q.largestPathRadianceError);
 }
 
 }  // namespace
@@ -43,8 +43,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
-  CLI::App* command = app.add_subcommand(
-      "query", "At-sensor radiance (formula 14) from a light-field store, for sensor points or a camera");
+  CLI::App* command =
+      app.add_subcommand("query",
+                         "At-sensor radiance (formula 14) from a light-field store, for sensor points or a camera");
   command->add_option("store", args->store, "Light-field store written by `plenoscene simulate` (lightfield.vdb)")
       ->required();
   auto* points = command->add_option("--points", args->points,
@@ -56,8 +57,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
   }
   command->add_option("--wavelengths", args->wavelengths, "Stored wavelengths to query, nm (default: all)")
       ->delimiter(',');
-  command->add_option("--path-tolerance", args->pathTolerance,
-                      "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
+  command
+      ->add_option("--path-tolerance", args->pathTolerance,
+                   "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
       ->check(CLI::Range(1e-7, 0.1))
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
@@ -85,7 +87,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     } else {
       for (double w : args->wavelengths) query.channels.push_back(store.channelOf(w));
     }
-    const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    const auto seconds = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     if (!args->points.empty()) {
       const QueryTimes times = runPointQuery(query, args->points, args->output);
       if (!args->quiet) printTimes(fmt::format("{} points → {}", times.rays, args->output), times, seconds());

@@ -16,8 +16,9 @@ std::function<void()> addSimulateCommand(CLI::App& app) {
     bool noPreviews = false;
   };
   auto args = std::make_shared<Arguments>();
-  CLI::App* command = app.add_subcommand(
-      "simulate", "Irradiance, outgoing radiance and the light-field store of a scene (formulas 1-13)");
+  CLI::App* command =
+      app.add_subcommand("simulate",
+                         "Irradiance, outgoing radiance and the light-field store of a scene (formulas 1-13)");
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");

@@ -17,7 +17,7 @@ namespace plenoscene {
 // Reads the whole "atmosphere" object (its "model" too; the reader finishes it), sampled on
 // the grid for the sun's position; every file it names is read through `files`.
 using AtmosphereReader = std::shared_ptr<const Atmosphere> (*)(const JsonReader& atmosphere, const SpectralGrid& grid,
-                                                              const Sun& sun, const FileSource& files);
+                                                               const Sun& sun, const FileSource& files);
 
 // "clear_sky", "table".
 const Registry<AtmosphereReader>& atmosphereModels();

@@ -63,8 +63,8 @@ Figure spectraFigure(const Atmosphere& atmosphere, const Sun& sun, const std::ve
   path.y.includeZero = true;
   path.series = {series("L_path, surface to sensor", &AtmosphereSummaryRow::L_path)};
   path.series[0].colour = paletteColour(4);
-  return Figure{"plenoscene atmosphere: " + atmosphere.description(), 960, 900,
-                {{irradiances}, {transmittances, path}}};
+  return Figure{
+      "plenoscene atmosphere: " + atmosphere.description(), 960, 900, {{irradiances}, {transmittances, path}}};
 }
 
 }  // namespace
@@ -86,7 +86,8 @@ std::vector<AtmosphereSummaryRow> summariseAtmosphere(const Atmosphere& atmosphe
 }
 
 std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, const SpectralGrid& grid, const Sun& sun,
-                                                const Vec3d& surface, const Vec3d& sensor, const std::string& directory) {
+                                                const Vec3d& surface, const Vec3d& sensor,
+                                                const std::string& directory) {
   std::filesystem::create_directories(directory);
   const std::vector<AtmosphereSummaryRow> rows = summariseAtmosphere(atmosphere, grid, sun, surface, sensor);
   std::vector<std::string> written;
@@ -94,8 +95,10 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
   std::string csv = fmt::format(
       "# plenoscene atmosphere: {}\n# sun zenith {:.6g} deg, azimuth {:.6g} deg (from East counter-clockwise)\n"
       "# path from surface ({:.6g}, {:.6g}, {:.6g}) m to sensor ({:.6g}, {:.6g}, {:.6g}) m (world frame)\n"
-      "# irradiances W m-2 nm-1, L_path W m-2 sr-1 nm-1; diffuse_horizontal integrates the sky radiance (Gauss 48 x 192)\n"
-      "wavelength_nm,fwhm_nm,E0_W_m2_nm,tau_d,direct_normal_W_m2_nm,direct_horizontal_W_m2_nm,diffuse_horizontal_W_m2_nm,"
+      "# irradiances W m-2 nm-1, L_path W m-2 sr-1 nm-1; diffuse_horizontal integrates the sky radiance (Gauss 48 x "
+      "192)\n"
+      "wavelength_nm,fwhm_nm,E0_W_m2_nm,tau_d,direct_normal_W_m2_nm,direct_horizontal_W_m2_nm,diffuse_horizontal_W_m2_"
+      "nm,"
       "tau_u,L_path_W_m2_sr_nm\n",
       atmosphere.description(), degreesFromRadians(sun.zenith_rad), degreesFromRadians(sun.azimuth_rad), surface.x,
       surface.y, surface.z, sensor.x, sensor.y, sensor.z);
@@ -107,13 +110,16 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
   writeTextFileAtomically(csvPath, csv);
   written.push_back(csvPath);
 
-  std::string sky = "# sky radiance Ls, W m-2 sr-1 nm-1, world zenith and azimuth (from East counter-clockwise)\nzenith_deg,azimuth_deg";
+  std::string sky =
+      "# sky radiance Ls, W m-2 sr-1 nm-1, world zenith and azimuth (from East "
+      "counter-clockwise)\nzenith_deg,azimuth_deg";
   for (std::size_t c = 0; c < grid.size(); ++c) sky += ",L_" + grid.label(c);
   sky += "\n";
   for (int iz = 0; iz <= 18; ++iz) {
     for (int ia = 0; ia < 36; ++ia) {
       const double z = std::min(5.0 * iz, 89.999);
-      const std::vector<double> L = atmosphere.sky().radiance(directionFromAngles(radiansFromDegrees(z), radiansFromDegrees(10.0 * ia)));
+      const std::vector<double> L =
+          atmosphere.sky().radiance(directionFromAngles(radiansFromDegrees(z), radiansFromDegrees(10.0 * ia)));
       sky += fmt::format("{},{}", 5 * iz, 10 * ia);
       for (double v : L) sky += fmt::format(",{:.8g}", v);
       sky += "\n";
@@ -167,13 +173,12 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
       pixels[p] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
     }
     const std::string unit = unitText("W m-2 sr-1 nm-1");
-    const RasterFigure figure{
-        fmt::format("Sky radiance at {}, seen from below", grid.label(c)),
-        {"zenith at the centre, horizon at the rim, North up, East right; the sun circled in red",
-         fmt::format("largest value {:.4g}{}{}", Lmax, kNoBreakSpace, unit)},
-        size,
-        size,
-        {0, Lmax > 0 ? Lmax : 1, "Ls (" + unit + ")"}};
+    const RasterFigure figure{fmt::format("Sky radiance at {}, seen from below", grid.label(c)),
+                              {"zenith at the centre, horizon at the rim, North up, East right; the sun circled in red",
+                               fmt::format("largest value {:.4g}{}{}", Lmax, kNoBreakSpace, unit)},
+                              size,
+                              size,
+                              {0, Lmax > 0 ? Lmax : 1, "Ls (" + unit + ")"}};
     const RasterLayout layout = layoutRasterFigure(figure);
     Canvas canvas(layout.width, layout.height);
     const double x0 = layout.image.x0, y0 = layout.image.y0, cx = x0 + centre, cy = y0 + centre;

@@ -28,7 +28,7 @@ std::vector<double> griddedSkyCosineWeights(const std::vector<double>& z, const 
   std::vector<double> wz(z.size(), 0.0);
   for (std::size_t i = 0; i + 1 < z.size(); ++i) {
     const double lo = z[i], hi = z[i + 1], width = hi - lo;
-    const double I0 = (std::cos(2 * lo) - std::cos(2 * hi)) / 4;                           // ∫ sin2θ/2
+    const double I0 = (std::cos(2 * lo) - std::cos(2 * hi)) / 4;                                  // ∫ sin2θ/2
     const double I1 = -width * std::cos(2 * hi) / 4 + (std::sin(2 * hi) - std::sin(2 * lo)) / 8;  // ∫ (θ−lo) sin2θ/2
     wz[i] += I0 - I1 / width;
     wz[i + 1] += I1 / width;
@@ -58,7 +58,8 @@ std::unique_ptr<GriddedSky> makeCieSky(const builtin::CieSkyParameters& p, const
   // The sun's zenith as a grid line, unless a node is already close.
   const double Zs = sun.zenith_rad;
   if (Zs > 0 && Zs < kPi / 2) {
-    const auto near = std::find_if(zenith.begin(), zenith.end(), [&](double z) { return std::abs(z - Zs) < 0.1 * kPi / 2 / nz; });
+    const auto near =
+        std::find_if(zenith.begin(), zenith.end(), [&](double z) { return std::abs(z - Zs) < 0.1 * kPi / 2 / nz; });
     if (near == zenith.end()) zenith.insert(std::upper_bound(zenith.begin(), zenith.end(), Zs), Zs);
   }
   const int na = std::max(1, static_cast<int>(std::round(2 * kPi / azimuthStep)));

@@ -52,7 +52,8 @@ ClearSkyAtmosphere::ClearSkyAtmosphere(const ClearSkyParameters& parameters, con
     : p_(parameters), sun_(sun), slant_(parameters.profiles),
       distanceFactor_(parameters.dayOfYear > 0 ? earthSunDistanceFactor(parameters.dayOfYear) : 1.0) {
   const bool g173 = p_.solarSpectrum == "astm_g173";
-  const TabulatedSpectrum solar(g173 ? "ASTM G173 extraterrestrial spectrum" : "Gueymard (2004) extraterrestrial spectrum",
+  const TabulatedSpectrum solar(g173 ? "ASTM G173 extraterrestrial spectrum"
+                                     : "Gueymard (2004) extraterrestrial spectrum",
                                 g173 ? builtin::kAstmG173_wavelength_nm : builtin::kGueymard2004_wavelength_nm,
                                 g173 ? builtin::kAstmG173_E0 : builtin::kGueymard2004_E0);
   for (std::size_t c = 0; c < grid.size(); ++c) {
@@ -98,7 +99,8 @@ clearsky::SpectralCoefficients ClearSkyAtmosphere::coefficientsAt(double wavelen
 std::vector<double> ClearSkyAtmosphere::directTransmittance(double sunZenith_rad) const {
   std::vector<double> tau(nodes_.size(), 0.0);
   for (std::size_t c = 0; c < nodes_.size(); ++c) {
-    for (const SpectralNode& n : nodes_[c]) tau[c] += n.weight * clearsky::directTransmittance(n.k, p_.column, sunZenith_rad);
+    for (const SpectralNode& n : nodes_[c])
+      tau[c] += n.weight * clearsky::directTransmittance(n.k, p_.column, sunZenith_rad);
   }
   return tau;
 }
@@ -148,7 +150,8 @@ PathTerms ClearSkyAtmosphere::integratePath(const Vec3d& surface, const Vec3d& s
     for (std::size_t c = 0; c < nodes_.size(); ++c) {
       double L = 0;
       for (const SpectralNode& n : nodes_[c]) {
-        const double source = n.k.tau_rayleigh * density.air * P_R + n.k.ssa_aerosol * n.k.tau_aerosol * density.aerosol * P_HG;
+        const double source =
+            n.k.tau_rayleigh * density.air * P_R + n.k.ssa_aerosol * n.k.tau_aerosol * density.aerosol * P_HG;
         L += n.weight * n.E0 * source / (4 * kPi) * gasTransmittance(n.k, toward) * gasTransmittance(n.k, remaining);
       }
       terms.radiance[c] += node.weight_m * L;

@@ -37,11 +37,11 @@ struct ClearSkyParameters {
   double co2_ppm = 400;
   double surfacePressure_hPa = 1013.25;
   std::string profile = "us_standard_1976";
-  clearsky::ColumnState column;                // water, ozone, pressure ratio, g, ground albedo
+  clearsky::ColumnState column;  // water, ozone, pressure ratio, g, ground albedo
   std::string aerosolType = "rural";
-  double tau500 = 0.084;                       // aerosol optical depth at 500 nm
-  double alpha = 1.14;                         // Ångström exponent
-  double ssa400 = 0.945;                       // ω at 400 nm, eq. 3-16 shape
+  double tau500 = 0.084;  // aerosol optical depth at 500 nm
+  double alpha = 1.14;    // Ångström exponent
+  double ssa400 = 0.945;  // ω at 400 nm, eq. 3-16 shape
   VerticalProfiles profiles;
   int cieType = 12;
   double skyZenithStep_deg = 2.5, skyAzimuthStep_deg = 5;

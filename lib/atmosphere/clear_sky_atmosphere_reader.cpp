@@ -18,7 +18,7 @@ struct Profile {
 // with MODTRAN and libRadtran's afgl*.dat files (rounded; see docs/atmosphere.md).
 const std::map<std::string, Profile>& profiles() {
   static const std::map<std::string, Profile> p{
-      {"us_standard_1976", {1.42, 344}},  {"tropical", {4.12, 277}},         {"mid_latitude_summer", {2.93, 332}},
+      {"us_standard_1976", {1.42, 344}},    {"tropical", {4.12, 277}},         {"mid_latitude_summer", {2.93, 332}},
       {"mid_latitude_winter", {0.85, 377}}, {"subarctic_summer", {2.09, 345}}, {"subarctic_winter", {0.42, 377}}};
   return p;
 }
@@ -43,8 +43,8 @@ std::unique_ptr<ClearSkyAtmosphere> readClearSkyAtmosphere(const JsonReader& a, 
   v.waterScaleHeight_m = a.numberInRange("water_vapour_scale_height_m", 100, 10000, 2000);
   v.ozonePeakAltitude_m = a.numberInRange("ozone_peak_altitude_m", 0, 60000, 22000);
   v.ozoneLayerWidth_m = a.numberInRange("ozone_layer_width_m", 500, 30000, 5000);
-  p.surfacePressure_hPa = a.numberInRange("surface_pressure_hpa", 100, 1100,
-                                          1013.25 * std::exp(-v.surfaceAltitude_m / v.airScaleHeight_m));
+  p.surfacePressure_hPa =
+      a.numberInRange("surface_pressure_hpa", 100, 1100, 1013.25 * std::exp(-v.surfaceAltitude_m / v.airScaleHeight_m));
   p.column.pressureRatio = p.surfacePressure_hPa / 1013.25;
 
   p.profile = a.string("profile", "us_standard_1976");

@@ -24,7 +24,8 @@ double rayleighOpticalDepth(double wavelength_nm, double pressure_hPa, double la
   const double Ns = 2.546899e19;  // molecules cm⁻³ at 288.15 K, 1013.25 hPa
   const double lambda_cm = l * 1e-4;
   const double n2 = n * n;
-  const double sigma = 24 * std::pow(kPi, 3) * std::pow(n2 - 1, 2) / (std::pow(lambda_cm, 4) * Ns * Ns * std::pow(n2 + 2, 2)) * F_air;
+  const double sigma =
+      24 * std::pow(kPi, 3) * std::pow(n2 - 1, 2) / (std::pow(lambda_cm, 4) * Ns * Ns * std::pow(n2 + 2, 2)) * F_air;
   // τR = σ P A / (m_a g) (eq. 30): P in dyn cm⁻², m_a in g mol⁻¹ (eq. 31), g in cm s⁻² (eq. 11 at sea level).
   const double A = 6.0221367e23;
   const double m_a = 15.0556 * C + 28.9595;
@@ -87,8 +88,8 @@ double diffuseHorizontalPerE0(const SpectralCoefficients& k, const ColumnState& 
   const double Fs = 1 - 0.5 * std::exp((AFS + BFS * cosZ) * cosZ);        // (3-11)
   const double Fsp = 1 - 0.5 * std::exp((AFS + BFS / 1.8) / 1.8);         // (3-15)
   const double common = cosZ * To * Tu * Tw * Taa;
-  const double Ir = common * (1 - std::pow(Tr, 0.95)) * 0.5;              // (3-5)
-  const double Ia = common * std::pow(Tr, 1.5) * (1 - Tas) * Fs;          // (3-6)
+  const double Ir = common * (1 - std::pow(Tr, 0.95)) * 0.5;      // (3-5)
+  const double Ia = common * std::pow(Tr, 1.5) * (1 - Tas) * Fs;  // (3-6)
   // Sky reflectivity (3-8), primes at M = 1.8; NREL code uses Tu' in place of To'.
   const double Trp = std::exp(-k.tau_rayleigh * 1.8);
   const double Tasp = std::exp(-k.ssa_aerosol * k.tau_aerosol * 1.8);
@@ -99,7 +100,7 @@ double diffuseHorizontalPerE0(const SpectralCoefficients& k, const ColumnState& 
   const double Id = Tr * Ta * Tw * To * Tu;  // direct normal per E0·D (2-1)
   const double rg = s.groundAlbedo;
   const double Ig = (Id * cosZ + Ir + Ia) * rs * rg / (1 - rs * rg);  // (3-7)
-  const double Cs = l <= 0.45 ? std::pow(l + 0.55, 1.8) : 1.0;       // (3-17)
+  const double Cs = l <= 0.45 ? std::pow(l + 0.55, 1.8) : 1.0;        // (3-17)
   return std::max(0.0, (Ir + Ia + Ig) * Cs);
 }
 

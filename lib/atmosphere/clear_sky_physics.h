@@ -24,19 +24,19 @@ double ozoneAirMass(double zenith_rad);
 // Absorber and aerosol state of one wavelength.
 struct SpectralCoefficients {
   double wavelength_nm = 0;
-  double tau_rayleigh = 0;   // column above the surface
-  double tau_aerosol = 0;    // column above the surface, Ångström law
-  double ssa_aerosol = 0;    // single-scattering albedo ω(λ), eq. 3-16
-  double k_ozone = 0;        // optical depth per atm-cm of ozone
-  double aw = 0, au = 0;     // SPCTRAL2 water-vapour and mixed-gas coefficients
+  double tau_rayleigh = 0;  // column above the surface
+  double tau_aerosol = 0;   // column above the surface, Ångström law
+  double ssa_aerosol = 0;   // single-scattering albedo ω(λ), eq. 3-16
+  double k_ozone = 0;       // optical depth per atm-cm of ozone
+  double aw = 0, au = 0;    // SPCTRAL2 water-vapour and mixed-gas coefficients
 };
 
 struct ColumnState {
-  double water_cm = 1.42;          // precipitable water W
-  double ozone_atm_cm = 0.34;      // ozone column (1 atm-cm = 1000 DU)
-  double pressureRatio = 1;        // p / 1013.25 hPa at the surface
-  double asymmetry = 0.65;         // aerosol g, for Fs (eqs. 3-11 to 3-15) and Henyey–Greenstein
-  double groundAlbedo = 0.2;       // rg of eq. 3-7
+  double water_cm = 1.42;      // precipitable water W
+  double ozone_atm_cm = 0.34;  // ozone column (1 atm-cm = 1000 DU)
+  double pressureRatio = 1;    // p / 1013.25 hPa at the surface
+  double asymmetry = 0.65;     // aerosol g, for Fs (eqs. 3-11 to 3-15) and Henyey–Greenstein
+  double groundAlbedo = 0.2;   // rg of eq. 3-7
 };
 
 // Transmittances of the gases along a path holding `airColumns` vertical columns of air

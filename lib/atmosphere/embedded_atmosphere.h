@@ -30,6 +30,7 @@ struct RebuiltAtmosphere {
 
 // The sun and the atmosphere sampled on `grid`; InputError prefixed with `source` (e.g.
 // the store's path) when the model does not read back.
-RebuiltAtmosphere rebuildAtmosphere(const nlohmann::json& embedded, const SpectralGrid& grid, const std::string& source);
+RebuiltAtmosphere rebuildAtmosphere(const nlohmann::json& embedded, const SpectralGrid& grid,
+                                    const std::string& source);
 
 }  // namespace plenoscene

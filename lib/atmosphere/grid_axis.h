@@ -27,7 +27,7 @@ class GridAxis {
       x += x < start_ ? kTwoPi : 0.0;
     }
     x = !(x > start_) ? start_ : (x > end_ ? end_ : x);  // NaN → start
-    if (uniform_) {  // the cell by arithmetic alone
+    if (uniform_) {                                      // the cell by arithmetic alone
       const double u = (x - start_) * binScale_;
       const std::uint32_t i = std::min(lastCell_, static_cast<std::uint32_t>(u));
       return {i, cells_[i].upper, u - i};
@@ -51,7 +51,7 @@ class GridAxis {
   bool uniform_ = false;  // cells of equal width (to 1e-12 relative): binScale_ is cells per unit of x
   std::vector<CellNodes> cells_;
   std::uint32_t lastCell_ = 0;
-  struct Bin {         // of a uniform partition of [start, end] into 4 bins per node
+  struct Bin {           // of a uniform partition of [start, end] into 4 bins per node
     std::uint32_t cell;  // the last cell starting at or before the bin's start
     double nextEnd;      // where that cell ends, if it is not the last cell; +∞ otherwise
   };

@@ -22,8 +22,7 @@ namespace {
 // that the compiler vectorizes, then the bilinear sums.
 class GriddedAccumulator final : public SkyAccumulator {
  public:
-  explicit GriddedAccumulator(const GriddedSky& sky)
-      : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
+  explicit GriddedAccumulator(const GriddedSky& sky) : sky_(sky), channels_(sky.channelCount()), sum_(channels_, 0.0) {}
 
   void addVisible(const Vec3d* towardSky_world, const double* weights, const std::uint8_t* occluded,
                   std::size_t count) override {

@@ -15,10 +15,10 @@ namespace plenoscene {
 
 struct LibradtranSpectrum {
   double wavelength_nm = 0;
-  double edir = 0, edn = 0, eup = 0;  // direct horizontal, diffuse down, diffuse up
-  std::vector<double> umu;            // cosines of the polar angle (< 0: looking up, downwelling)
-  std::vector<double> u0u;            // azimuthally averaged radiance per umu
-  std::vector<double> phi_deg;        // libRadtran sensor azimuths (empty: umu only)
+  double edir = 0, edn = 0, eup = 0;    // direct horizontal, diffuse down, diffuse up
+  std::vector<double> umu;              // cosines of the polar angle (< 0: looking up, downwelling)
+  std::vector<double> u0u;              // azimuthally averaged radiance per umu
+  std::vector<double> phi_deg;          // libRadtran sensor azimuths (empty: umu only)
   std::vector<std::vector<double>> uu;  // [umu][phi]
 };
 

@@ -1,9 +1,9 @@
 #include "atmosphere/path_table.h"
 
-#include "io/csv_table.h"
 #include "core/error.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
+#include "io/csv_table.h"
 
 #include <fmt/format.h>
 
@@ -15,8 +15,9 @@ namespace {
 
 std::pair<std::size_t, double> bracket(const std::vector<double>& v, double x) {
   if (v.size() == 1) return {0, 0.0};
-  const std::size_t i = std::min<std::size_t>(
-      static_cast<std::size_t>(std::upper_bound(v.begin(), v.end(), x) - v.begin()), v.size() - 1);
+  const std::size_t i =
+      std::min<std::size_t>(static_cast<std::size_t>(std::upper_bound(v.begin(), v.end(), x) - v.begin()),
+                            v.size() - 1);
   const std::size_t lo = i == 0 ? 0 : i - 1;
   return {lo, std::clamp((x - v[lo]) / (v[lo + 1] - v[lo]), 0.0, 1.0)};
 }
@@ -35,7 +36,8 @@ std::unique_ptr<PathTable> PathTable::fromCsvTable(const CsvTable& t, const Spec
   for (const auto& [key, g] : groups) {
     zeniths.insert(key[0]);
     heights.insert(key[1]);
-    if (key[0] < 0 || key[0] > 180) throw InputError(fmt::format("{}: view_zenith_deg {} is outside [0, 180]", path, key[0]));
+    if (key[0] < 0 || key[0] > 180)
+      throw InputError(fmt::format("{}: view_zenith_deg {} is outside [0, 180]", path, key[0]));
     if (key[1] < 0) throw InputError(fmt::format("{}: sensor_height_m {} is negative", path, key[1]));
   }
   if (groups.size() != zeniths.size() * heights.size()) {
@@ -65,7 +67,8 @@ std::unique_ptr<PathTable> PathTable::fromCsvTable(const CsvTable& t, const Spec
 
 PathTerms PathTable::at(double viewZenith_rad, double height_m) const {
   const auto outside = [&](const char* what, double v, double lo, double hi) {
-    throw InputError(fmt::format("{}: {} {:.6g} is outside the table's range {:.6g}..{:.6g}", source_, what, v, lo, hi));
+    throw InputError(
+        fmt::format("{}: {} {:.6g} is outside the table's range {:.6g}..{:.6g}", source_, what, v, lo, hi));
   };
   const double zd = degreesFromRadians(viewZenith_rad);
   if (viewZenith_rad < zenith_rad_.front() - 1e-9 || viewZenith_rad > zenith_rad_.back() + 1e-9) {

@@ -29,8 +29,8 @@ void addGeometric(std::vector<double>& b, double from, double to, double directi
 SlantPath::SlantPath(const VerticalProfiles& profiles) : p_(profiles) {
   const double w = p_.ozoneLayerWidth_m;
   ozoneNorm_ = w * std::sqrt(kPi) / 2 * std::erfc((p_.surfaceAltitude_m - p_.ozonePeakAltitude_m) / w);
-  top_m_ = std::max(p_.surfaceAltitude_m + 40 * std::max({p_.airScaleHeight_m, p_.aerosolScaleHeight_m,
-                                                          p_.waterScaleHeight_m}),
+  top_m_ = std::max(p_.surfaceAltitude_m +
+                        40 * std::max({p_.airScaleHeight_m, p_.aerosolScaleHeight_m, p_.waterScaleHeight_m}),
                     p_.ozonePeakAltitude_m + 8 * w);
 }
 
@@ -51,7 +51,7 @@ Columns SlantPath::density(double h) const {
 }
 
 std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, double length,
-                                          const PathSpacing& spacing) const {
+                                           const PathSpacing& spacing) const {
   const double R = kEarthRadius_m + p_.surfaceAltitude_m;
   const Vec3d r0(start.x, start.y, start.z + R);  // from the Earth's centre
   const double b = r0 ^ d;

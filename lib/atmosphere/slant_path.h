@@ -19,7 +19,7 @@
 namespace plenoscene {
 
 struct VerticalProfiles {
-  double surfaceAltitude_m = 0;     // altitude of the world's z = 0 above sea level
+  double surfaceAltitude_m = 0;  // altitude of the world's z = 0 above sea level
   double airScaleHeight_m = 8000;
   double aerosolScaleHeight_m = 1500;
   double waterScaleHeight_m = 2000;

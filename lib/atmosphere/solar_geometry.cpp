@@ -78,8 +78,8 @@ Sun sunPosition(const UtcTime& t, double latitude_deg, double longitude_deg) {
   const double jd = julianDay(t.year, t.month, t.day) + t.hours / 24.0;
   const double T = (jd - 2451545.0) / 36525.0;
   const double L0 = std::fmod(280.46646 + T * (36000.76983 + 0.0003032 * T), 360.0);  // mean longitude
-  const double M = 357.52911 + T * (35999.05029 - 0.0001537 * T);                    // mean anomaly
-  const double e = 0.016708634 - T * (0.000042037 + 0.0000001267 * T);               // orbit eccentricity
+  const double M = 357.52911 + T * (35999.05029 - 0.0001537 * T);                     // mean anomaly
+  const double e = 0.016708634 - T * (0.000042037 + 0.0000001267 * T);                // orbit eccentricity
   const double C = sinDeg(M) * (1.914602 - T * (0.004817 + 0.000014 * T)) + sinDeg(2 * M) * (0.019993 - 0.000101 * T) +
                    sinDeg(3 * M) * 0.000289;  // equation of the centre
   const double omega = 125.04 - 1934.136 * T;
@@ -96,7 +96,8 @@ Sun sunPosition(const UtcTime& t, double latitude_deg, double longitude_deg) {
   const double lat = radiansFromDegrees(latitude_deg);
   // Toward the sun in local East, North, Up.
   const double east = -std::cos(declination) * std::sin(hourAngle);
-  const double north = std::cos(lat) * std::sin(declination) - std::sin(lat) * std::cos(declination) * std::cos(hourAngle);
+  const double north =
+      std::cos(lat) * std::sin(declination) - std::sin(lat) * std::cos(declination) * std::cos(hourAngle);
   const double up = std::sin(lat) * std::sin(declination) + std::cos(lat) * std::cos(declination) * std::cos(hourAngle);
   Sun sun;
   sun.zenith_rad = std::acos(std::max(-1.0, std::min(1.0, up)));

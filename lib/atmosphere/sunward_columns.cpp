@@ -16,7 +16,7 @@ constexpr double kScaleHeightsAbove = 30;  // the air column left above is e^-30
 constexpr double kFirstStep_m = 50;
 constexpr double kStepGrowth = 1.04;
 constexpr double kLargestStepInOzone_m = 200;  // below 4 widths above the ozone peak (its column bends)
-constexpr double kSmallestColumn = 1e-300;  // ln is taken of max(column, this)
+constexpr double kSmallestColumn = 1e-300;     // ln is taken of max(column, this)
 
 // Weights of the polynomial through x[0..n) at `at` (Lagrange).
 template <int n>
@@ -88,8 +88,8 @@ bool SunwardColumns::at(const Vec3d& world_m, Columns& out) const {
   double wAngle[3];
   lagrangeWeights<3>(lnCosine_, lnCosine, wAngle);
   const std::size_t n = altitude_m_.size();
-  const std::size_t upper = static_cast<std::size_t>(std::upper_bound(altitude_m_.begin(), altitude_m_.end(), h) -
-                                                     altitude_m_.begin());
+  const std::size_t upper =
+      static_cast<std::size_t>(std::upper_bound(altitude_m_.begin(), altitude_m_.end(), h) - altitude_m_.begin());
   const std::size_t first = std::min(n - 4, upper < 2 ? 0 : upper - 2);
   double wAltitude[4];
   lagrangeWeights<4>(&altitude_m_[first], h, wAltitude);

@@ -38,8 +38,9 @@ std::vector<double> TableAtmosphere::directTransmittance(double sunZenith_rad) c
                                  degreesFromRadians(z.front()), degreesFromRadians(z.back()),
                                  degreesFromRadians(sunZenith_rad)));
   }
-  const std::size_t upper = std::min<std::size_t>(
-      static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), sunZenith_rad) - z.begin()), z.size() - 1);
+  const std::size_t upper =
+      std::min<std::size_t>(static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), sunZenith_rad) - z.begin()),
+                            z.size() - 1);
   const std::size_t lower = upper - 1;
   const double t = std::clamp((sunZenith_rad - z[lower]) / (z[upper] - z[lower]), 0.0, 1.0);
   std::vector<double> tau(tau_d_.perChannel[lower].size());

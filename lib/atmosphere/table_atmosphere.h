@@ -11,8 +11,8 @@ namespace plenoscene {
 
 // τd per channel at tabulated sun zenith angles, linear in between.
 struct DirectTransmittanceTable {
-  std::vector<double> sunZenith_rad;               // increasing; one entry: no zenith dependence
-  std::vector<std::vector<double>> perChannel;     // [zenith][channel]
+  std::vector<double> sunZenith_rad;            // increasing; one entry: no zenith dependence
+  std::vector<std::vector<double>> perChannel;  // [zenith][channel]
 };
 
 class TableAtmosphere final : public Atmosphere {

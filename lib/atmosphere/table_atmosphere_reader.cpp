@@ -73,7 +73,8 @@ TabulatedSpectrum readE0(const Context& ctx) {
     if (name == "gueymard2004") {
       return TabulatedSpectrum("Gueymard (2004) E0", builtin::kGueymard2004_wavelength_nm, builtin::kGueymard2004_E0);
     }
-    if (name == "astm_g173") return TabulatedSpectrum("ASTM G173 E0", builtin::kAstmG173_wavelength_nm, builtin::kAstmG173_E0);
+    if (name == "astm_g173")
+      return TabulatedSpectrum("ASTM G173 E0", builtin::kAstmG173_wavelength_nm, builtin::kAstmG173_E0);
     e.fail("builtin", "\"gueymard2004\" or \"astm_g173\"");
   }
   const std::string path = ctx.file(e, "file");
@@ -111,13 +112,15 @@ DirectTransmittanceTable readDirectTransmittance(const Context& ctx, const Tabul
     csv.requireHeader({"sun_zenith_deg", "wavelength_nm", "tau_d"});
     for (std::size_t r = 0; r < csv.rows.size(); ++r) {
       if (csv.rows[r][0] < 0 || csv.rows[r][0] > 90 || csv.rows[r][2] < 0 || csv.rows[r][2] > 1) {
-        throw InputError(fmt::format("{}:{}: expected sun_zenith_deg in [0, 90] and tau_d in [0, 1]", path, csv.lineOfRow[r]));
+        throw InputError(
+            fmt::format("{}:{}: expected sun_zenith_deg in [0, 90] and tau_d in [0, 1]", path, csv.lineOfRow[r]));
       }
     }
     for (const auto& [key, g] : groupByKeys(csv, 2, 1)) {
       table.sunZenith_rad.push_back(radiansFromDegrees(key[0]));
       table.perChannel.push_back(
-          TabulatedSpectrum(fmt::format("{} (sun zenith {} deg)", path, key[0]), g.wavelengths_nm, g.values[0]).sampledOn(ctx.grid));
+          TabulatedSpectrum(fmt::format("{} (sun zenith {} deg)", path, key[0]), g.wavelengths_nm, g.values[0])
+              .sampledOn(ctx.grid));
     }
     return table;
   }
@@ -135,7 +138,8 @@ DirectTransmittanceTable readDirectTransmittance(const Context& ctx, const Tabul
     for (const LibradtranSpectrum& s : spectra) {
       const double e0 = E0.at(s.wavelength_nm) * ctx.distanceFactor;
       w.push_back(s.wavelength_nm);
-      tau.push_back(e0 > 0 ? std::clamp(s.edir * unit / (e0 * std::cos(radiansFromDegrees(zenith_deg))), 0.0, 1.0) : 0.0);
+      tau.push_back(e0 > 0 ? std::clamp(s.edir * unit / (e0 * std::cos(radiansFromDegrees(zenith_deg))), 0.0, 1.0)
+                           : 0.0);
     }
     table.sunZenith_rad = {radiansFromDegrees(zenith_deg)};
     table.perChannel.push_back(TabulatedSpectrum(t.where("libradtran"), w, tau).sampledOn(ctx.grid));
@@ -160,8 +164,8 @@ DirectTransmittanceTable readDirectTransmittance(const Context& ctx, const Tabul
   return table;
 }
 
-std::unique_ptr<SkyRadiance> gridded(const JsonReader& s, std::vector<double> zenith_rad, std::vector<double> azimuth_rad,
-                                     std::vector<std::vector<double>> perNode) {
+std::unique_ptr<SkyRadiance> gridded(const JsonReader& s, std::vector<double> zenith_rad,
+                                     std::vector<double> azimuth_rad, std::vector<std::vector<double>> perNode) {
   try {
     return std::make_unique<GriddedSky>(std::move(zenith_rad), std::move(azimuth_rad), std::move(perNode));
   } catch (const InputError& e) {
@@ -255,16 +259,17 @@ std::unique_ptr<SkyRadiance> readSky(const Context& ctx) {
         if (v < 0) throw InputError(fmt::format("{}: negative radiance at zenith {} azimuth {}", path, key[0], key[1]));
       }
       perNode.push_back(TabulatedSpectrum(fmt::format("{} (zenith {} deg, azimuth {} deg)", path, key[0], key[1]),
-                                          g.wavelengths_nm, g.values[0]).sampledOn(ctx.grid));
+                                          g.wavelengths_nm, g.values[0])
+                            .sampledOn(ctx.grid));
     }
     return gridded(s, radians({zs.begin(), zs.end()}), radians({as.begin(), as.end()}), std::move(perNode));
   }
   const bool belowHorizonToo = s.boolean("below_horizon", false);
   if (s.has("isotropic")) {
     const std::vector<double> wavelengths = ctx.wavelengths();
-    auto sky = std::make_unique<IsotropicSky>(
-        sampled(s, "isotropic", wavelengths, s.nonNegativeNumbers("isotropic", wavelengths.size()), ctx.grid),
-        belowHorizonToo);
+    auto sky = std::make_unique<IsotropicSky>(sampled(s, "isotropic", wavelengths,
+                                                      s.nonNegativeNumbers("isotropic", wavelengths.size()), ctx.grid),
+                                              belowHorizonToo);
     s.finish();
     return sky;
   }

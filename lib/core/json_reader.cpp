@@ -21,8 +21,8 @@ std::string shortDump(const nlohmann::json& value) {
 std::vector<double> readNumbers(const nlohmann::json& array, const std::string& where, std::size_t expectedCount,
                                 bool nonNegative) {
   const std::string kind = nonNegative ? "non-negative finite numbers" : "finite numbers";
-  const std::string expected = expectedCount ? fmt::format("an array of {} {}", expectedCount, kind)
-                                             : fmt::format("an array of {}", kind);
+  const std::string expected =
+      expectedCount ? fmt::format("an array of {} {}", expectedCount, kind) : fmt::format("an array of {}", kind);
   if (!array.is_array() || (expectedCount && array.size() != expectedCount) || array.empty()) {
     throw InputError(fmt::format("{}: expected {}, got {}", where, expected,
                                  array.is_array() ? fmt::format("{} elements", array.size()) : shortDump(array)));
@@ -152,8 +152,8 @@ std::vector<double> JsonReader::nonNegativeNumbers(const std::string& key, std::
   return readNumbers(required(key), where(key), expectedCount, true);
 }
 
-std::vector<std::vector<double>> JsonReader::rows(const std::string& key, std::size_t rowCount,
-                                                  std::size_t rowLength, bool nonNegative) const {
+std::vector<std::vector<double>> JsonReader::rows(const std::string& key, std::size_t rowCount, std::size_t rowLength,
+                                                  bool nonNegative) const {
   const nlohmann::json& v = required(key);
   if (!v.is_array() || v.size() != rowCount) fail(key, fmt::format("an array of {} rows", rowCount));
   std::vector<std::vector<double>> out;
@@ -163,9 +163,8 @@ std::vector<std::vector<double>> JsonReader::rows(const std::string& key, std::s
   return out;
 }
 
-std::vector<std::vector<std::vector<double>>> JsonReader::blocks(const std::string& key, std::size_t n1,
-                                                                 std::size_t n2, std::size_t n3,
-                                                                 bool nonNegative) const {
+std::vector<std::vector<std::vector<double>>> JsonReader::blocks(const std::string& key, std::size_t n1, std::size_t n2,
+                                                                 std::size_t n3, bool nonNegative) const {
   const nlohmann::json& v = required(key);
   if (!v.is_array() || v.size() != n1) fail(key, fmt::format("an array of {} arrays of {} rows", n1, n2));
   std::vector<std::vector<std::vector<double>>> out(n1);
@@ -189,7 +188,8 @@ std::vector<JsonReader> JsonReader::objects(const std::string& key) const {
   const nlohmann::json& v = required(key);
   if (!v.is_array()) fail(key, "an array of objects");
   std::vector<JsonReader> readers;
-  for (std::size_t i = 0; i < v.size(); ++i) readers.emplace_back(v[i], file_, fmt::format("{}/{}/{}", pointer_, key, i));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    readers.emplace_back(v[i], file_, fmt::format("{}/{}/{}", pointer_, key, i));
   return readers;
 }
 

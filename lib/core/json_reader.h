@@ -49,8 +49,8 @@ class JsonReader {
   const nlohmann::json& raw(const std::string& key) const { return required(key); }  // for shapes of its own
 
   JsonReader object(const std::string& key) const;
-  std::vector<JsonReader> objects(const std::string& key) const;   // an array of objects
-  std::vector<std::string> keys() const;                           // for maps such as materials
+  std::vector<JsonReader> objects(const std::string& key) const;  // an array of objects
+  std::vector<std::string> keys() const;                          // for maps such as materials
 
   // Throws if the object holds a key that none of the calls above asked for.
   void finish() const;

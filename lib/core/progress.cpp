@@ -24,8 +24,7 @@ Progress::~Progress() {
 void Progress::add(std::uint64_t done) {
   const std::uint64_t now_done = done_ += done;
   if (!enabled_) return;
-  const std::int64_t elapsed =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start_).count();
+  const std::int64_t elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start_).count();
   std::int64_t next = nextPrint_ns_.load();
   if (elapsed < next || !nextPrint_ns_.compare_exchange_strong(next, elapsed + kInterval_ns)) return;
   std::lock_guard<std::mutex> lock(printing_);

@@ -44,14 +44,13 @@ Quadrature1D gaussLegendreOnUnitInterval(int n) {
 Quadrature1D makeQuadrature(QuadratureRule rule, int n, double a, double b) {
   const int minimum = rule == QuadratureRule::Trapezoid ? 2 : 1;
   if (n < minimum) {
-    throw InputError("quadrature rule '" + nameOf(rule) + "' needs at least " +
-                     std::to_string(minimum) + " nodes, got " + std::to_string(n));
+    throw InputError("quadrature rule '" + nameOf(rule) + "' needs at least " + std::to_string(minimum) +
+                     " nodes, got " + std::to_string(n));
   }
   Quadrature1D q;
   const double length = b - a;
   switch (rule) {
-    case QuadratureRule::Rectangle:
-      return makePeriodicQuadrature(n, a, b);
+    case QuadratureRule::Rectangle: return makePeriodicQuadrature(n, a, b);
     case QuadratureRule::Trapezoid: {
       const double h = length / (n - 1);
       for (int i = 0; i < n; ++i) {

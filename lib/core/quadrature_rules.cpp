@@ -13,7 +13,9 @@ const Registry<QuadratureRule>& quadratureRules() {
   return rules;
 }
 
-QuadratureRule quadratureRuleFromName(const std::string& name) { return quadratureRules().get(name, "quadrature rule"); }
+QuadratureRule quadratureRuleFromName(const std::string& name) {
+  return quadratureRules().get(name, "quadrature rule");
+}
 
 std::string nameOf(QuadratureRule rule) { return quadratureRules().nameOf(rule); }
 

@@ -11,9 +11,9 @@
 namespace plenoscene {
 
 struct SpectralField {
-  std::string name;  // symbol, e.g. "E_dir"
+  std::string name;       // symbol, e.g. "E_dir"
   std::string qualifier;  // after the channel in output names, e.g. "_30_120" in L_o_550nm_30_120
-  std::string unit;  // e.g. "W m-2 nm-1"
+  std::string unit;       // e.g. "W m-2 nm-1"
   SpectralGrid grid;
   std::size_t facetCount = 0;
   std::vector<float, HugePageAllocator<float>> values;

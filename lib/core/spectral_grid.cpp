@@ -19,8 +19,8 @@ SpectralGrid::SpectralGrid(std::vector<SpectralChannel> channels) : channels_(st
       throw InputError(fmt::format("band {} has FWHM {} nm: expected a non-negative number", i, c.fwhm_nm));
     }
     if (i > 0 && c.centre_nm <= channels_[i - 1].centre_nm) {
-      throw InputError(fmt::format("wavelengths must increase: {} nm follows {} nm", c.centre_nm,
-                                   channels_[i - 1].centre_nm));
+      throw InputError(
+          fmt::format("wavelengths must increase: {} nm follows {} nm", c.centre_nm, channels_[i - 1].centre_nm));
     }
   }
 }
@@ -33,8 +33,8 @@ SpectralGrid SpectralGrid::fromList(const std::vector<double>& wavelengths_nm) {
 
 SpectralGrid SpectralGrid::fromRange(double start_nm, double stop_nm, double step_nm) {
   if (!(step_nm > 0) || !(stop_nm >= start_nm)) {
-    throw InputError(fmt::format("wavelength range {}..{} nm step {} nm: expected start <= stop and step > 0",
-                                 start_nm, stop_nm, step_nm));
+    throw InputError(fmt::format("wavelength range {}..{} nm step {} nm: expected start <= stop and step > 0", start_nm,
+                                 stop_nm, step_nm));
   }
   const auto count = static_cast<long>(std::floor((stop_nm - start_nm) / step_nm + 1e-9)) + 1;
   std::vector<double> wavelengths;

@@ -16,7 +16,7 @@ struct StageStats {
   double residentMiB = 0;         // resident memory at the stage's end, when measured
   // The stage's own estimate of its error, when it has one (negative: none), and what it is.
   double errorEstimate = -1;
-  std::string errorMeaning;       // e.g. "bound on further bounces, relative to E_in"
+  std::string errorMeaning;  // e.g. "bound on further bounces, relative to E_in"
 };
 
 }  // namespace plenoscene

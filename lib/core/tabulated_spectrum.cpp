@@ -10,8 +10,7 @@
 
 namespace plenoscene {
 
-TabulatedSpectrum::TabulatedSpectrum(std::string name, std::vector<double> wavelengths_nm,
-                                     std::vector<double> values)
+TabulatedSpectrum::TabulatedSpectrum(std::string name, std::vector<double> wavelengths_nm, std::vector<double> values)
     : name_(std::move(name)), wavelengths_nm_(std::move(wavelengths_nm)), values_(std::move(values)) {
   if (wavelengths_nm_.size() != values_.size()) {
     throw InputError(fmt::format("{}: {} wavelengths but {} values", name_, wavelengths_nm_.size(), values_.size()));
@@ -20,12 +19,12 @@ TabulatedSpectrum::TabulatedSpectrum(std::string name, std::vector<double> wavel
   for (std::size_t i = 0; i < values_.size(); ++i) {
     if (!std::isfinite(values_[i])) throw InputError(fmt::format("{}: value {} is not a finite number", name_, i));
     if (!std::isfinite(wavelengths_nm_[i]) || wavelengths_nm_[i] <= 0) {
-      throw InputError(fmt::format("{}: wavelength {} is {}: expected a positive number of nm", name_, i,
-                                   wavelengths_nm_[i]));
+      throw InputError(
+          fmt::format("{}: wavelength {} is {}: expected a positive number of nm", name_, i, wavelengths_nm_[i]));
     }
     if (i > 0 && wavelengths_nm_[i] <= wavelengths_nm_[i - 1]) {
-      throw InputError(fmt::format("{}: wavelengths must increase ({} nm follows {} nm)", name_,
-                                   wavelengths_nm_[i], wavelengths_nm_[i - 1]));
+      throw InputError(fmt::format("{}: wavelengths must increase ({} nm follows {} nm)", name_, wavelengths_nm_[i],
+                                   wavelengths_nm_[i - 1]));
     }
   }
 }
@@ -37,8 +36,8 @@ TabulatedSpectrum TabulatedSpectrum::constant(std::string name, double value) {
 void TabulatedSpectrum::requireCovered(double from_nm, double to_nm, const std::string& what) const {
   if (wavelengths_nm_.size() == 1) return;  // a constant
   if (from_nm < wavelengths_nm_.front() - 1e-9 || to_nm > wavelengths_nm_.back() + 1e-9) {
-    throw InputError(fmt::format("{}: {} is outside the table's range {}..{} nm", name_, what,
-                                 wavelengths_nm_.front(), wavelengths_nm_.back()));
+    throw InputError(fmt::format("{}: {} is outside the table's range {}..{} nm", name_, what, wavelengths_nm_.front(),
+                                 wavelengths_nm_.back()));
   }
 }
 
@@ -60,7 +59,8 @@ double TabulatedSpectrum::at(double w) const {
 double TabulatedSpectrum::bandAverage(double centre_nm, double fwhm_nm) const {
   const double sigma = fwhm_nm / (2 * std::sqrt(2 * std::log(2.0)));
   const double from = centre_nm - 3 * sigma, to = centre_nm + 3 * sigma;
-  requireCovered(from, to, fmt::format("band {} nm (FWHM {} nm, ±3σ = {:.4g}..{:.4g} nm)", centre_nm, fwhm_nm, from, to));
+  requireCovered(from, to,
+                 fmt::format("band {} nm (FWHM {} nm, ±3σ = {:.4g}..{:.4g} nm)", centre_nm, fwhm_nm, from, to));
   std::vector<double> edges{from};
   for (double w : wavelengths_nm_) {
     if (w > from && w < to) edges.push_back(w);
@@ -82,8 +82,7 @@ std::vector<double> TabulatedSpectrum::sampledOn(const SpectralGrid& grid) const
   std::vector<double> sampled;
   sampled.reserve(grid.size());
   for (const SpectralChannel& c : grid.channels()) {
-    sampled.push_back(c.fwhm_nm > 0 ? bandAverage(c.centre_nm, c.fwhm_nm)
-                                    : at(c.centre_nm));
+    sampled.push_back(c.fwhm_nm > 0 ? bandAverage(c.centre_nm, c.fwhm_nm) : at(c.centre_nm));
   }
   return sampled;
 }

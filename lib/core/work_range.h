@@ -14,9 +14,7 @@ struct WorkRange {
   static WorkRange all(std::size_t count) { return {0, count}; }
   // Every item, however many there are (clip it with clippedTo).
   static constexpr WorkRange everything() { return {0, static_cast<std::size_t>(-1)}; }
-  WorkRange clippedTo(std::size_t count) const {
-    return {begin < count ? begin : count, end < count ? end : count};
-  }
+  WorkRange clippedTo(std::size_t count) const { return {begin < count ? begin : count, end < count ? end : count}; }
   std::size_t size() const { return end > begin ? end - begin : 0; }
   bool empty() const { return size() == 0; }
   bool contains(std::size_t item) const { return item >= begin && item < end; }

@@ -27,7 +27,8 @@ void appendSubdividedTriangle(TriangleMesh& mesh, const Vec3d& a, const Vec3d& b
   std::vector<std::uint32_t> rowStart;
   for (long j = 0; j <= m; ++j) {
     rowStart.push_back(static_cast<std::uint32_t>(mesh.vertices.size()) - first);
-    for (long i = 0; i + j <= m; ++i) mesh.vertices.push_back(a + (b - a) * (double(i) / m) + (c - a) * (double(j) / m));
+    for (long i = 0; i + j <= m; ++i)
+      mesh.vertices.push_back(a + (b - a) * (double(i) / m) + (c - a) * (double(j) / m));
   }
   const auto vertex = [&](long i, long j) { return first + rowStart[j] + static_cast<std::uint32_t>(i); };
   for (long j = 0; j < m; ++j) {

@@ -23,7 +23,7 @@ void appendSpheroid(TriangleMesh& mesh, const Vec3d& centre, double a, double c,
 
 // Subdivision counts that give about `facets` triangles of similar shape.
 std::pair<long, long> gridCellsFor(double facets, double length_u, double length_v);  // nu, nv ≥ 1
-long triangleSubdivisionFor(double facets);                                         // m ≥ 1
-long spheroidBandsFor(double facets);                                                // m ≥ 3
+long triangleSubdivisionFor(double facets);                                           // m ≥ 1
+long spheroidBandsFor(double facets);                                                 // m ≥ 3
 
 }  // namespace plenoscene

@@ -25,7 +25,8 @@ class ChunkedWriter {
     if (text_.size() > (std::size_t{4} << 20)) flush();
   }
   void flush() {
-    if (std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size()) throw std::runtime_error("cannot write " + path_);
+    if (std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size())
+      throw std::runtime_error("cannot write " + path_);
     text_.clear();
   }
 

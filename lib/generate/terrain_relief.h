@@ -21,8 +21,8 @@ struct AxisRectangle {
 };
 
 struct ReliefSettings {
-  double amplitude_m = 3;      // A: heights stay within ±A
-  double wavelength_m = 80;    // λ of the first octave
+  double amplitude_m = 3;    // A: heights stay within ±A
+  double wavelength_m = 80;  // λ of the first octave
   int octaves = 5;
   double gain = 0.5;
 };

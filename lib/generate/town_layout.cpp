@@ -12,11 +12,11 @@
 namespace plenoscene {
 namespace {
 
-constexpr double kStreetGap_m = 3;       // between building footprints' bounding circles
-constexpr double kTreeClearance_m = 1;   // between a crown and anything else
-constexpr double kSiteMargin_m = 2;      // between any object and the site's edge
-constexpr double kFoundation_m = 0.5;    // walls reach this far below the lowest ground
-constexpr double kFieldBlend_m = 8;      // the relief returns over this distance around the field
+constexpr double kStreetGap_m = 3;      // between building footprints' bounding circles
+constexpr double kTreeClearance_m = 1;  // between a crown and anything else
+constexpr double kSiteMargin_m = 2;     // between any object and the site's edge
+constexpr double kFoundation_m = 0.5;   // walls reach this far below the lowest ground
+constexpr double kFieldBlend_m = 8;     // the relief returns over this distance around the field
 
 struct Disc {
   double x, y, r;
@@ -45,7 +45,8 @@ double lowestGround(const Building& b, const TerrainRelief& relief) {
 AxisRectangle placeSportsGround(const AxisRectangle& site, double siteSize, RandomStream& random) {
   const double length = std::min(60.0, 0.375 * siteSize), width = 0.6 * length;
   const double margin = 10;
-  if (siteSize < length + 2 * margin) throw InputError(fmt::format("a site of {} m is too small for a sports ground", siteSize));
+  if (siteSize < length + 2 * margin)
+    throw InputError(fmt::format("a site of {} m is too small for a sports ground", siteSize));
   const double cx = random.uniform(site.x0 + margin + length / 2, site.x1 - margin - length / 2);
   const double cy = random.uniform(site.y0 + margin + width / 2, site.y1 - margin - width / 2);
   return {cx - length / 2, cy - width / 2, cx + length / 2, cy + width / 2};
@@ -95,7 +96,8 @@ TownLayout placeTown(const TownOptions& options, TerrainRelief& relief) {
     const bool gable = random.uniform() < 0.6;
     const double pitch = radiansFromDegrees(random.uniform(25, 40));
     if (!insideSite(disc, town.site) || town.sportsGround.distanceTo(b.x, b.y) < disc.r + kStreetGap_m) continue;
-    if (std::any_of(buildingDiscs.begin(), buildingDiscs.end(), [&](const Disc& o) { return overlaps(disc, o, kStreetGap_m); })) {
+    if (std::any_of(buildingDiscs.begin(), buildingDiscs.end(),
+                    [&](const Disc& o) { return overlaps(disc, o, kStreetGap_m); })) {
       continue;
     }
     const double ground = lowestGround(b, relief);

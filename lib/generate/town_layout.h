@@ -12,9 +12,9 @@
 namespace plenoscene {
 
 struct TownOptions {
-  long facets = 50'000;          // the target facet count of the whole scene
+  long facets = 50'000;  // the target facet count of the whole scene
   std::uint64_t seed = 1;
-  double siteSize_m = 160;       // the site is siteSize_m × siteSize_m
+  double siteSize_m = 160;  // the site is siteSize_m × siteSize_m
   ReliefSettings relief;
   double buildingsPerHectare = 9;
   double treesPerHectare = 25;
@@ -23,13 +23,13 @@ struct TownOptions {
 enum class RoofShape { Flat, Gable };
 
 struct Building {
-  double x = 0, y = 0;          // centre of the footprint, m
-  double length_m = 0;          // along the ridge (the rotated x axis)
-  double width_m = 0;           // across it, width ≤ length
-  double rotation_rad = 0;      // of the length axis from East, counter-clockwise
-  double base_z = 0;            // bottom of the walls, below the lowest ground of the footprint
-  double eave_z = 0;            // top of the walls
-  double ridge_z = 0;           // = eave_z for a flat roof
+  double x = 0, y = 0;      // centre of the footprint, m
+  double length_m = 0;      // along the ridge (the rotated x axis)
+  double width_m = 0;       // across it, width ≤ length
+  double rotation_rad = 0;  // of the length axis from East, counter-clockwise
+  double base_z = 0;        // bottom of the walls, below the lowest ground of the footprint
+  double eave_z = 0;        // top of the walls
+  double ridge_z = 0;       // = eave_z for a flat roof
   RoofShape roof = RoofShape::Flat;
 
   // Footprint corners counter-clockwise seen from above: (−l/2, −w/2), (l/2, −w/2), (l/2, w/2), (−l/2, w/2) rotated.
@@ -39,8 +39,8 @@ struct Building {
 
 struct TreeCrown {
   double x = 0, y = 0, centre_z = 0;  // m
-  double radius_m = 0;      // horizontal semi-axis a
-  double halfHeight_m = 0;  // vertical semi-axis c
+  double radius_m = 0;                // horizontal semi-axis a
+  double halfHeight_m = 0;            // vertical semi-axis c
 };
 
 struct TownLayout {

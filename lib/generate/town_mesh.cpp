@@ -71,7 +71,7 @@ AreaBudget areasOf(const TownLayout& town) {
     a.objects_m2 += 2 * (b.length_m + b.width_m) * (b.eave_z - b.base_z);
     const double rise = b.ridge_z - b.eave_z;
     a.objects_m2 += b.roof == RoofShape::Flat ? b.length_m * b.width_m
-                                               : b.width_m * rise + 2 * b.length_m * std::hypot(0.5 * b.width_m, rise);
+                                              : b.width_m * rise + 2 * b.length_m * std::hypot(0.5 * b.width_m, rise);
   }
   for (const TreeCrown& t : town.trees) a.objects_m2 += spheroidArea(t.radius_m, t.halfHeight_m);
   return a;
@@ -202,9 +202,10 @@ TownMesh tessellateTown(const TownLayout& town, const TerrainRelief& relief, lon
   const double objects = static_cast<double>(wall.triangleCount() + roof.triangleCount() + canopy.triangleCount());
   const double terrainFacets = static_cast<double>(targetFacets) - objects;
   if (terrainFacets < 0.25 * static_cast<double>(targetFacets)) {
-    throw InputError(fmt::format("{} facets are too few for this town: its {} buildings and {} crowns take {} at "
-                                 "least; ask for more facets or a smaller site",
-                                 targetFacets, town.buildings.size(), town.trees.size(), objects));
+    throw InputError(
+        fmt::format("{} facets are too few for this town: its {} buildings and {} crowns take {} at "
+                    "least; ask for more facets or a smaller site",
+                    targetFacets, town.buildings.size(), town.trees.size(), objects));
   }
   tessellateTerrain(town, relief, terrainGridFor(town, terrainFacets), out);
   for (std::size_t m = 0; m < kTownMaterialCount; ++m) {

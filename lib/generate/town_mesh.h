@@ -20,10 +20,10 @@ const char* nameOf(TownMaterial material);
 
 struct TownMesh {
   std::array<TriangleMesh, kTownMaterialCount> byMaterial;  // indexed by TownMaterial
-  long gridCells = 0;             // the terrain grid is gridCells × gridCells
-  double cell_m = 0;              // its spacing
-  long cellsUnderBuildings = 0;   // left out of the terrain
-  AxisRectangle sportsGround;     // as meshed, snapped inward to grid lines
+  long gridCells = 0;                                       // the terrain grid is gridCells × gridCells
+  double cell_m = 0;                                        // its spacing
+  long cellsUnderBuildings = 0;                             // left out of the terrain
+  AxisRectangle sportsGround;                               // as meshed, snapped inward to grid lines
 
   std::size_t facetCount() const;
 };

@@ -34,15 +34,17 @@ void checkOptions(const TownSceneOptions& o) {
   for (std::size_t i = 0; i < o.wavelengths_nm.size(); ++i) {
     const double w = o.wavelengths_nm[i];
     if (!(w >= kShortest_nm && w <= kLongest_nm) || (i > 0 && w <= o.wavelengths_nm[i - 1])) {
-      throw InputError(fmt::format("--wavelengths: expected increasing wavelengths in [{}, {}] nm (the range of the "
-                                   "town's albedo tables), got {} nm",
-                                   kShortest_nm, kLongest_nm, w));
+      throw InputError(
+          fmt::format("--wavelengths: expected increasing wavelengths in [{}, {}] nm (the range of the "
+                      "town's albedo tables), got {} nm",
+                      kShortest_nm, kLongest_nm, w));
     }
   }
   if (o.backgroundRays < 1 || o.backgroundRays > 1'000'000) {
     throw InputError(fmt::format("--rays: expected a count in [1, 1e6], got {}", o.backgroundRays));
   }
-  if (o.bounces < 0 || o.bounces > 1000) throw InputError(fmt::format("--bounces: expected [0, 1000], got {}", o.bounces));
+  if (o.bounces < 0 || o.bounces > 1000)
+    throw InputError(fmt::format("--bounces: expected [0, 1000], got {}", o.bounces));
 }
 
 nlohmann::json spectrum(const AlbedoTable& table, double scale = 1) {
@@ -54,8 +56,11 @@ nlohmann::json spectrum(const AlbedoTable& table, double scale = 1) {
 nlohmann::json materials() {
   return {
       {"soil", {{"model", "lambertian"}, {"reflectance", spectrum(loamAlbedo())}}},
-      {"grass", {{"model", "rpv"}, {"rho0", spectrum(bluegrassAlbedo(), 1 / kRpvGrassAlbedoOverRho0)},
-                 {"k", 0.78}, {"theta", -0.1}}},
+      {"grass",
+       {{"model", "rpv"},
+        {"rho0", spectrum(bluegrassAlbedo(), 1 / kRpvGrassAlbedoOverRho0)},
+        {"k", 0.78},
+        {"theta", -0.1}}},
       {"canopy", {{"model", "lambertian"}, {"reflectance", spectrum(grassAlbedo())}}},
       // Broadband solar reflectances, constant over the spectrum: dark red clay tile 0.18–0.33
       // and new grey concrete 0.35 (LBNL Cool Roofing Materials Database, ORNL, FSEC).
@@ -102,9 +107,14 @@ nlohmann::json townSceneJson(const TownSceneOptions& o, const GeneratedTown& tow
       {"materials", materials()},
       {"sun", {{"zenith_deg", 35}, {"azimuth_deg", 240}}},
       {"atmosphere",
-       {{"model", "clear_sky"}, {"profile", "mid_latitude_summer"}, {"day_of_year", 172}, {"latitude_deg", 45},
-        {"surface_altitude_m", 0}, {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
-        {"ground_albedo", 0.2}, {"sky", {{"model", "cie"}, {"type", 12}}}}},
+       {{"model", "clear_sky"},
+        {"profile", "mid_latitude_summer"},
+        {"day_of_year", 172},
+        {"latitude_deg", 45},
+        {"surface_altitude_m", 0},
+        {"aerosol", {{"type", "rural"}, {"tau500", 0.084}, {"alpha", 1.14}}},
+        {"ground_albedo", 0.2},
+        {"sky", {{"model", "cie"}, {"type", 12}}}}},
       {"accuracy", {{"sky", {{"rule", "gauss"}, {"samples", 180}}}, {"background", background}}},
       {"geometry", geometry},
   };

@@ -95,8 +95,8 @@ std::vector<std::string> brokenWord(const std::string& word, double size_px, dou
 
 // Greedy wrapping at spaces; empty when it takes more than maxLines lines or, unless words
 // may be broken, when a word is wider than maxWidth.
-std::vector<std::string> wrapped(const std::vector<std::string>& words, double size_px, double maxWidth,
-                                 int maxLines, bool breakWords) {
+std::vector<std::string> wrapped(const std::vector<std::string>& words, double size_px, double maxWidth, int maxLines,
+                                 bool breakWords) {
   std::vector<std::string> lines;
   std::string line;
   for (const std::string& word : words) {
@@ -208,8 +208,9 @@ struct Canvas::Cairo {
     useFont(cr, t.size_px);
     for (std::size_t i = 0; i < t.lines.size(); ++i) {
       const double w = widthOn(cr, t.lines[i], t.size_px);
-      const double left =
-          align == Align::Start ? x : align == Align::Centre ? x + 0.5 * (t.width - w) : x + t.width - w;
+      const double left = align == Align::Start    ? x
+                          : align == Align::Centre ? x + 0.5 * (t.width - w)
+                                                   : x + t.width - w;
       cairo_move_to(cr, left, y + t.ascent + t.lineHeight * static_cast<double>(i));
       cairo_show_text(cr, t.lines[i].c_str());
     }
@@ -339,14 +340,9 @@ void Canvas::marker(double x, double y, MarkerShape shape, Rgb colour, double r)
   cairo_->colour(colour);
   cairo_new_path(cr);
   switch (shape) {
-    case MarkerShape::None:
-      return;
-    case MarkerShape::Circle:
-      cairo_arc(cr, x, y, r, 0, 2 * kPi);
-      break;
-    case MarkerShape::Square:
-      cairo_rectangle(cr, x - 0.9 * r, y - 0.9 * r, 1.8 * r, 1.8 * r);
-      break;
+    case MarkerShape::None: return;
+    case MarkerShape::Circle: cairo_arc(cr, x, y, r, 0, 2 * kPi); break;
+    case MarkerShape::Square: cairo_rectangle(cr, x - 0.9 * r, y - 0.9 * r, 1.8 * r, 1.8 * r); break;
     case MarkerShape::Triangle:
       cairo_move_to(cr, x, y - 1.2 * r);
       cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r);

@@ -72,9 +72,10 @@ std::vector<std::string> readRecord(const std::string& text, std::size_t& pos, i
         value += text[i];
       }
       if (!closed) {
-        throw InputError(fmt::format("{}: {}: expected a closing quote '\"' for the field opened on this line, got "
-                                     "the end of the file",
-                                     where, name(k)));
+        throw InputError(
+            fmt::format("{}: {}: expected a closing quote '\"' for the field opened on this line, got "
+                        "the end of the file",
+                        where, name(k)));
       }
       while (i < n && blank(text[i])) ++i;
       if (!lineEnd(i) && text[i] != ',') {
@@ -89,8 +90,8 @@ std::vector<std::string> readRecord(const std::string& text, std::size_t& pos, i
       while (!lineEnd(end) && text[end] != ',') ++end;
       std::string value = trim(text.substr(i, end - i));
       if (value.find('"') != std::string::npos) {
-        throw InputError(fmt::format("{}: {}: expected a quote '\"' only around a whole field, got \"{}\"", where,
-                                     name(k), value));
+        throw InputError(
+            fmt::format("{}: {}: expected a quote '\"' only around a whole field, got \"{}\"", where, name(k), value));
       }
       fields.push_back(std::move(value));
       i = end;
@@ -114,8 +115,8 @@ double numberOf(const std::string& field, const std::string& what) {
     throw InputError(fmt::format("{}: expected a number, got \"{}\"", what, field));
   }
   if (!std::isfinite(v)) {
-    throw InputError(fmt::format("{}: expected a finite number (no nan or inf, within ±1.8e308), got \"{}\"", what,
-                                 field));
+    throw InputError(
+        fmt::format("{}: expected a finite number (no nan or inf, within ±1.8e308), got \"{}\"", what, field));
   }
   return v;
 }
@@ -142,14 +143,15 @@ CsvText parseCsvText(const std::string& text, const std::string& file) {
       t.headerLine = line;
       for (std::size_t k = 0; k < t.header.size(); ++k) {
         if (t.header[k].empty()) {
-          throw InputError(fmt::format("{}: header row: column {}: expected a column name, got an empty field", where,
-                                       k + 1));
+          throw InputError(
+              fmt::format("{}: header row: column {}: expected a column name, got an empty field", where, k + 1));
         }
         for (std::size_t j = 0; j < k; ++j) {
           if (t.header[j] == t.header[k]) {
-            throw InputError(fmt::format("{}: header row: column {}: expected a unique column name, got \"{}\" "
-                                         "again (column {})",
-                                         where, k + 1, t.header[k], j + 1));
+            throw InputError(
+                fmt::format("{}: header row: column {}: expected a unique column name, got \"{}\" "
+                            "again (column {})",
+                            where, k + 1, t.header[k], j + 1));
           }
         }
       }
@@ -163,10 +165,10 @@ CsvText parseCsvText(const std::string& text, const std::string& file) {
                                    expected, joined(t.header), fields.size(), joined(missing, ", ")));
     }
     if (fields.size() > expected) {
-      throw InputError(fmt::format("{}: expected {} comma-separated values ({}), got {}: \"{}\" after the last "
-                                   "column ({})",
-                                   where, expected, joined(t.header), fields.size(), fields[expected],
-                                   t.header.back()));
+      throw InputError(
+          fmt::format("{}: expected {} comma-separated values ({}), got {}: \"{}\" after the last "
+                      "column ({})",
+                      where, expected, joined(t.header), fields.size(), fields[expected], t.header.back()));
     }
     t.rows.push_back(std::move(fields));
     t.lineOfRow.push_back(line);
@@ -191,8 +193,8 @@ std::string CsvTable::where(std::size_t row) const { return fmt::format("{}:{}",
 CsvTable parseCsvTable(const std::string& text, const std::string& file) {
   CsvText csv = parseCsvText(text, file);
   if (csv.rows.empty()) {
-    throw InputError(fmt::format("{}: expected data rows after the header row (line {}), got none", file,
-                                 csv.headerLine));
+    throw InputError(
+        fmt::format("{}: expected data rows after the header row (line {}), got none", file, csv.headerLine));
   }
   CsvTable t;
   t.file = file;
@@ -204,8 +206,8 @@ CsvTable parseCsvTable(const std::string& text, const std::string& file) {
     std::vector<double> row;
     row.reserve(t.header.size());
     for (std::size_t k = 0; k < t.header.size(); ++k) {
-      row.push_back(numberOf(csv.rows[r][k], fmt::format("{}:{}: column {} ({})", file, t.lineOfRow[r], k + 1,
-                                                         t.header[k])));
+      row.push_back(
+          numberOf(csv.rows[r][k], fmt::format("{}:{}: column {} ({})", file, t.lineOfRow[r], k + 1, t.header[k])));
     }
     t.rows.push_back(std::move(row));
   }
@@ -229,7 +231,7 @@ std::vector<double> parseCsvNumbers(const std::string& line, const std::string& 
 }
 
 std::map<std::vector<double>, KeyedSpectra> groupByKeys(const CsvTable& t, std::size_t keyColumns,
-                                                       std::size_t valueColumns) {
+                                                        std::size_t valueColumns) {
   std::map<std::vector<double>, KeyedSpectra> groups;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::vector<double>& row = t.rows[r];

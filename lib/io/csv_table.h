@@ -66,7 +66,7 @@ struct KeyedSpectra {
   std::vector<std::vector<double>> values;  // [valueColumn][wavelength]
 };
 std::map<std::vector<double>, KeyedSpectra> groupByKeys(const CsvTable& table, std::size_t keyColumns,
-                                                       std::size_t valueColumns);
+                                                        std::size_t valueColumns);
 
 // Resolves a file named in a scene file: relative paths are relative to the scene file's folder.
 std::string resolveScenePath(const std::string& sceneFile, const std::string& path);

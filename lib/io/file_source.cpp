@@ -18,7 +18,8 @@ std::string DiskFiles::text(const std::string& path, const std::string& kind) co
 
 std::string MemoryFiles::text(const std::string& name, const std::string& kind) const {
   const auto found = texts_.find(name);
-  if (found == texts_.end()) throw InputError(fmt::format("{}: cannot open the {} file (not among the embedded files)", name, kind));
+  if (found == texts_.end())
+    throw InputError(fmt::format("{}: cannot open the {} file (not among the embedded files)", name, kind));
   return found->second;
 }
 

@@ -27,7 +27,8 @@ using Rgb8 = std::array<std::uint8_t, 3>;
 // all-zero image.
 double exposureScale(std::vector<double> values) {
   if (values.empty()) return 1;
-  const auto rank = static_cast<std::ptrdiff_t>(std::ceil(kExposurePercentile * static_cast<double>(values.size()))) - 1;
+  const auto rank =
+      static_cast<std::ptrdiff_t>(std::ceil(kExposurePercentile * static_cast<double>(values.size()))) - 1;
   std::nth_element(values.begin(), values.begin() + rank, values.end());
   const double percentile = values[static_cast<std::size_t>(rank)];
   if (percentile > 0) return 1 / percentile;
@@ -110,8 +111,7 @@ void writeImagePreviewPng(const std::string& path, const SpectralImage& image) {
     const Rgb8 c = image.surfaceSeen[p] ? rgb[p] : kPreviewMaskColour;
     words[p] = static_cast<std::uint32_t>(c[0]) << 16 | static_cast<std::uint32_t>(c[1]) << 8 | c[2];
   }
-  writePngRgb24(path, image.width, image.height, reinterpret_cast<const unsigned char*>(words.data()),
-                4 * image.width);
+  writePngRgb24(path, image.width, image.height, reinterpret_cast<const unsigned char*>(words.data()), 4 * image.width);
 }
 
 }  // namespace plenoscene

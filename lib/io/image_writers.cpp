@@ -8,7 +8,9 @@ namespace plenoscene {
 namespace {
 
 void writeEnvi(const std::string& path, const SpectralImage& image) { writeRaster(path, image, RasterFormat::Envi); }
-void writeGeoTiff(const std::string& path, const SpectralImage& image) { writeRaster(path, image, RasterFormat::GeoTiff); }
+void writeGeoTiff(const std::string& path, const SpectralImage& image) {
+  writeRaster(path, image, RasterFormat::GeoTiff);
+}
 
 }  // namespace
 

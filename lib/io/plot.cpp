@@ -69,9 +69,7 @@ LinearTicks chooseTicks(double lo, double hi, int maxTicks, bool within) {
   }
 }
 
-bool drawable(const PlotAxis& axis, double v) {
-  return std::isfinite(v) && (axis.scale == AxisScale::Linear || v > 0);
-}
+bool drawable(const PlotAxis& axis, double v) { return std::isfinite(v) && (axis.scale == AxisScale::Linear || v > 0); }
 
 // One axis' ticks and range; on a log axis lo and hi are exponents.
 struct AxisTicks {
@@ -344,7 +342,7 @@ void drawPanel(Canvas& canvas, const PlotPanel& panel, const Box& cell, std::siz
     if (w > plot.width() - 2 * inset || h > plot.height() - 2 * inset) return false;
     const double left = plot.x0 + inset, right = plot.x1 - inset - w, centreX = 0.5 * (plot.x0 + plot.x1 - w);
     const double upper = plot.y0 + inset, lower = plot.y1 - inset - h, centreY = 0.5 * (plot.y0 + plot.y1 - h);
-    const std::pair<double, double> places[] = {{right, upper}, {left, upper},    {right, lower},   {left, lower},
+    const std::pair<double, double> places[] = {{right, upper},   {left, upper},    {right, lower},   {left, lower},
                                                 {centreX, upper}, {centreX, lower}, {right, centreY}, {left, centreY}};
     for (const auto& [x, y] : places) {
       const Box candidate{x, y, x + w, y + h};
@@ -477,8 +475,8 @@ void drawPanel(Canvas& canvas, const PlotPanel& panel, const Box& cell, std::siz
   if (!legend.empty()) drawLegend(canvas, legend, drawn, legendBox);
   if (empty) {
     const bool log = panel.x.scale == AxisScale::Log || panel.y.scale == AxisScale::Log;
-    const TextLayout note = fitText(log ? "no positive values to draw" : "no values to draw", kLabelText_px,
-                                    plot.width() - 2 * kPad);
+    const TextLayout note =
+        fitText(log ? "no positive values to draw" : "no values to draw", kLabelText_px, plot.width() - 2 * kPad);
     canvas.text(note, 0.5 * (plot.x0 + plot.x1), 0.5 * (plot.y0 + plot.y1 - note.height), Align::Centre);
   }
 }
@@ -617,8 +615,7 @@ void drawColourBar(Canvas& canvas, const ColourBar& bar, const Box& area) {
   for (std::size_t i = 0; i < ticks.major.size(); ++i) {
     const double y = strip.y1 - (ticks.major[i] - bar.lo) / range * strip.height();
     canvas.line(strip.x1, y, strip.x1 + kTick, y, kBlack, 1);
-    canvas.text(fitText(ticks.labels[i], kTickText_px, 1e9), strip.x1 + kTick + 3, y - 0.5 * lineHeight,
-                Align::Start);
+    canvas.text(fitText(ticks.labels[i], kTickText_px, 1e9), strip.x1 + kTick + 3, y - 0.5 * lineHeight, Align::Start);
   }
 }
 

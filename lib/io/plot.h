@@ -69,18 +69,18 @@ enum class AxisScale { Linear, Log };
 struct PlotAxis {
   std::string label = {};  // the quantity and its unit, e.g. "wall time (s)"
   AxisScale scale = AxisScale::Linear;
-  bool includeZero = false;  // linear: the range reaches 0
+  bool includeZero = false;                               // linear: the range reaches 0
   double min = std::numeric_limits<double>::quiet_NaN();  // a fixed end where finite
   double max = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> ticks = {};  // linear: fixed major ticks instead of nice numbers
 };
 
 struct PlotSeries {
-  std::string name = {};                          // its legend entry; none when empty
+  std::string name = {};                               // its legend entry; none when empty
   std::vector<std::pair<double, double>> points = {};  // (x, y) in this order; a point that cannot be
-                                                  // drawn (not finite, ≤ 0 on a log axis) leaves a gap
-  std::optional<Rgb> colour = std::nullopt;       // default: paletteColour(index of the series)
-  bool joined = true;                             // a line through the points
+                                                       // drawn (not finite, ≤ 0 on a log axis) leaves a gap
+  std::optional<Rgb> colour = std::nullopt;            // default: paletteColour(index of the series)
+  bool joined = true;                                  // a line through the points
   Dash dash = Dash::Solid;
   double lineWidth_px = 2;
   std::optional<MarkerShape> marker = std::nullopt;  // default: a shape per series for up to 40 points, none beyond

@@ -119,7 +119,8 @@ void describeBands(GDALDataset& dataset, const SpectralGrid& grid) {
 void setGeoReference(GDALDataset& dataset, const GeoReference& geo, const std::string& wkt,
                      const GdalErrorScope& errors, const std::string& path) {
   double transform[6] = {geo.left_m, geo.pixelWidth_m, 0, geo.top_m, 0, -geo.pixelHeight_m};
-  if (dataset.SetGeoTransform(transform) != CE_None || (!wkt.empty() && dataset.SetProjection(wkt.c_str()) != CE_None)) {
+  if (dataset.SetGeoTransform(transform) != CE_None ||
+      (!wkt.empty() && dataset.SetProjection(wkt.c_str()) != CE_None)) {
     throw std::runtime_error("cannot write the geo-reference of " + path + ": " + errors.lastMessage());
   }
 }

@@ -11,15 +11,15 @@ namespace plenoscene {
 
 void checkSpectralImage(const SpectralImage& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.channels() == 0) {
-    throw std::invalid_argument(fmt::format("cannot write {}: the image is {} × {} pixels with {} channels",
-                                            path, image.width, image.height, image.channels()));
+    throw std::invalid_argument(fmt::format("cannot write {}: the image is {} × {} pixels with {} channels", path,
+                                            image.width, image.height, image.channels()));
   }
   const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   if (image.radiance.size() != pixels * image.channels() || image.surfaceSeen.size() != pixels) {
     throw std::invalid_argument(fmt::format(
         "cannot write {}: a {} × {} image with {} channels needs {} radiance values and {} mask values, got {} and {}",
-        path, image.width, image.height, image.channels(), pixels * image.channels(), pixels,
-        image.radiance.size(), image.surfaceSeen.size()));
+        path, image.width, image.height, image.channels(), pixels * image.channels(), pixels, image.radiance.size(),
+        image.surfaceSeen.size()));
   }
   for (std::size_t i = 0; i < image.radiance.size(); ++i) {
     if (std::isfinite(image.radiance[i])) continue;

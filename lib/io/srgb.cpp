@@ -7,10 +7,12 @@ namespace plenoscene {
 
 LinearRgb linearSrgbFromXyz(const Xyz& xyz) {
   // IEC 61966-2-1:1999, equation (8) (XYZ with Y of white = 1).
-  static constexpr double kRgbFromXyz[3][3] = {
-      {3.2406, -1.5372, -0.4986}, {-0.9689, 1.8758, 0.0415}, {0.0557, -0.2040, 1.0570}};
+  static constexpr double kRgbFromXyz[3][3] = {{3.2406, -1.5372, -0.4986},
+                                               {-0.9689, 1.8758, 0.0415},
+                                               {0.0557, -0.2040, 1.0570}};
   LinearRgb rgb{};
-  for (int i = 0; i < 3; ++i) rgb[i] = kRgbFromXyz[i][0] * xyz[0] + kRgbFromXyz[i][1] * xyz[1] + kRgbFromXyz[i][2] * xyz[2];
+  for (int i = 0; i < 3; ++i)
+    rgb[i] = kRgbFromXyz[i][0] * xyz[0] + kRgbFromXyz[i][1] * xyz[1] + kRgbFromXyz[i][2] * xyz[2];
   return rgb;
 }
 

@@ -17,8 +17,8 @@ StagingFolder::StagingFolder(const std::string& finalPath) {
   std::error_code error;
   fs::remove_all(staging_, error);  // left over from an earlier run of a process with this id
   if (!fs::create_directory(staging_, error)) {
-    throw std::runtime_error("cannot write " + finalPath + ": cannot create the folder " + staging_.string() +
-                             ": " + (error ? error.message() : "it exists"));
+    throw std::runtime_error("cannot write " + finalPath + ": cannot create the folder " + staging_.string() + ": " +
+                             (error ? error.message() : "it exists"));
   }
 }
 

@@ -145,9 +145,9 @@ struct AdaptiveSkyIntegrator::Impl {
       : scene(scene_), tracer(tracer_), sky(scene_.atmosphere->sky()) {
     if (settings.zenithCells < 1 || settings.azimuthCells < 1 || settings.maxDepth < 0 || settings.maxDepth > 20 ||
         settings.edgeSteps < 0 || settings.edgeSteps > 30) {
-      throw InputError(fmt::format(
-          "adaptive sky rule: expected cells >= 1, a depth in [0, 20] and edge steps in [0, 30], got {}",
-          settings.description()));
+      throw InputError(
+          fmt::format("adaptive sky rule: expected cells >= 1, a depth in [0, 20] and edge steps in [0, 30], got {}",
+                      settings.description()));
     }
     rings = std::size_t(settings.zenithCells), sectors = std::size_t(settings.azimuthCells);
     depth = shift = settings.maxDepth;
@@ -271,14 +271,10 @@ struct AdaptiveSkyIntegrator::Impl {
   };
   static SideStart sideOf(const Cell& leaf, int k) {
     switch (k) {
-      case 0:
-        return {leaf.a, leaf.b, false};
-      case 1:
-        return {leaf.a + 1, leaf.b, true};
-      case 2:
-        return {leaf.a, leaf.b + 1, false};
-      default:
-        return {leaf.a, leaf.b, true};
+      case 0: return {leaf.a, leaf.b, false};
+      case 1: return {leaf.a + 1, leaf.b, true};
+      case 2: return {leaf.a, leaf.b + 1, false};
+      default: return {leaf.a, leaf.b, true};
     }
   }
   std::array<std::int8_t, 4> cornersOf(const Cell& leaf) {  // counter-clockwise from (a, b)

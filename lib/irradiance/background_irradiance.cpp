@@ -76,7 +76,8 @@ class SourceRadiance {
       isotropicRadiance_.emplace_back("L", "W m-2 sr-1 nm-1", scene.grid, facets.size());
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 4096), [&](const auto& range) {
         for (std::size_t s = range.begin(); s != range.end(); ++s) {
-          if (isotropicMaterial_[facets.material[s]]) evaluate(k, static_cast<std::uint32_t>(s), Vec3d(0, 0, 1), isotropicRadiance_[k].row(s));
+          if (isotropicMaterial_[facets.material[s]])
+            evaluate(k, static_cast<std::uint32_t>(s), Vec3d(0, 0, 1), isotropicRadiance_[k].row(s));
         }
       });
     }
@@ -88,7 +89,8 @@ class SourceRadiance {
     const FacetTable& facets = scene_.facets;
     if (isotropicMaterial_[facets.material[s]]) return isotropicRadiance_[k].row(s);
     const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
-    evaluate(k, s, frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized()), L);  // (8)
+    evaluate(k, s, frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized()),
+             L);  // (8)
     return L;
   }
 
@@ -201,8 +203,10 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   const EffectMode further = scene.effects.furtherBounces;
   const int limit = settings.bounces > 0 ? settings.bounces : (further == EffectMode::Off ? 1 : settings.maxBounces);
   // Ping-pong buffers: bounce n reads the irradiance of bounce n − 1 and writes its own.
-  SpectralField buffers[4] = {{"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n},
-                              {"sun", unit, scene.grid, n}, {"sky", unit, scene.grid, n}};
+  SpectralField buffers[4] = {{"sun", unit, scene.grid, n},
+                              {"sky", unit, scene.grid, n},
+                              {"sun", unit, scene.grid, n},
+                              {"sky", unit, scene.grid, n}};
   const SpectralField* previousSun = &E_dir;
   const SpectralField* previousSky = &E_sky;
   for (int bounce = 1; bounce <= limit; ++bounce) {
@@ -229,9 +233,9 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   addInto(r.E_bkg, r.E_bkg_sky);
   StageStats bounces;
   bounces.name = "background bounces";
-  bounces.method = settings.bounces > 0 ? std::to_string(settings.bounces) + " bounce(s)"
-                                        : "further bounces " + nameOf(further) + ", tolerance " +
-                                              std::to_string(settings.tolerance);
+  bounces.method = settings.bounces > 0
+                       ? std::to_string(settings.bounces) + " bounce(s)"
+                       : "further bounces " + nameOf(further) + ", tolerance " + std::to_string(settings.tolerance);
   bounces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bounces.cpuSeconds = processCpuSeconds() - bouncesCpu0;
   bounces.residentMiB = residentMemory_MiB();

@@ -17,9 +17,9 @@
 namespace plenoscene {
 
 struct BackgroundResult {
-  SpectralField E_bkg_sun;  // sun via background, all bounces
-  SpectralField E_bkg_sky;  // sky via background, all bounces
-  SpectralField E_bkg;      // (12): their sum
+  SpectralField E_bkg_sun;     // sun via background, all bounces
+  SpectralField E_bkg_sky;     // sky via background, all bounces
+  SpectralField E_bkg;         // (12): their sum
   SpectralField E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant); zero for exact
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in
@@ -28,7 +28,7 @@ struct BackgroundResult {
   bool skyViaBackground = false;      // the sky part of (6) was propagated
   EffectBound skyViaBackgroundBound;  // what it adds at most, relative to E_dir + E_sky
   EffectBound furtherBouncesBound;    // what the bounces not done add at most, relative to E_in
-  TransportMatrix transport;  // kept: the outgoing radiance (13) weights each entry by the BRF
+  TransportMatrix transport;          // kept: the outgoing radiance (13) weights each entry by the BRF
   std::size_t matrixEntries = 0;
   std::size_t matrixBytes = 0;
   std::vector<StageStats> stages;

@@ -89,7 +89,8 @@ void BounceBounds::rowSums(const std::vector<double>& F, const SpectralField* X,
 
 std::vector<double> BounceBounds::largestPerChannel(const std::vector<float>& perRow) const {
   std::vector<double> largest(channels_, 0.0);
-  for (std::size_t i = 0; i < perRow.size(); ++i) largest[i % channels_] = std::max<double>(largest[i % channels_], perRow[i]);
+  for (std::size_t i = 0; i < perRow.size(); ++i)
+    largest[i % channels_] = std::max<double>(largest[i % channels_], perRow[i]);
   return largest;
 }
 
@@ -125,7 +126,8 @@ EffectBound BounceBounds::furtherBounces(const SpectralField& latestSun, const S
       tbb::blocked_range<std::size_t>(0, latestSun.facetCount, 1024), Largest(channels_, 0.0),
       [&](const auto& range, Largest m) {
         for (std::size_t t = range.begin(); t != range.end(); ++t) {
-          for (std::size_t c = 0; c < channels_; ++c) m[c] = std::max(m[c], double(latestSun.at(t, c)) + latestSky.at(t, c));
+          for (std::size_t c = 0; c < channels_; ++c)
+            m[c] = std::max(m[c], double(latestSun.at(t, c)) + latestSky.at(t, c));
         }
         return m;
       },

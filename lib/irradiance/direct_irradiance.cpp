@@ -71,7 +71,7 @@ void computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, WorkRa
   const FacetTable& facets = scene.facets;
   stats.name = "direct";
   stats.method = shadowRayFacets ? "one shadow ray per listed facet facing the sun (rtcOccluded16)"
-                                  : "one shadow ray per facet facing the sun (rtcOccluded16)";
+                                 : "one shadow ray per facet facing the sun (rtcOccluded16)";
   if (scene.sun.zenith_rad >= kPi / 2) {  // sun at or below the horizon: no direct beam
     for (std::size_t f = work.begin; f < work.end; ++f) std::fill_n(E_dir.row(f), E_dir.channels(), 0.f);
     stats.raysSkipped = work.size();
@@ -88,11 +88,12 @@ void computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, WorkRa
   for (std::size_t f = work.begin; f < work.end; ++f) std::fill_n(E_dir.row(f), E_dir.channels(), 0.f);
   lightFacetsFacingTheSun(facets, work, towardSun, beam, E_dir);
   if (shadowRayFacets) {
-    stats.rays = shadeBlockedFacets(facets, work, tracer, towardSun, shadowRayFacets->size(),
-                                    [&](std::size_t i) { return (*shadowRayFacets)[i]; }, E_dir);
+    stats.rays = shadeBlockedFacets(
+        facets, work, tracer, towardSun, shadowRayFacets->size(), [&](std::size_t i) { return (*shadowRayFacets)[i]; },
+        E_dir);
   } else {
-    stats.rays = shadeBlockedFacets(facets, work, tracer, towardSun, work.size(),
-                                    [&](std::size_t i) { return work.begin + i; }, E_dir);
+    stats.rays = shadeBlockedFacets(
+        facets, work, tracer, towardSun, work.size(), [&](std::size_t i) { return work.begin + i; }, E_dir);
   }
   stats.raysSkipped = work.size() - stats.rays;
   stats.seconds = secondsSince(start);

@@ -3,8 +3,8 @@
 #include "core/error.h"
 #include "core/huge_page_allocator.h"
 #include "core/progress.h"
-#include "irradiance/form_factor.h"
 #include "core/units.h"
+#include "irradiance/form_factor.h"
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -86,7 +86,8 @@ TransportMatrix buildExactTransport(const Scene& scene, const RayTracer& tracer,
   const FacetTable& facets = scene.facets;
   const std::size_t n = facets.size();
   stats.name = "background transport (exact)";
-  stats.method = fmt::format("pair sum, one ray per facing pair, contour form factor within {} sqrt(s)", nearFieldRatio);
+  stats.method =
+      fmt::format("pair sum, one ray per facing pair, contour form factor within {} sqrt(s)", nearFieldRatio);
   tbb::enumerable_thread_specific<EntryBlocks> entries;
   tbb::enumerable_thread_specific<std::uint64_t> rays(0), culled(0);
   const WorkRange work = pairs.clippedTo(n);

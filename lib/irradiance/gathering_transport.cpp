@@ -37,7 +37,9 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
     std::vector<std::int32_t> hits;
     FilteredRays filtered;
   };
-  tbb::enumerable_thread_specific<Scratch> scratch([&] { return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K), {}}; });
+  tbb::enumerable_thread_specific<Scratch> scratch([&] {
+    return Scratch{std::vector<Vec3f>(K), std::vector<std::int32_t>(K), {}};
+  });
   tbb::enumerable_thread_specific<std::uint64_t> rays(0);
   Progress progress("background rays", work.size(), showProgress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& range) {
@@ -56,7 +58,8 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
         for (int k = 0; k < K; ++k) {
           // A facet seen from behind sends nothing (facets emit from their front side).
           const std::int32_t hit = s.hits[k];
-          if (hit >= 0 && (facets.normal[hit] ^ s.directions[k]) < 0) sources.push_back(static_cast<std::uint32_t>(hit));
+          if (hit >= 0 && (facets.normal[hit] ^ s.directions[k]) < 0)
+            sources.push_back(static_cast<std::uint32_t>(hit));
         }
         matrix.rowStart[t + 1] = sources.size() - before;
       }
@@ -72,9 +75,10 @@ TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tra
   });
   matrix.uniformWeight = static_cast<float>(kPi / K);
   stats.rays = rays.combine(std::plus<>());
-  const auto validTargets = static_cast<std::uint64_t>(
-      std::count_if(facets.valid.begin() + static_cast<std::ptrdiff_t>(work.begin),
-                 facets.valid.begin() + static_cast<std::ptrdiff_t>(work.end), [](std::uint8_t v) { return v != 0; }));
+  const auto validTargets =
+      static_cast<std::uint64_t>(std::count_if(facets.valid.begin() + static_cast<std::ptrdiff_t>(work.begin),
+                                               facets.valid.begin() + static_cast<std::ptrdiff_t>(work.end),
+                                               [](std::uint8_t v) { return v != 0; }));
   stats.raysSkipped = validTargets * K - stats.rays;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return matrix;

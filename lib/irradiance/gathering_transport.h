@@ -22,7 +22,6 @@ namespace plenoscene {
 // traced in one.
 TransportMatrix buildGatheringTransport(const Scene& scene, const RayTracer& tracer, int raysPerFacet,
                                         std::uint64_t seed, StageStats& stats, bool showProgress,
-                                        const RayFilter* filter = nullptr,
-                                        WorkRange targets = WorkRange::everything());
+                                        const RayFilter* filter = nullptr, WorkRange targets = WorkRange::everything());
 
 }  // namespace plenoscene

@@ -26,9 +26,9 @@ struct FacetScratch {
 
 }  // namespace
 
-void computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature,
-                          WorkRange work, const RayFilter* filter, SpectralField& E_sky, SkyVisibility* visibility,
-                          StageStats& stats, bool showProgress) {
+void computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const SkyQuadrature& quadrature, WorkRange work,
+                          const RayFilter* filter, SpectralField& E_sky, SkyVisibility* visibility, StageStats& stats,
+                          bool showProgress) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const SkyRadiance& sky = scene.atmosphere->sky();
@@ -36,11 +36,10 @@ void computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const Sky
   stats.method = fmt::format("{} {} x periodic {} ({} directions), rtcOccluded16", nameOf(scene.sky.zenithRule),
                              scene.sky.zenithSamples, scene.sky.azimuthSamples, quadrature.size());
 
-  tbb::enumerable_thread_specific<FacetScratch> scratch(
-      [&] {
-        return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()),
-                            sky.makeAccumulator(), FilteredRays{}};
-      });
+  tbb::enumerable_thread_specific<FacetScratch> scratch([&] {
+    return FacetScratch{FacetSkyRays(quadrature.size()), std::vector<std::uint8_t>(quadrature.size()),
+                        sky.makeAccumulator(), FilteredRays{}};
+  });
   tbb::combinable<std::uint64_t> rays([] { return std::uint64_t{0}; });
   tbb::combinable<std::uint64_t> validFacets([] { return std::uint64_t{0}; });
   Progress progress("sky", work.size(), showProgress);
@@ -57,7 +56,8 @@ void computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, const Sky
       const std::size_t n = s.rays.fill(quadrature, sky, facets.normal[f]);
       rays.local() += occludedFromFacet(tracer, filter, f, rayOriginAbove(facets, f), s.rays.directions.data(), n,
                                         std::numeric_limits<float>::infinity(), s.occluded.data(), s.filtered);
-      s.accumulator->addVisible(s.rays.directions_d.data(), s.rays.weights.data(), s.occluded.data(), n);  // V·Ls·cos θ dω, (4)
+      s.accumulator->addVisible(s.rays.directions_d.data(), s.rays.weights.data(), s.occluded.data(),
+                                n);  // V·Ls·cos θ dω, (4)
       if (visibility) {
         for (std::size_t k = 0; k < n; ++k) {
           if (!s.occluded[k]) visibility->set(f, s.rays.node[k]);
@@ -77,8 +77,8 @@ SpectralField computeSkyIrradiance(const Scene& scene, const RayTracer& tracer, 
                                    const RayFilter* filter) {
   SpectralField E_sky("E_sky", "W m-2 nm-1", scene.grid, scene.facets.size());
   if (visibility) visibility->resize(scene.facets.size(), quadrature.size());
-  computeSkyIrradiance(scene, tracer, quadrature, WorkRange::all(scene.facets.size()), filter, E_sky, visibility,
-                       stats, showProgress);
+  computeSkyIrradiance(scene, tracer, quadrature, WorkRange::all(scene.facets.size()), filter, E_sky, visibility, stats,
+                       showProgress);
   return E_sky;
 }
 

@@ -13,8 +13,8 @@
 namespace plenoscene {
 
 struct SkyQuadrature {
-  std::vector<Vec3d> localDirections;  // in the facet frame (z = normal)
-  std::vector<double> weights;         // sr, cosine-weighted
+  std::vector<Vec3d> localDirections;   // in the facet frame (z = normal)
+  std::vector<double> weights;          // sr, cosine-weighted
   std::vector<double> zenithNodes_rad;  // node k = zenith index · azimuthCount + azimuth index
   int azimuthCount = 0;
 

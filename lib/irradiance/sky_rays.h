@@ -12,10 +12,10 @@
 namespace plenoscene {
 
 struct FacetSkyRays {
-  std::vector<Vec3d> directions_d;    // world, unit
-  std::vector<Vec3f> directions;      // the same in float, for the tracer
-  std::vector<double> weights;        // sr, cosine-weighted
-  std::vector<std::uint32_t> node;    // quadrature node of each direction
+  std::vector<Vec3d> directions_d;  // world, unit
+  std::vector<Vec3f> directions;    // the same in float, for the tracer
+  std::vector<double> weights;      // sr, cosine-weighted
+  std::vector<std::uint32_t> node;  // quadrature node of each direction
   std::size_t count = 0;
 
   explicit FacetSkyRays(std::size_t nodes) : directions_d(nodes), directions(nodes), weights(nodes), node(nodes) {}

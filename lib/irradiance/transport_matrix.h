@@ -21,13 +21,14 @@ struct TransportMatrix {
   // them through weightOf().
   std::vector<float, HugePageAllocator<float>> entryWeight;
   float uniformWeight = 0;
-  int samplesPerRow = 0;                // gathering: K, so that each row's standard error can be estimated; 0: exact
+  int samplesPerRow = 0;  // gathering: K, so that each row's standard error can be estimated; 0: exact
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
   std::size_t entries() const { return source.size(); }
   float weightOf(std::uint64_t entry) const { return entryWeight.empty() ? uniformWeight : entryWeight[entry]; }
   std::size_t bytes() const {
-    return rowStart.size() * sizeof(std::uint64_t) + source.size() * sizeof(std::uint32_t) + entryWeight.size() * sizeof(float);
+    return rowStart.size() * sizeof(std::uint64_t) + source.size() * sizeof(std::uint32_t) +
+           entryWeight.size() * sizeof(float);
   }
 };
 

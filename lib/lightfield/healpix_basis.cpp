@@ -34,7 +34,8 @@ HealpixBasis::~HealpixBasis() = default;
 void HealpixBasis::fit(const float* values, std::size_t channels, const float* weights, float* coefficients) const {
   const std::size_t n = directions_.size();
   for (std::size_t p = 0; p < n; ++p) {
-    for (std::size_t c = 0; c < channels; ++c) coefficients[c * n + p] = weights[p] > 0 ? values[p * channels + c] : 0.f;
+    for (std::size_t c = 0; c < channels; ++c)
+      coefficients[c * n + p] = weights[p] > 0 ? values[p * channels + c] : 0.f;
   }
 }
 

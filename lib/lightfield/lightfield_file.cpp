@@ -170,33 +170,32 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
   // ACTIVE_MASK (OpenVDB's default, which setCompression replaces) writes only the active
   // values of each leaf: without it every leaf's 512 values went to Blosc and the default
   // scene's store was 2 500 bytes per voxel instead of a few hundred.
-  GridFileWriter out(file.temporaryPath(), openvdb::io::COMPRESS_ACTIVE_MASK |
-                                               (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
-                                                                                            : openvdb::io::COMPRESS_ZIP));
+  GridFileWriter out(file.temporaryPath(),
+                     openvdb::io::COMPRESS_ACTIVE_MASK |
+                         (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
+                                                                      : openvdb::io::COMPRESS_ZIP));
   out.begin(fileMetadata(lobes, d), static_cast<std::int32_t>(grids));
   // Grids are filled and serialised in parallel and appended in order; a few in flight per
   // thread bound the memory.
   std::size_t next = 0;
   tbb::parallel_pipeline(
       2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
-      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                          [&](tbb::flow_control& control) {
-                                            if (next == grids) control.stop();
-                                            return next++;
-                                          }) &
-          tbb::make_filter<std::size_t, GridChunk>(tbb::filter_mode::parallel,
-                                                   [&](std::size_t g) {
-                                                     const GridContent content = contentOf(g, lobes, d);
-                                                     ReusedGrid& r = reused.local();
-                                                     for (std::size_t v = 0; v < V; ++v) {
-                                                       r.leaf[v]->setValueOnly(r.offset[v], content.values[v * content.stride]);
-                                                     }
-                                                     r.grid->setName(content.name);
-                                                     r.grid->insertMeta("unit", openvdb::StringMetadata(content.unit));
-                                                     r.grid->setSaveFloatAsHalf(content.half);
-                                                     return out.serialise(r.grid);
-                                                   }) &
-          tbb::make_filter<GridChunk, void>(tbb::filter_mode::serial_in_order, [&](GridChunk chunk) { out.append(chunk); }));
+      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& control) {
+        if (next == grids) control.stop();
+        return next++;
+      }) & tbb::make_filter<std::size_t, GridChunk>(tbb::filter_mode::parallel, [&](std::size_t g) {
+        const GridContent content = contentOf(g, lobes, d);
+        ReusedGrid& r = reused.local();
+        for (std::size_t v = 0; v < V; ++v) {
+          r.leaf[v]->setValueOnly(r.offset[v], content.values[v * content.stride]);
+        }
+        r.grid->setName(content.name);
+        r.grid->insertMeta("unit", openvdb::StringMetadata(content.unit));
+        r.grid->setSaveFloatAsHalf(content.half);
+        return out.serialise(r.grid);
+      }) & tbb::make_filter<GridChunk, void>(tbb::filter_mode::serial_in_order, [&](GridChunk chunk) {
+        out.append(chunk);
+      }));
   out.end(file.temporaryPath());
   file.commit();
 }

@@ -128,13 +128,15 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     if (!meta->getMetadata<openvdb::Int32Metadata>("plenoscene_format_version")) {
       std::string names;
       for (const auto& g : *all) names += (names.empty() ? "" : ", ") + g->getName();
-      throw InputError(fmt::format("{}: an OpenVDB file, but not a plenoscene light-field store (no "
-                                   "plenoscene_format_version metadata; grids: {})",
-                                   path, names.empty() ? "none" : names));
+      throw InputError(
+          fmt::format("{}: an OpenVDB file, but not a plenoscene light-field store (no "
+                      "plenoscene_format_version metadata; grids: {})",
+                      path, names.empty() ? "none" : names));
     }
     const int version = metaValue<int>(*meta, "plenoscene_format_version", path);
     store.formatVersion_ = version;
-    if (const auto writer = meta->getMetadata<openvdb::StringMetadata>("plenoscene_version")) store.writtenBy_ = writer->value();
+    if (const auto writer = meta->getMetadata<openvdb::StringMetadata>("plenoscene_version"))
+      store.writtenBy_ = writer->value();
     if (version > kStoreFormatVersion) {
       throw InputError(fmt::format("{}: store format version {} is newer than this plenoscene reads ({})", path,
                                    version, kStoreFormatVersion));
@@ -143,7 +145,8 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     const std::vector<double> wavelengths = numbersOf(*meta, "wavelengths_nm", path);
     const std::vector<double> fwhm = numbersOf(*meta, "fwhm_nm", path);
     std::vector<SpectralChannel> channels;
-    for (std::size_t c = 0; c < wavelengths.size(); ++c) channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
+    for (std::size_t c = 0; c < wavelengths.size(); ++c)
+      channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
     d.grid = SpectralGrid(channels);
     d.basis = metaValue<std::string>(*meta, "basis", path);
     d.order = metaValue<int>(*meta, "order", path);
@@ -153,7 +156,8 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     d.sunZenith_deg = metaValue<double>(*meta, "sun_zenith_deg", path);
     d.sunAzimuth_deg = metaValue<double>(*meta, "sun_azimuth_deg", path);
     d.atmosphere = metaValue<std::string>(*meta, "atmosphere", path);
-    if (version >= 2) d.atmosphereModel = nlohmann::json::parse(metaValue<std::string>(*meta, "atmosphere_model", path));
+    if (version >= 2)
+      d.atmosphereModel = nlohmann::json::parse(metaValue<std::string>(*meta, "atmosphere_model", path));
     d.settings = nlohmann::json::parse(metaValue<std::string>(*meta, "settings", path));
     store.voxelSize_m_ = metaValue<double>(*meta, "voxel_size_m", path);
     store.basis_ = makeLobeBasis(d.basis, d.order);

@@ -30,8 +30,8 @@ class LightFieldStore {
   const LobeBasis& basis() const { return *basis_; }
   double voxelSize_m() const { return voxelSize_m_; }
   std::size_t activeVoxels() const;
-  int formatVersion() const { return formatVersion_; }             // plenoscene_format_version of the file
-  const std::string& writtenBy() const { return writtenBy_; }      // plenoscene_version that wrote it
+  int formatVersion() const { return formatVersion_; }         // plenoscene_format_version of the file
+  const std::string& writtenBy() const { return writtenBy_; }  // plenoscene_version that wrote it
 
   // The file's grids in the order they are read: surface_area, A_<k>, L_<label>_<k>.
   struct GridSummary {

@@ -258,4 +258,3 @@ void SphericalHarmonicsBasis::formToward(const Vec3d& d, LobeForm& form) const {
 }
 
 }  // namespace plenoscene
-

@@ -116,30 +116,31 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
     return PathGeometry{surface, rays.sensorFor(ray, surface)};
   };
   start = Clock::now();
-  const PathTermTable table(atmosphere, Vec3d(0, 0, store.description().origin_m.z), surfaceRays.size(),
-                            [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels,
-                            query.pathTolerance);
+  const PathTermTable table(
+      atmosphere, Vec3d(0, 0, store.description().origin_m.z), surfaceRays.size(),
+      [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels, query.pathTolerance);
   times.pathTable_s = secondsSince(start);
   times.pathTable = table.quality();
   start = Clock::now();
   tbb::enumerable_thread_specific<std::vector<double>> terms([&] { return std::vector<double>(2 * C); });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, surfaceRays.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<double>& t = terms.local();
-    for (std::size_t k = r.begin(); k < r.end(); ++k) {
-      const std::size_t i = surfaceRays[k];
-      const PathGeometry path = pathOf(i);
-      table.at(path, t.data(), t.data() + C);
-      out.distance_m[i] = (path.sensor_m - path.surface_m).length();
-      float* L = &out.L_sensor[i * C];
-      for (std::size_t c = 0; c < C; ++c) {
-        L[c] = static_cast<float>(L[c] * t[c] + t[C + c]);  // (14)
-        if (keepParts) {
-          out.tau_u[i * C + c] = static_cast<float>(t[c]);
-          out.L_path[i * C + c] = static_cast<float>(t[C + c]);
-        }
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, surfaceRays.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<double>& t = terms.local();
+                      for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                        const std::size_t i = surfaceRays[k];
+                        const PathGeometry path = pathOf(i);
+                        table.at(path, t.data(), t.data() + C);
+                        out.distance_m[i] = (path.sensor_m - path.surface_m).length();
+                        float* L = &out.L_sensor[i * C];
+                        for (std::size_t c = 0; c < C; ++c) {
+                          L[c] = static_cast<float>(L[c] * t[c] + t[C + c]);  // (14)
+                          if (keepParts) {
+                            out.tau_u[i * C + c] = static_cast<float>(t[c]);
+                            out.L_path[i * C + c] = static_cast<float>(t[C + c]);
+                          }
+                        }
+                      }
+                    });
   times.pathTerms_s = secondsSince(start);
   return times;
 }

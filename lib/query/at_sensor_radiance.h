@@ -11,9 +11,9 @@
 #pragma once
 
 #include "atmosphere/atmosphere.h"
+#include "lightfield/lightfield_store.h"
 #include "query/path_term_table.h"
 #include "query/ray_set.h"
-#include "lightfield/lightfield_store.h"
 
 #include <cstdint>
 #include <vector>
@@ -38,10 +38,10 @@ enum class Seen : std::uint8_t {
 
 // Per ray; arrays of rays × channels are [ray · channels + channel].
 struct RayRadiance {
-  std::vector<float> L_sensor;          // W m-2 sr-1 nm-1
+  std::vector<float> L_sensor;           // W m-2 sr-1 nm-1
   std::vector<float> Lo, tau_u, L_path;  // filled only with keepParts
   std::vector<Seen> seen;
-  std::vector<double> distance_m;       // sensor to the surface point (0 without a surface)
+  std::vector<double> distance_m;                  // sensor to the surface point (0 without a surface)
   std::vector<LightFieldStore::VoxelCoord> voxel;  // the surface voxel ({0, 0, 0} without one)
 };
 

@@ -6,8 +6,8 @@
 #pragma once
 
 #include "io/spectral_image.h"
-#include "query/ray_set.h"
 #include "lightfield/lightfield_store.h"
+#include "query/ray_set.h"
 
 #include <memory>
 #include <optional>

@@ -22,7 +22,8 @@ OrthographicCamera::OrthographicCamera(const OrthographicSettings& s, double mar
   }
   const double columns = std::ceil((s.east_m - s.west_m) / s.groundSampleDistance_m - 1e-9);
   const double rows = std::ceil((s.north_m - s.south_m) / s.groundSampleDistance_m - 1e-9);
-  if (columns * rows > 1e9) throw InputError(fmt::format("orthographic camera: {} × {} pixels is too many", columns, rows));
+  if (columns * rows > 1e9)
+    throw InputError(fmt::format("orthographic camera: {} × {} pixels is too many", columns, rows));
   width_ = static_cast<std::size_t>(columns);
   height_ = static_cast<std::size_t>(rows);
   toSensor_ = directionFromAngles(s.viewZenith_rad, s.viewAzimuth_rad);
@@ -81,7 +82,8 @@ CameraFile readOrthographicCamera(const JsonReader& r, const LightFieldStore& st
     s.sensorAltitude_m = r.number("sensor_altitude_m") - origin.z;
     const double top = store.upperCorner_m().z;
     if (s.sensorAltitude_m < top) {
-      r.fail("sensor_altitude_m", fmt::format("an altitude above the store's highest surface (z ≥ {:.6g} m)", top + origin.z));
+      r.fail("sensor_altitude_m",
+             fmt::format("an altitude above the store's highest surface (z ≥ {:.6g} m)", top + origin.z));
     }
   }
   r.finish();

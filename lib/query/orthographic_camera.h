@@ -16,7 +16,7 @@ namespace plenoscene {
 class JsonReader;
 
 struct OrthographicSettings {
-  double viewZenith_rad = 0, viewAzimuth_rad = 0;  // toward the sensor; zenith < 89°
+  double viewZenith_rad = 0, viewAzimuth_rad = 0;           // toward the sensor; zenith < 89°
   double west_m = 0, south_m = 0, east_m = 0, north_m = 0;  // footprint, local frame
   double groundZ_m = 0;                                     // local z of the footprint's plane
   double groundSampleDistance_m = 1;

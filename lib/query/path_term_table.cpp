@@ -122,7 +122,8 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
           for (int k = 0; k < 4; ++k) acc.lo[k] = std::min(acc.lo[k], c[k]), acc.hi[k] = std::max(acc.hi[k], c[k]);
           acc.x0 = std::min(acc.x0, p.surface_m.x), acc.x1 = std::max(acc.x1, p.surface_m.x);
           acc.y0 = std::min(acc.y0, p.surface_m.y), acc.y1 = std::max(acc.y1, p.surface_m.y);
-          acc.surfaceZ0 = std::min(acc.surfaceZ0, p.surface_m.z), acc.surfaceZ1 = std::max(acc.surfaceZ1, p.surface_m.z);
+          acc.surfaceZ0 = std::min(acc.surfaceZ0, p.surface_m.z),
+          acc.surfaceZ1 = std::max(acc.surfaceZ1, p.surface_m.z);
           acc.sensorZ0 = std::min(acc.sensorZ0, p.sensor_m.z), acc.sensorZ1 = std::max(acc.sensorZ1, p.sensor_m.z);
           ++acc.paths;
         }
@@ -173,7 +174,8 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     work.run([&, k] { resolved[k] = resolveAxis(atmosphere, k, tolerance / 4, resolveCalls[k]); });
   }
   tbb::parallel_for(std::size_t{0}, checks.size(), [&](std::size_t i) {
-    const PathTerms terms = atmosphere.path(checks[i].surface_m + localToWorld_m_, checks[i].sensor_m + localToWorld_m_);
+    const PathTerms terms =
+        atmosphere.path(checks[i].surface_m + localToWorld_m_, checks[i].sensor_m + localToWorld_m_);
     for (std::size_t c = 0; c < C; ++c) {
       directTau[i * C + c] = terms.transmittance[channels_[c]];
       directL[i * C + c] = terms.radiance[channels_[c]];
@@ -322,7 +324,8 @@ int PathTermTable::resolveAxis(const Atmosphere& atmosphere, int k, double toler
     for (int line = 0; line < kLines; ++line) {  // interleave: node j of m is node j/2 of n for even j
       std::vector<double> merged(static_cast<std::size_t>(m) * Q);
       for (int j = 0; j < m; ++j) {
-        const double* source = j % 2 ? &added[line][static_cast<std::size_t>(j / 2) * Q] : &values[line][static_cast<std::size_t>(j / 2) * Q];
+        const double* source = j % 2 ? &added[line][static_cast<std::size_t>(j / 2) * Q]
+                                     : &values[line][static_cast<std::size_t>(j / 2) * Q];
         std::copy(source, source + Q, &merged[static_cast<std::size_t>(j) * Q]);
       }
       values[line] = std::move(merged);
@@ -349,7 +352,8 @@ void PathTermTable::build(const Atmosphere& atmosphere) {
       j[k] = static_cast<int>(rest % static_cast<std::size_t>(axes_[k].nodes));
       rest /= static_cast<std::size_t>(axes_[k].nodes);
     }
-    valuesAt(atmosphere, {nodeOf(axes_[0], j[0]), nodeOf(axes_[1], j[1]), nodeOf(axes_[2], j[2]), nodeOf(axes_[3], j[3])},
+    valuesAt(atmosphere,
+             {nodeOf(axes_[0], j[0]), nodeOf(axes_[1], j[1]), nodeOf(axes_[2], j[2]), nodeOf(axes_[3], j[3])},
              &coarse[n * Q]);
   });
   quality_.atmosphereCalls += nodes;
@@ -416,7 +420,8 @@ void PathTermTable::at(const PathGeometry& path, double* tau, double* L) const {
       for (int z = 0; z < axes_[3].nodes; ++z) {
         const double w = wAB * wT[t] * wZ[z];
         if (w == 0) continue;
-        const double* v = &fine_[base + static_cast<std::size_t>(t) * stride[2] + static_cast<std::size_t>(z) * stride[3]];
+        const double* v =
+            &fine_[base + static_cast<std::size_t>(t) * stride[2] + static_cast<std::size_t>(z) * stride[3]];
         for (std::size_t q = 0; q < Q; ++q) sum[q] += w * v[q];
       }
     }

@@ -38,8 +38,8 @@ struct PathGeometry {
 };
 
 struct PathTableQuality {
-  std::array<int, 4> nodes{};           // Chebyshev nodes in a, b, ln t, height
-  std::size_t atmosphereCalls = 0;      // building and checking
+  std::array<int, 4> nodes{};       // Chebyshev nodes in a, b, ln t, height
+  std::size_t atmosphereCalls = 0;  // building and checking
   std::size_t checkedPaths = 0;
   double largestTauError = 0;           // |Δτu| / τu over the check paths and channels
   double largestPathRadianceError = 0;  // |ΔL_path| / L_path
@@ -63,8 +63,8 @@ class PathTermTable {
  private:
   struct Axis {
     double lo = 0, hi = 0;
-    int nodes = 1;   // Chebyshev–Lobatto nodes
-    int fine = 1;    // points of the fine grid
+    int nodes = 1;  // Chebyshev–Lobatto nodes
+    int fine = 1;   // points of the fine grid
   };
   std::array<double, 4> coordinates(const PathGeometry& path, double& length) const;
   void build(const Atmosphere& atmosphere);
@@ -75,8 +75,8 @@ class PathTermTable {
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
   Vec3d centre_ = Vec3d(0, 0, 1), across1_ = Vec3d(1, 0, 0), across2_ = Vec3d(0, 1, 0);  // projection frame
-  double centreX_m_ = 0, centreY_m_ = 0;  // of the surface points
-  bool sensorHeight_ = false;             // the height axis is the sensor's (else the surface point's)
+  double centreX_m_ = 0, centreY_m_ = 0;                                                 // of the surface points
+  bool sensorHeight_ = false;  // the height axis is the sensor's (else the surface point's)
   std::array<Axis, 4> axes_;
   std::vector<double> fine_;  // [((a·B + b)·T + t)·Z + z][quantity], quantity = 2·channels
   PathTableQuality quality_;

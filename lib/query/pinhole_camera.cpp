@@ -14,10 +14,12 @@ PinholeCamera::PinholeCamera(const PinholeSettings& s) : s_(s) {
   if (!(view.length() > 0)) throw InputError("pinhole camera: look_at_m is the position itself");
   forward_ = view.normalized();
   const Vec3d across = forward_ % s.up;
-  if (!(across.length() > 1e-9 * s.up.length())) throw InputError("pinhole camera: up_m is parallel to the view direction");
+  if (!(across.length() > 1e-9 * s.up.length()))
+    throw InputError("pinhole camera: up_m is parallel to the view direction");
   right_ = across.normalized();
   up_ = right_ % forward_;
-  if (!(s.verticalFov_rad > 0 && s.verticalFov_rad < kPi)) throw InputError("pinhole camera: the field of view must be in (0, 180) degrees");
+  if (!(s.verticalFov_rad > 0 && s.verticalFov_rad < kPi))
+    throw InputError("pinhole camera: the field of view must be in (0, 180) degrees");
   if (s.width < 1 || s.height < 1) throw InputError("pinhole camera: the image needs at least one pixel");
   halfHeight_ = std::tan(s.verticalFov_rad / 2);
 }

@@ -21,9 +21,10 @@ std::vector<SensorPoint> readSensorPoints(const std::string& path, const LightFi
   if (!targets && table.header != alongView) {
     std::string got;
     for (const std::string& name : table.header) got += (got.empty() ? "" : ",") + name;
-    throw InputError(fmt::format("{}:{}: expected the header row \"x_m,y_m,z_m,tx_m,ty_m,tz_m\" (targets) or "
-                                 "\"x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\" (view directions), got \"{}\"",
-                                 path, table.headerLine, got));
+    throw InputError(
+        fmt::format("{}:{}: expected the header row \"x_m,y_m,z_m,tx_m,ty_m,tz_m\" (targets) or "
+                    "\"x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\" (view directions), got \"{}\"",
+                    path, table.headerLine, got));
   }
   const Vec3d origin = store.description().origin_m;
   const double lowest = store.lowerCorner_m().z;
@@ -35,23 +36,26 @@ std::vector<SensorPoint> readSensorPoints(const std::string& path, const LightFi
     p.line = line;
     p.sensor_m = Vec3d(v[0], v[1], v[2]) - origin;
     if (p.sensor_m.z < lowest) {
-      throw InputError(fmt::format("{}:{}: column z_m: the sensor at z = {} m is below the store's lowest surface "
-                                   "(z = {:.6g} m): nothing can be seen from below the ground",
-                                   path, line, v[2], lowest + origin.z));
+      throw InputError(
+          fmt::format("{}:{}: column z_m: the sensor at z = {} m is below the store's lowest surface "
+                      "(z = {:.6g} m): nothing can be seen from below the ground",
+                      path, line, v[2], lowest + origin.z));
     }
     if (targets) {
       const Vec3d toward = Vec3d(v[3], v[4], v[5]) - origin - p.sensor_m;
       if (!(toward.length() > 0)) {
-        throw InputError(fmt::format("{}:{}: columns tx_m, ty_m, tz_m: the target is the sensor's position", path, line));
+        throw InputError(
+            fmt::format("{}:{}: columns tx_m, ty_m, tz_m: the target is the sensor's position", path, line));
       }
       p.direction = toward.normalized();
     } else {
       if (!(v[3] >= 0 && v[3] <= 180)) {
-        throw InputError(fmt::format("{}:{}: column view_zenith_deg: expected an angle in [0, 180], got {}", path, line, v[3]));
+        throw InputError(
+            fmt::format("{}:{}: column view_zenith_deg: expected an angle in [0, 180], got {}", path, line, v[3]));
       }
       if (!(std::abs(v[4]) <= 360)) {
-        throw InputError(fmt::format("{}:{}: column view_azimuth_deg: expected an angle in [-360, 360], got {}", path,
-                                     line, v[4]));
+        throw InputError(
+            fmt::format("{}:{}: column view_azimuth_deg: expected an angle in [-360, 360], got {}", path, line, v[4]));
       }
       p.direction = -directionFromAngles(radiansFromDegrees(v[3]), radiansFromDegrees(v[4]));
     }
@@ -66,9 +70,10 @@ void writePointResults(const std::string& path, const SensorQuery& query, const 
   const std::size_t C = query.channels.size();
   std::string text = "# plenoscene query: at-sensor radiance L_sensor = Lo * tau_u + L_path (formula 14)\n";
   text += "# radiance in W m-2 sr-1 nm-1; tau_u dimensionless; distance_m from the sensor to the surface point\n";
-  text += "# surface_seen = 1: the line of sight met a surface voxel (Lo = 0 if seen from behind); "
-          "sky_seen = 1: it went up and met none (L_sensor = sky radiance); both 0: L_sensor = 0 (mask). "
-          "Without a surface, distance, voxel, Lo, tau_u and L_path are 0.\n";
+  text +=
+      "# surface_seen = 1: the line of sight met a surface voxel (Lo = 0 if seen from behind); "
+      "sky_seen = 1: it went up and met none (L_sensor = sky radiance); both 0: L_sensor = 0 (mask). "
+      "Without a surface, distance, voxel, Lo, tau_u and L_path are 0.\n";
   text += "# " + metadata.dump() + "\n";
   text += "line,surface_seen,sky_seen,distance_m,voxel_i,voxel_j,voxel_k";
   for (std::size_t c : query.channels) {

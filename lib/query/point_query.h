@@ -21,9 +21,9 @@
 namespace plenoscene {
 
 struct SensorPoint {
-  Vec3d sensor_m;      // local frame
-  Vec3d direction;     // unit, from the sensor along its line of sight
-  int line = 0;        // in the input file, for messages
+  Vec3d sensor_m;   // local frame
+  Vec3d direction;  // unit, from the sensor along its line of sight
+  int line = 0;     // in the input file, for messages
 };
 
 // Throws InputError naming the file, line and column for a wrong header, a value that is

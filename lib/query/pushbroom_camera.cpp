@@ -28,8 +28,10 @@ PushbroomCamera::PushbroomCamera(const PushbroomSettings& s) : s_(s) {
   if (!(s.swath_m > 0)) throw InputError("pushbroom camera: the swath must be > 0");
   if (s.pixels < 1 || s.lines < 1) throw InputError("pushbroom camera: it needs at least one pixel and one line");
   const double quarterTurn = kPi / 2;
-  if (!(std::abs(s.roll_rad) < quarterTurn)) throw InputError("pushbroom camera: roll_deg must be in (-90, 90) degrees");
-  if (!(std::abs(s.pitch_rad) < quarterTurn)) throw InputError("pushbroom camera: pitch_deg must be in (-90, 90) degrees");
+  if (!(std::abs(s.roll_rad) < quarterTurn))
+    throw InputError("pushbroom camera: roll_deg must be in (-90, 90) degrees");
+  if (!(std::abs(s.pitch_rad) < quarterTurn))
+    throw InputError("pushbroom camera: pitch_deg must be in (-90, 90) degrees");
   along_ = track.normalized();
   right_ = along_ % Vec3d(0, 0, 1);
   cosRoll_ = std::cos(s.roll_rad), sinRoll_ = std::sin(s.roll_rad);
@@ -79,7 +81,8 @@ nlohmann::json PushbroomCamera::describe() const {
           {"altitude_local_m", s_.altitude_m},
           {"ground_z_local_m", s_.groundZ_m},
           {"swath_m", s_.swath_m},
-          {"across_track_fov_deg", degreesFromRadians(2 * std::atan(0.5 * s_.swath_m / (s_.altitude_m - s_.groundZ_m)))},
+          {"across_track_fov_deg",
+           degreesFromRadians(2 * std::atan(0.5 * s_.swath_m / (s_.altitude_m - s_.groundZ_m)))},
           {"roll_deg", degreesFromRadians(s_.roll_rad)},
           {"pitch_deg", degreesFromRadians(s_.pitch_rad)},
           {"corner_pixels_on_ground_local_m", corners},  // pixels (0, 0), (w−1, 0), (w−1, h−1), (0, h−1)

@@ -24,8 +24,8 @@ struct PushbroomSettings {
   double altitude_m = 0;                                      // local z of the platform
   double groundZ_m = 0;                                       // local z of the swath's plane
   double swath_m = 0;                                         // on the plane z = ground_z, at nadir
-  int pixels = 0;  // across-track
-  int lines = 0;   // along-track
+  int pixels = 0;                                             // across-track
+  int lines = 0;                                              // along-track
   double roll_rad = 0;   // the line of sight's tilt to the right of the track; |roll| < 90°
   double pitch_rad = 0;  // its tilt forward along the track; |pitch| < 90°
 };

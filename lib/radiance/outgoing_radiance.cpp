@@ -20,9 +20,9 @@ std::atomic<std::uint64_t> instances{0};
 
 }  // namespace
 
-OutgoingRadiance::OutgoingRadiance(const Scene& scene, const SkyQuadrature& quadrature,
-                                   const SkyVisibility& visibility, const SpectralField& E_dir,
-                                   const SpectralField& E_sky, const BackgroundResult& background)
+OutgoingRadiance::OutgoingRadiance(const Scene& scene, const SkyQuadrature& quadrature, const SkyVisibility& visibility,
+                                   const SpectralField& E_dir, const SpectralField& E_sky,
+                                   const BackgroundResult& background)
     : scene_(scene), quadrature_(quadrature), visibility_(visibility), E_dir_(E_dir), E_sky_(E_sky),
       background_(background), diffuse_(E_sky), id_(++instances) {
   if (background.E_bkg.facetCount == diffuse_.facetCount) {
@@ -114,7 +114,7 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
 // δ_k(λ) of towardSum for the sky nodes k that need it, per-thread scratch: zero except at
 // the touched nodes, and cleared there after use.
 struct OutgoingRadiance::NodeTerms {
-  std::vector<double> delta;  // [k · channels + c]
+  std::vector<double> delta;   // [k · channels + c]
   std::vector<double> unseen;  // [k]: Σ w_i over the facets that do not see node k
   std::vector<char> touched;
   std::vector<std::uint32_t> nodes;  // the touched nodes
@@ -263,7 +263,8 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
   }
   terms.clear(channels);
   for (std::size_t j = 0; j < J; ++j) {
-    for (std::size_t c = 0; c < channels; ++c) L[t.visible[j] * channels + c] = static_cast<float>(sum[j * channels + c]);
+    for (std::size_t c = 0; c < channels; ++c)
+      L[t.visible[j] * channels + c] = static_cast<float>(sum[j * channels + c]);
   }
 }
 

@@ -17,7 +17,7 @@ namespace plenoscene {
 // Reads the model's keys of one material object (not "model"; the caller finishes the
 // object); files it names resolve against `baseDirectory`.
 using BrfReader = std::shared_ptr<const ReflectanceModel> (*)(const JsonReader& material, const SpectralGrid& grid,
-                                                             const std::string& baseDirectory);
+                                                              const std::string& baseDirectory);
 
 // "lambertian", "rpv", "ross_li", "tabulated".
 const Registry<BrfReader>& brfModels();

@@ -87,9 +87,9 @@ class DirectionalModel : public ReflectanceModel {
   // (weight 1); a model whose ρ is linear in some parameters overrides both methods.
   struct TableGroups {
     std::size_t componentsPerGroup = 1;
-    std::vector<std::size_t> representative;    // a channel of each group
-    std::vector<std::size_t> groupOfChannel;    // [channel]
-    std::vector<double> weights;                // [channel * componentsPerGroup + j]: w_cj
+    std::vector<std::size_t> representative;  // a channel of each group
+    std::vector<std::size_t> groupOfChannel;  // [channel]
+    std::vector<double> weights;              // [channel * componentsPerGroup + j]: w_cj
   };
   virtual TableGroups tableGroups() const;
   // The components b_j(g) of the group of `representative` (componentsPerGroup values).

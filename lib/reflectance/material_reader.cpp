@@ -10,8 +10,8 @@
 
 namespace plenoscene {
 
-std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
-                                 double lo, double hi) {
+std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid, double lo,
+                                 double hi) {
   if (parent.isNumber(key)) {
     return std::vector<double>(grid.size(), parent.numberInRange(key, lo, hi));
   }
@@ -25,8 +25,8 @@ std::vector<double> readSpectrum(const JsonReader& parent, const std::string& ke
   return TabulatedSpectrum(parent.where(key), wavelengths, values).sampledOn(grid);
 }
 
-std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
-                                 double lo, double hi, double fallback) {
+std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid, double lo,
+                                 double hi, double fallback) {
   if (!parent.has(key)) return std::vector<double>(grid.size(), fallback);
   return readSpectrum(parent, key, grid, lo, hi);
 }

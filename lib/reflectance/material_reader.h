@@ -24,11 +24,11 @@ std::shared_ptr<const ReflectanceModel> readReflectanceModel(const JsonReader& m
 
 // A spectrum given as a number (constant) or {"wavelengths_nm": [...], "values": [...]},
 // each value in [lo, hi], sampled on the grid.
-std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
-                                 double lo, double hi);
+std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid, double lo,
+                                 double hi);
 
 // The same, optional: `fallback` on every channel when the key is absent.
-std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid,
-                                 double lo, double hi, double fallback);
+std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid, double lo,
+                                 double hi, double fallback);
 
 }  // namespace plenoscene

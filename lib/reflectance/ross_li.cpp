@@ -47,7 +47,8 @@ std::vector<double> RossLi::parameterKey(std::size_t c) const {
   return {p.f_iso, p.f_vol, p.f_geo};
 }
 
-std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& item, const SpectralGrid& grid, const std::string&) {
+std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& item, const SpectralGrid& grid,
+                                                   const std::string&) {
   const std::vector<double> fIso = readSpectrum(item, "f_iso", grid, 0, 1);
   const std::vector<double> fVol = readSpectrum(item, "f_vol", grid, 0, 1, 0.0);
   const std::vector<double> fGeo = readSpectrum(item, "f_geo", grid, 0, 1, 0.0);

@@ -26,10 +26,10 @@ struct RossLiParameters {
 };
 
 struct RossLiShape {
-  bool hotSpot = false;          // Maignan et al. 2004 factor on the Ross-Thick kernel
+  bool hotSpot = false;                       // Maignan et al. 2004 factor on the Ross-Thick kernel
   double hotSpotWidth_rad = 0.0261799387799;  // ξ0 = 1.5°
-  double heightOverWidth = 2.0;  // h/b of the Li kernel
-  double widthOverRadius = 1.0;  // b/r of the Li kernel
+  double heightOverWidth = 2.0;               // h/b of the Li kernel
+  double widthOverRadius = 1.0;               // b/r of the Li kernel
 };
 
 class RossLi final : public DirectionalModel {

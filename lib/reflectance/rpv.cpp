@@ -9,7 +9,8 @@
 
 namespace plenoscene {
 
-Rpv::Rpv(std::vector<RpvParameters> perChannel) : DirectionalModel(perChannel.size()), parameters_(std::move(perChannel)) {
+Rpv::Rpv(std::vector<RpvParameters> perChannel)
+    : DirectionalModel(perChannel.size()), parameters_(std::move(perChannel)) {
   tabulate();
 }
 

@@ -48,7 +48,8 @@ TabulatedBrf::TabulatedBrf(std::string source, Axes axes, std::vector<double> va
   tabulate();
 }
 
-std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, const SpectralGrid& grid, bool clampZenith) {
+std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, const SpectralGrid& grid,
+                                                    bool clampZenith) {
   const CsvTable table = readCsvTable(path, "tabulated BRF");
   table.requireHeader({"incidence_zenith_deg", "view_zenith_deg", "relative_azimuth_deg", "wavelength_nm", "brf"});
   struct Row {
@@ -89,11 +90,13 @@ std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, con
   }
   std::vector<double> grid4(ni * nv * na * nw, -1.0);
   for (const Row& r : rows) {
-    const std::size_t k = ((indexOf(axes.incidence_deg, r.i) * nv + indexOf(axes.view_deg, r.v)) * na +
-                           indexOf(tableAzimuths, r.a)) * nw + indexOf(wavelengths, r.w);
+    const std::size_t k =
+        ((indexOf(axes.incidence_deg, r.i) * nv + indexOf(axes.view_deg, r.v)) * na + indexOf(tableAzimuths, r.a)) *
+            nw +
+        indexOf(wavelengths, r.w);
     if (grid4[k] >= 0) {
-      throw InputError(fmt::format("{}:{}: the combination ({}°, {}°, {}°, {} nm) appears twice", path, r.line, r.i,
-                                   r.v, r.a, r.w));
+      throw InputError(
+          fmt::format("{}:{}: the combination ({}°, {}°, {}°, {} nm) appears twice", path, r.line, r.i, r.v, r.a, r.w));
     }
     grid4[k] = r.brf;
   }
@@ -141,8 +144,7 @@ std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, con
       for (std::size_t a = 0; a < nModelAz; ++a) {
         const std::size_t base = ((i * nv + v) * na + azimuthSource[a]) * nw;
         std::vector<double> spectrum(grid4.begin() + base, grid4.begin() + base + nw);
-        const std::vector<double> sampled =
-            TabulatedSpectrum(path, wavelengths, std::move(spectrum)).sampledOn(grid);
+        const std::vector<double> sampled = TabulatedSpectrum(path, wavelengths, std::move(spectrum)).sampledOn(grid);
         for (std::size_t c = 0; c < channels; ++c) values[((c * ni + i) * nv + v) * nModelAz + a] = sampled[c];
       }
     }

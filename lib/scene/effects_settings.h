@@ -15,7 +15,7 @@ enum class EffectMode { Auto, On, Off };
 std::string nameOf(EffectMode mode);
 
 struct EffectsSettings {
-  double tolerance = 1e-3;  // what skipping may cost, relative to each facet's E_in
+  double tolerance = 1e-3;                         // what skipping may cost, relative to each facet's E_in
   EffectMode shadows = EffectMode::Auto;           // shadow rays: F of formula (2); off: F = 1
   EffectMode skyView = EffectMode::Auto;           // sky-view rays: V of formula (4); off: V = 1
   EffectMode background = EffectMode::Auto;        // E_bkg, formulas (6)–(12); off: E_bkg = 0

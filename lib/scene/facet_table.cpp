@@ -25,8 +25,8 @@ FacetTable FacetTable::build(const TriangleMesh& world, const Vec3d& origin_m) {
     const Vec3d cross = (b - a) % (c - a);
     const double longestEdge2 = std::max({(b - a).length2(), (c - b).length2(), (a - c).length2()});
     const double area = 0.5 * cross.length();
-    const bool ok = isFinite(a) && isFinite(b) && isFinite(c) && std::isfinite(area) && area > 0 &&
-                    area > 1e-9 * longestEdge2;
+    const bool ok =
+        isFinite(a) && isFinite(b) && isFinite(c) && std::isfinite(area) && area > 0 && area > 1e-9 * longestEdge2;
     table.valid[f] = ok ? 1 : 0;
     if (!ok) {
       ++table.degenerateCount;
@@ -37,8 +37,8 @@ FacetTable FacetTable::build(const TriangleMesh& world, const Vec3d& origin_m) {
     }
     const Vec3d centroid = (a + b + c) / 3.0;
     const Vec3d normal = cross / (2 * area);
-    table.centroid_m[f] = Vec3f(static_cast<float>(centroid.x), static_cast<float>(centroid.y),
-                                static_cast<float>(centroid.z));
+    table.centroid_m[f] =
+        Vec3f(static_cast<float>(centroid.x), static_cast<float>(centroid.y), static_cast<float>(centroid.z));
     table.normal[f] = Vec3f(static_cast<float>(normal.x), static_cast<float>(normal.y), static_cast<float>(normal.z));
     table.area_m2[f] = static_cast<float>(area);
   }

@@ -11,8 +11,8 @@
 namespace plenoscene {
 
 struct FacetTable {
-  std::vector<Vec3f> centroid_m;   // local frame
-  std::vector<Vec3f> normal;       // unit, right-hand rule on the vertex order
+  std::vector<Vec3f> centroid_m;  // local frame
+  std::vector<Vec3f> normal;      // unit, right-hand rule on the vertex order
   std::vector<float> area_m2;
   std::vector<std::uint32_t> material;
   std::vector<std::uint8_t> valid;  // 0 for a degenerate triangle (zero area, non-finite vertex)

@@ -30,8 +30,8 @@ long divisorClosestToAspect(long n, double aspect) {
 
 TriangleMesh makeRectangle(double size_x, double size_y, long facetCount, std::uint32_t material) {
   if (facetCount < 2 || facetCount % 2 != 0) {
-    throw InputError(fmt::format("a rectangle needs an even facet count >= 2 (two triangles per cell), got {}",
-                                 facetCount));
+    throw InputError(
+        fmt::format("a rectangle needs an even facet count >= 2 (two triangles per cell), got {}", facetCount));
   }
   if (!(size_x > 0) || !(size_y > 0)) {
     throw InputError(fmt::format("a rectangle needs positive sizes, got {} × {} m", size_x, size_y));
@@ -66,9 +66,10 @@ TriangleMesh makeUvSphere(double radius, long triangleCount, std::uint32_t mater
   const long bands = divisorClosestToAspect(product, 2.0) + 1;
   const long segments = product / (bands - 1);
   if (bands < 3 || segments < 3) {
-    throw InputError(fmt::format("a sphere of {} triangles cannot be split as 2·segments·(rings−1) with "
-                                 "segments >= 3 and rings >= 3; choose a count with more divisors, e.g. 2400",
-                                 triangleCount));
+    throw InputError(
+        fmt::format("a sphere of {} triangles cannot be split as 2·segments·(rings−1) with "
+                    "segments >= 3 and rings >= 3; choose a count with more divisors, e.g. 2400",
+                    triangleCount));
   }
   TriangleMesh mesh;
   mesh.vertices.emplace_back(0, 0, radius);  // north pole
@@ -92,7 +93,8 @@ TriangleMesh makeUvSphere(double radius, long triangleCount, std::uint32_t mater
       mesh.triangles.push_back({vertex(ring, s), vertex(ring + 1, s + 1), vertex(ring, s + 1)});
     }
   }
-  for (long s = 0; s < segments; ++s) mesh.triangles.push_back({southPole, vertex(bands - 1, s + 1), vertex(bands - 1, s)});
+  for (long s = 0; s < segments; ++s)
+    mesh.triangles.push_back({southPole, vertex(bands - 1, s + 1), vertex(bands - 1, s)});
   mesh.materialOfTriangle.assign(mesh.triangles.size(), material);
   return mesh;
 }

@@ -260,16 +260,16 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.sun = readSun(root.object("sun"));
 
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
-  scene.atmosphereModel = std::make_shared<const nlohmann::json>(
-      embedAtmosphere(document.at("sun"), document.at("atmosphere"), file));
+  scene.atmosphereModel =
+      std::make_shared<const nlohmann::json>(embedAtmosphere(document.at("sun"), document.at("atmosphere"), file));
 
   const nlohmann::json empty = nlohmann::json::object();
   if (root.has("effects")) scene.effects = readEffectsSettings(root.object("effects"));
   scene.background.tolerance = scene.effects.tolerance;
   if (root.has("accuracy")) {
     const JsonReader accuracy = root.object("accuracy");
-    scene.sky = readSkySampling(accuracy.has("sky") ? accuracy.object("sky")
-                                                    : JsonReader(empty, file, "/accuracy/sky"));
+    scene.sky =
+        readSkySampling(accuracy.has("sky") ? accuracy.object("sky") : JsonReader(empty, file, "/accuracy/sky"));
     if (accuracy.has("background")) {
       scene.background = readBackgroundSettings(accuracy.object("background"), scene.effects.tolerance);
     }

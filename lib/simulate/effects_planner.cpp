@@ -22,7 +22,9 @@ namespace {
 
 constexpr const char* kUnit = "W m-2 nm-1";
 
-Vec3f toFloat(const Vec3d& v) { return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)); }
+Vec3f toFloat(const Vec3d& v) {
+  return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+}
 Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -88,7 +90,8 @@ class EffectsPlanner::HemisphereFilter : public CountingFilter {
       : mode_(mode), bounds_(bounds), open_(open), traceAll_(traceAll) {}
   std::size_t select(std::size_t f, const Vec3f& origin, const Vec3f* directions, std::size_t count,
                      std::uint8_t* trace) const override {
-    if (mode_ == EffectMode::On || (mode_ == EffectMode::Auto && traceAll_[f])) return counted(all(1, count, trace), count);
+    if (mode_ == EffectMode::On || (mode_ == EffectMode::Auto && traceAll_[f]))
+      return counted(all(1, count, trace), count);
     if (mode_ == EffectMode::Off || open_[f]) return counted(all(0, count, trace), count);
     return counted(bounds_.above(f).mayBlock(origin, directions, count, trace), count);
   }
@@ -143,8 +146,9 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
   const EffectsSettings& e = scene.effects;
   skyFilter_ = std::make_unique<HemisphereFilter>(e.skyView, bounds_, open_, traceAll_);
   // Forcing the background off skips the stage; "on" traces every gathering ray.
-  gatheringFilter_ = std::make_unique<HemisphereFilter>(e.background == EffectMode::On ? EffectMode::On : EffectMode::Auto,
-                                                        bounds_, open_, traceAll_);
+  gatheringFilter_ =
+      std::make_unique<HemisphereFilter>(e.background == EffectMode::On ? EffectMode::On : EffectMode::Auto, bounds_,
+                                         open_, traceAll_);
 }
 
 EffectsPlanner::~EffectsPlanner() = default;
@@ -175,7 +179,8 @@ BackgroundDecision EffectsPlanner::planBackground(const SpectralField& E_dir, co
     std::vector<double> largestRadiance(channels);
     for (std::size_t c = 0; c < channels; ++c) {
       double R = 0;
-      for (const Material& m : scene_.materials) R = std::max(R, largestRadianceFactor(*m.reflectance, c, d.bound.rigorous));
+      for (const Material& m : scene_.materials)
+        R = std::max(R, largestRadianceFactor(*m.reflectance, c, d.bound.rigorous));
       const double g = W * R / kPi;
       const double largestBkg = g < 1 ? g * E1[c] / (1 - g) : std::numeric_limits<double>::infinity();
       largestRadiance[c] = R / kPi * (E1[c] + largestBkg);
@@ -193,22 +198,24 @@ BackgroundDecision EffectsPlanner::planBackground(const SpectralField& E_dir, co
     bound.combine_each([&](const EffectBound& b) { d.bound.include(b); });
   }
   const bool allOpen = openCount_ == validFacets;
-  const EffectMode mode = scene_.background.estimator == BackgroundSettings::Estimator::None ? EffectMode::Off
-                                                                                              : scene_.effects.background;
+  const EffectMode mode =
+      scene_.background.estimator == BackgroundSettings::Estimator::None ? EffectMode::Off : scene_.effects.background;
   if (mode == EffectMode::On) {
     d.reason = "forced on";
   } else if (mode == EffectMode::Off) {
     d.compute = false;
-    d.reason = scene_.background.estimator == BackgroundSettings::Estimator::None ? "accuracy.background.estimator = none"
-                                                                                  : "forced off";
+    d.reason = scene_.background.estimator == BackgroundSettings::Estimator::None
+                   ? "accuracy.background.estimator = none"
+                   : "forced off";
   } else if (allOpen) {
     d.compute = false;
     d.reason = "no facet has geometry above its plane: no facet sees another, E_bkg = 0 exactly";
   } else {
     d.compute = !d.bound.below(scene_.effects.tolerance);
-    d.reason = fmt::format("bound on E_bkg from the form-factor sums (projected solid angle of the geometry above each "
-                           "facet) {} the tolerance",
-                           d.compute ? "reaches" : "is below");
+    d.reason = fmt::format(
+        "bound on E_bkg from the form-factor sums (projected solid angle of the geometry above each "
+        "facet) {} the tolerance",
+        d.compute ? "reaches" : "is below");
   }
   return d;
 }
@@ -272,8 +279,8 @@ const char* decisionOf(const FilterCounts& c) {
 
 // The cost of taking `atRisk` as received where it may not be, through every bounce of the
 // run's transport, against E_in.
-EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, bool fromSun,
-                               const SpectralField& E_in, const BackgroundResult& background) {
+EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, bool fromSun, const SpectralField& E_in,
+                               const BackgroundResult& background) {
   if (background.transport.rows() > 0) {
     return BounceBounds(scene, background.transport).throughBounces(atRisk, fromSun, true, E_in);
   }
@@ -287,8 +294,9 @@ EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, 
 nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
                                             const BackgroundResult& background) const {
   const EffectMode mode = scene_.effects.shadows;
-  std::string reason = "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
-                       "without a ray (bit-identical to tracing it)";
+  std::string reason =
+      "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
+      "without a ray (bit-identical to tracing it)";
   EffectBound cost;
   if (scene_.sun.zenith_rad >= kPi / 2) {
     reason = "sun at or below the horizon: E_dir = 0, no ray";
@@ -311,10 +319,11 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
 
 nlohmann::json EffectsPlanner::skyViewEntry(const SpectralField& E_in, const BackgroundResult& background) const {
   const EffectMode mode = scene_.effects.skyView;
-  std::string reason = fmt::format("{} facets have no geometry above their plane and trace no sky-view ray; a ray that "
-                                   "meets no box of the geometry above the facet is not traced: V = 1 (bit-identical "
-                                   "to tracing it)",
-                                   openCount_);
+  std::string reason = fmt::format(
+      "{} facets have no geometry above their plane and trace no sky-view ray; a ray that "
+      "meets no box of the geometry above the facet is not traced: V = 1 (bit-identical "
+      "to tracing it)",
+      openCount_);
   EffectBound cost;
   if (mode == EffectMode::Off) {
     reason = "forced off: V = 1 for every sky direction";
@@ -335,9 +344,10 @@ nlohmann::json EffectsPlanner::backgroundEntry(const BackgroundDecision& decisio
   if (decision.compute && scene_.background.estimator == BackgroundSettings::Estimator::Gathering) {
     const FilterCounts counts = gatheringFilter_->counts();
     j = withCounts(j, counts);
-    j["reason"] = decision.reason + fmt::format("; {} facets have no geometry above their plane and cast no gathering "
-                                                "ray; gathering rays that meet no box are not traced (bit-identical)",
-                                                openCount_);
+    j["reason"] = decision.reason + fmt::format(
+                                        "; {} facets have no geometry above their plane and cast no gathering "
+                                        "ray; gathering rays that meet no box are not traced (bit-identical)",
+                                        openCount_);
     if (counts.facetsSkipped > 0) j["decision"] = "computed where needed";
   }
   return j;
@@ -346,14 +356,14 @@ nlohmann::json EffectsPlanner::backgroundEntry(const BackgroundDecision& decisio
 nlohmann::json EffectsPlanner::skyViaBackgroundEntry(const BackgroundResult& background) const {
   const bool allowed = scene_.background.skyViaBackground;
   const EffectMode mode = allowed ? scene_.effects.skyViaBackground : EffectMode::Off;
-  const std::string reason =
-      mode == EffectMode::Auto ? fmt::format("bound on the sky part of (6) through every bounce {} the tolerance",
-                                             background.skyViaBackground ? "reaches" : "is below")
-      : allowed                ? "forced " + nameOf(mode)
-                               : "accuracy.background.sky_via_background = false";
-  nlohmann::json j = entry("sky_via_background", "E_bkg_sky (6)", nameOf(mode),
-                           background.skyViaBackground ? "computed" : "skipped", reason,
-                           background.skyViaBackground ? EffectBound{} : background.skyViaBackgroundBound);
+  const std::string reason = mode == EffectMode::Auto
+                                 ? fmt::format("bound on the sky part of (6) through every bounce {} the tolerance",
+                                               background.skyViaBackground ? "reaches" : "is below")
+                             : allowed ? "forced " + nameOf(mode)
+                                       : "accuracy.background.sky_via_background = false";
+  nlohmann::json j =
+      entry("sky_via_background", "E_bkg_sky (6)", nameOf(mode), background.skyViaBackground ? "computed" : "skipped",
+            reason, background.skyViaBackground ? EffectBound{} : background.skyViaBackgroundBound);
   j["bound_if_skipped"] = boundJson(background.skyViaBackgroundBound);
   j["tolerance"] = scene_.effects.tolerance;
   return j;
@@ -368,9 +378,9 @@ nlohmann::json EffectsPlanner::furtherBouncesEntry(const BackgroundResult& backg
           ? fmt::format("bounced until the bound on what further bounces add fell below the tolerance {}", b.tolerance)
       : mode == EffectMode::Off ? "forced off: one bounce"
                                 : fmt::format("forced on: up to max_bounces = {}", b.maxBounces);
-  nlohmann::json j = entry("further_bounces", "bounces 2, 3, ... of E_bkg", b.bounces > 0 ? "fixed" : nameOf(mode),
-                           background.bounces > 1 ? "computed where needed" : "skipped", reason,
-                           background.furtherBouncesBound);
+  nlohmann::json j =
+      entry("further_bounces", "bounces 2, 3, ... of E_bkg", b.bounces > 0 ? "fixed" : nameOf(mode),
+            background.bounces > 1 ? "computed where needed" : "skipped", reason, background.furtherBouncesBound);
   j["bounces_done"] = background.bounces;
   j["tolerance"] = b.tolerance;
   return j;

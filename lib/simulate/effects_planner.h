@@ -62,7 +62,7 @@ class EffectsPlanner {
                         const BackgroundResult& background) const;
 
   std::size_t openFacets() const { return openCount_; }  // facets whose upper hemisphere holds no geometry
-  std::size_t bytes() const;                              // the bounds and the per-facet flags
+  std::size_t bytes() const;                             // the bounds and the per-facet flags
 
  private:
   class HemisphereFilter;
@@ -79,10 +79,10 @@ class EffectsPlanner {
 
   const Scene& scene_;
   OccluderBounds bounds_;
-  std::vector<std::uint8_t> open_;          // per facet: nothing above its plane
-  std::vector<std::uint8_t> mayBeShadowed_;  // per facet: faces the sun and its sun ray may be blocked
+  std::vector<std::uint8_t> open_;                           // per facet: nothing above its plane
+  std::vector<std::uint8_t> mayBeShadowed_;                  // per facet: faces the sun and its sun ray may be blocked
   std::vector<std::uint32_t> mayBeShadowedList_, noFacets_;  // those facets (shadows "auto" only); none
-  std::size_t sunFacingCount_ = 0;           // valid facets facing the sun
+  std::size_t sunFacingCount_ = 0;                           // valid facets facing the sun
   // Per facet: the coarse boxes above it may block more than kTraceAllAbove of
   // kProbeDirections cosine-weighted directions, so its sky and gathering rays are all traced
   // without asking the boxes (filtering would skip few rays and cost more than it saves),
@@ -90,7 +90,7 @@ class EffectsPlanner {
   std::vector<std::uint8_t> traceAll_;
   static constexpr int kProbeDirections = 16;
   static constexpr int kTraceAllAbove = 8;
-  std::vector<float> viewBound_;            // per facet: projected solid angle bound of the geometry above (sr)
+  std::vector<float> viewBound_;  // per facet: projected solid angle bound of the geometry above (sr)
   std::size_t openCount_ = 0;
   std::unique_ptr<HemisphereFilter> skyFilter_, gatheringFilter_;
 };

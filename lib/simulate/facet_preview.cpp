@@ -73,8 +73,8 @@ FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const Pre
       const double u = uMin + (column + 0.5) * pixel, v = vMax - (row + 0.5) * pixel;
       const Vec3d onPlane = centre + right * (u - (centre ^ right)) + up * (v - (centre ^ up));
       const Vec3d origin = onPlane - forward * back;
-      const RayTracer::Hit hit = tracer.firstHit(Vec3f(float(origin.x), float(origin.y), float(origin.z)),
-                                                 direction, std::numeric_limits<float>::infinity());
+      const RayTracer::Hit hit = tracer.firstHit(Vec3f(float(origin.x), float(origin.y), float(origin.z)), direction,
+                                                 std::numeric_limits<float>::infinity());
       image.facetOfPixel[std::size_t(row) * image.width + column] = hit.facet;
     }
   });

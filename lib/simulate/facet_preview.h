@@ -20,8 +20,8 @@ struct PreviewCamera {
   std::string title;   // in pictures, e.g. "top view"
   Vec3d towardViewer;  // unit world direction from the scene toward the camera
 
-  static PreviewCamera top() { return {"top", "top view", Vec3d(0, 0, 1)}; }  // North up
-  static PreviewCamera side();                                                 // from the South, 30° up
+  static PreviewCamera top() { return {"top", "top view", Vec3d(0, 0, 1)}; }            // North up
+  static PreviewCamera side();                                                          // from the South, 30° up
   static PreviewCamera along(double zenith_rad, double azimuth_rad, std::string name);  // titled with its angles
 };
 

@@ -43,8 +43,8 @@ void requireFiniteNonNegative(const std::string& stage, const SpectralField& fie
   if (f == kNone) return;
   const float* v = field.row(f);
   const std::size_t c = static_cast<std::size_t>(std::find_if(v, v + C, bad) - v);
-  throw NumericalError(fmt::format("stage '{}': {}{} of facet {} at {} is {} ({}, expected a finite value >= 0)",
-                                   stage, field.name, field.qualifier, f, wavelengthOf(field, c), v[c], field.unit));
+  throw NumericalError(fmt::format("stage '{}': {}{} of facet {} at {} is {} ({}, expected a finite value >= 0)", stage,
+                                   field.name, field.qualifier, f, wavelengthOf(field, c), v[c], field.unit));
 }
 
 void requireWithinBound(const std::string& stage, const SpectralField& E_bkg, const SpectralField& E_bkg_stderr,
@@ -63,9 +63,10 @@ void requireWithinBound(const std::string& stage, const SpectralField& E_bkg, co
   if (f == kNone) return;
   std::size_t c = 0;
   while (E_bkg.at(f, c) <= limit(f, c)) ++c;
-  throw NumericalError(fmt::format("stage '{}': E_bkg of facet {} at {} is {:.6g} {}, above the effects planner's "
-                                   "bound {:.6g} on every facet's background",
-                                   stage, f, wavelengthOf(E_bkg, c), E_bkg.at(f, c), E_bkg.unit, bound.absolute));
+  throw NumericalError(
+      fmt::format("stage '{}': E_bkg of facet {} at {} is {:.6g} {}, above the effects planner's "
+                  "bound {:.6g} on every facet's background",
+                  stage, f, wavelengthOf(E_bkg, c), E_bkg.at(f, c), E_bkg.unit, bound.absolute));
 }
 
 void requireFiniteLobes(const std::string& stage, const VoxelLobes& lobes) {
@@ -75,10 +76,10 @@ void requireFiniteLobes(const std::string& stage, const VoxelLobes& lobes) {
     const auto i = static_cast<std::size_t>(at - lobes.radiance.begin());
     const std::size_t perVoxel = lobes.channels * lobes.coefficients;
     const auto& v = lobes.voxels[i / perVoxel];
-    throw NumericalError(fmt::format("stage '{}': the radiance lobe of voxel ({}, {}, {}), channel {}, coefficient {} "
-                                     "is {}",
-                                     stage, v[0], v[1], v[2], i % perVoxel / lobes.coefficients,
-                                     i % lobes.coefficients, *at));
+    throw NumericalError(
+        fmt::format("stage '{}': the radiance lobe of voxel ({}, {}, {}), channel {}, coefficient {} "
+                    "is {}",
+                    stage, v[0], v[1], v[2], i % perVoxel / lobes.coefficients, i % lobes.coefficients, *at));
   }
   const auto area = std::find_if(lobes.area.begin(), lobes.area.end(), notFinite);
   if (area != lobes.area.end()) {

@@ -34,7 +34,8 @@ std::string header(const Scene& scene, const std::vector<const SpectralField*>& 
   h += "property list uchar uint vertex_indices\n";
   h += "property uint material\nproperty uchar valid\nproperty float area_m2\n";
   for (const SpectralField* f : fields) {
-    for (std::size_t c = 0; c < f->channels(); ++c) h += fmt::format("property float {}_{}{}\n", f->name, f->grid.label(c), f->qualifier);
+    for (std::size_t c = 0; c < f->channels(); ++c)
+      h += fmt::format("property float {}_{}{}\n", f->name, f->grid.label(c), f->qualifier);
   }
   return h + "end_header\n";
 }

@@ -27,7 +27,9 @@ nlohmann::json summaryOf(const SpectralField& field, const FacetTable& facets) {
       areaWeighted += v * facets.area_m2[f];
       area += facets.area_m2[f];
     }
-    perChannel[field.grid.label(c)] = {{"min", lo}, {"max", hi}, {"area_weighted_mean", area > 0 ? areaWeighted / area : 0}};
+    perChannel[field.grid.label(c)] = {{"min", lo},
+                                       {"max", hi},
+                                       {"area_weighted_mean", area > 0 ? areaWeighted / area : 0}};
   }
   return {{"unit", field.unit}, {"channels", perChannel}};
 }
@@ -56,9 +58,10 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
                           {"tolerance", b.tolerance},
                           {"last_bounce_largest_share", background.lastBounceShare},
                           {"residual_bound_W_m-2_nm-1", background.residualBound},
-                          {"further_bounces_bound_relative", std::isfinite(background.furtherBouncesBound.relative)
-                                                                  ? nlohmann::json(background.furtherBouncesBound.relative)
-                                                                  : nlohmann::json(nullptr)},
+                          {"further_bounces_bound_relative",
+                           std::isfinite(background.furtherBouncesBound.relative)
+                               ? nlohmann::json(background.furtherBouncesBound.relative)
+                               : nlohmann::json(nullptr)},
                           {"sky_via_background", background.skyViaBackground},
                           {"sun_share_of_E_bkg_area_weighted", share},
                           {"transport_entries", background.matrixEntries},
@@ -99,10 +102,11 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
               {"azimuth_deg", degreesFromRadians(scene.sun.azimuth_rad)},
               {"azimuth_convention", "from East (+x), counter-clockwise toward North (+y)"}};
   r["atmosphere"] = scene.atmosphere->description();
-  r["settings"] = {{"sky", {{"zenith_rule", nameOf(scene.sky.zenithRule)},
-                            {"zenith_samples", scene.sky.zenithSamples},
-                            {"azimuth_rule", "periodic (equally spaced)"},
-                            {"azimuth_samples", scene.sky.azimuthSamples}}}};
+  r["settings"] = {{"sky",
+                    {{"zenith_rule", nameOf(scene.sky.zenithRule)},
+                     {"zenith_samples", scene.sky.zenithSamples},
+                     {"azimuth_rule", "periodic (equally spaced)"},
+                     {"azimuth_samples", scene.sky.azimuthSamples}}}};
   nlohmann::json stageList = nlohmann::json::array();
   std::uint64_t rays = 0;
   double traceSeconds = 0;

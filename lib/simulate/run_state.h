@@ -38,22 +38,22 @@ struct RunState {
   const RayTracer* tracer = nullptr;  // the run's own (ownedTracer) or a caller's (useTracer)
   std::unique_ptr<RayTracer> ownedTracer;
   std::unique_ptr<const EffectsPlanner> planner;
-  SpectralField E_dir;                 // (2)
+  SpectralField E_dir;  // (2)
   SkyQuadrature quadrature;
-  SkyVisibility skyVisibility;         // V per facet and quadrature node, for (13)
-  SpectralField E_sky;                 // (5)
+  SkyVisibility skyVisibility;  // V per facet and quadrature node, for (13)
+  SpectralField E_sky;          // (5)
   BackgroundDecision backgroundDecision;
-  BackgroundResult background;         // (6)-(12)
-  SpectralField E_in;                  // (1) = E_dir + E_sky + E_bkg
-  nlohmann::json effects;              // the planner's decisions and bounds (report.json "effects")
+  BackgroundResult background;                       // (6)-(12)
+  SpectralField E_in;                                // (1) = E_dir + E_sky + E_bkg
+  nlohmann::json effects;                            // the planner's decisions and bounds (report.json "effects")
   std::unique_ptr<const OutgoingRadiance> radiance;  // (13) toward any direction
-  std::vector<SpectralField> L_o;      // (13) toward the scene's view directions
+  std::vector<SpectralField> L_o;                    // (13) toward the scene's view directions
   std::unique_ptr<const LobeBasis> basis;
-  VoxelLobes lobes;                    // the store's lobes
-  LobeError lobeError;                 // their reconstruction error
+  VoxelLobes lobes;     // the store's lobes
+  LobeError lobeError;  // their reconstruction error
 
-  std::vector<StageStats> stages;      // what each stage did and cost, in the order run
-  std::vector<Product> made;           // the products made so far
+  std::vector<StageStats> stages;  // what each stage did and cost, in the order run
+  std::vector<Product> made;       // the products made so far
 
   // Traces with a caller's tracer of this scene instead of building one.
   void useTracer(const RayTracer& callerTracer) {

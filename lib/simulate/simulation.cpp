@@ -62,9 +62,9 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
     images.push_back(castFacetImage(scene, tracer, set.camera, scene.previews.size_px));
     for (const SpectralField* field : set.fields) {
       for (std::size_t c : scene.previews.channels) {
-        pictures.push_back({images.size() - 1, field, c,
-                            fmt::format("{}_{}{}_{}.png", field->name, scene.grid.label(c), field->qualifier,
-                                        set.camera.name)});
+        pictures.push_back(
+            {images.size() - 1, field, c,
+             fmt::format("{}_{}{}_{}.png", field->name, scene.grid.label(c), field->qualifier, set.camera.name)});
       }
     }
   }
@@ -98,8 +98,10 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
   d.atmosphere = scene.atmosphere->description();
   d.atmosphereModel = *scene.atmosphereModel;
   d.settings = {{"scene", scene.file},
-                {"sky", {{"rule", nameOf(scene.sky.zenithRule)}, {"zenith_samples", scene.sky.zenithSamples},
-                         {"azimuth_samples", scene.sky.azimuthSamples}}},
+                {"sky",
+                 {{"rule", nameOf(scene.sky.zenithRule)},
+                  {"zenith_samples", scene.sky.zenithSamples},
+                  {"azimuth_samples", scene.sky.azimuthSamples}}},
                 {"background_rays", scene.background.raysPerFacet},
                 {"voxel_size_m", lobes.voxelSize_m}};
   d.halfFloats = scene.store.halfFloats;
@@ -115,10 +117,11 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
           {"file_bytes", fileBytes},
           {"file_bytes_per_voxel", fileBytes / V},
           {"value_bytes_per_voxel", (lobes.channels + 1) * basis.size() * (d.halfFloats ? 2 : 4) + 4},
-          {"reconstruction_error", {{"against", "direct evaluation of formula (13) at 64 golden-spiral directions"},
-                                    {"rms_relative", run.lobeError.rms},
-                                    {"largest_relative", run.lobeError.largest},
-                                    {"voxels_checked", run.lobeError.voxelsChecked}}}};
+          {"reconstruction_error",
+           {{"against", "direct evaluation of formula (13) at 64 golden-spiral directions"},
+            {"rms_relative", run.lobeError.rms},
+            {"largest_relative", run.lobeError.largest},
+            {"voxels_checked", run.lobeError.voxelsChecked}}}};
 }
 
 }  // namespace

@@ -185,8 +185,9 @@ class LobeErrorStage final : public Stage {
     run.lobeError = measureLobeError(run.scene, *run.radiance, *run.basis, run.lobes, stride, 64);
     StageStats stats = stageRecord(name());
     stats.errorEstimate = run.lobeError.rms;
-    stats.errorMeaning = "RMS of the lobes against formula (13) at 64 golden-spiral directions, "
-                         "relative to each voxel's largest radiance";
+    stats.errorMeaning =
+        "RMS of the lobes against formula (13) at 64 golden-spiral directions, "
+        "relative to each voxel's largest radiance";
     return {stats};
   }
 };

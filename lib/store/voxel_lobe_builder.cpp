@@ -16,7 +16,9 @@ struct Part {
 };
 
 std::uint64_t packed(const std::array<std::int32_t, 3>& v) {
-  const auto u = [](std::int32_t x) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(x + (1 << 20))) & 0x1FFFFF; };
+  const auto u = [](std::int32_t x) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(x + (1 << 20))) & 0x1FFFFF;
+  };
   return (u(v[0]) << 42) | (u(v[1]) << 21) | u(v[2]);
 }
 
@@ -65,9 +67,8 @@ VoxelMembers binFacets(const Scene& scene, double h) {
       }
     }
   }
-  tbb::parallel_sort(parts.begin(), parts.end(), [](const Part& x, const Part& y) {
-    return x.key != y.key ? x.key < y.key : x.facet < y.facet;
-  });
+  tbb::parallel_sort(parts.begin(), parts.end(),
+                     [](const Part& x, const Part& y) { return x.key != y.key ? x.key < y.key : x.facet < y.facet; });
   VoxelMembers members;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (i == 0 || parts[i].key != parts[i - 1].key) {
@@ -77,7 +78,8 @@ VoxelMembers binFacets(const Scene& scene, double h) {
                                 static_cast<std::int32_t>((k >> 21) & 0x1FFFFF) - (1 << 20),
                                 static_cast<std::int32_t>(k & 0x1FFFFF) - (1 << 20)});
     }
-    if (!members.facet.empty() && members.facet.size() > members.start.back() && members.facet.back() == parts[i].facet) {
+    if (!members.facet.empty() && members.facet.size() > members.start.back() &&
+        members.facet.back() == parts[i].facet) {
       members.areaInVoxel.back() += parts[i].area;  // the same facet again in this voxel
     } else {
       members.facet.push_back(parts[i].facet);
@@ -101,7 +103,8 @@ VoxelSamples sampleVoxel(const Scene& scene, const OutgoingRadiance& radiance, c
       const double projected = members.areaInVoxel[e] * std::max(0.0, n ^ directions[d]);
       if (projected <= 0) continue;
       s.area[d] += static_cast<float>(projected);
-      for (std::size_t c = 0; c < channels; ++c) s.radiance[d * channels + c] += static_cast<float>(projected) * L[d * channels + c];
+      for (std::size_t c = 0; c < channels; ++c)
+        s.radiance[d * channels + c] += static_cast<float>(projected) * L[d * channels + c];
     }
   }
   for (std::size_t d = 0; d < D; ++d) {
@@ -153,7 +156,8 @@ VoxelSamples sampleVoxelByGroups(const Scene& scene, const OutgoingRadiance& rad
       const double cosine = std::max(0.0, n ^ directions[d]);
       if (!(cosine * area > 0)) continue;
       s.area[d] += static_cast<float>(cosine * area);
-      for (std::size_t c = 0; c < channels; ++c) s.radiance[d * channels + c] += static_cast<float>(cosine) * L[d * channels + c];
+      for (std::size_t c = 0; c < channels; ++c)
+        s.radiance[d * channels + c] += static_cast<float>(cosine) * L[d * channels + c];
     }
   }
   for (std::size_t d = 0; d < D; ++d) {
@@ -187,7 +191,8 @@ void fitVoxelLobes(const Scene& scene, const OutgoingRadiance& radiance, const L
     const std::vector<float> ones(directions.size(), 1.f);
     for (std::size_t v = range.begin(); v != range.end(); ++v) {
       lobes.surfaceArea[v] = 0;
-      for (std::uint64_t e = members.start[v]; e < members.start[v + 1]; ++e) lobes.surfaceArea[v] += members.areaInVoxel[e];
+      for (std::uint64_t e = members.start[v]; e < members.start[v + 1]; ++e)
+        lobes.surfaceArea[v] += members.areaInVoxel[e];
       const VoxelSamples s = sampleVoxelByGroups(scene, radiance, members, v, directions);
       basis.fit(s.area.data(), ones.data(), &lobes.area[v * N]);
       basis.fit(s.radiance.data(), C, s.area.data(), &lobes.radiance[v * C * N]);

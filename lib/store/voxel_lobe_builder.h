@@ -7,8 +7,8 @@
 // voxels can weight them. a_i is the part of facet i's area inside the voxel.
 #pragma once
 
-#include "lightfield/lobe_basis.h"
 #include "core/work_range.h"
+#include "lightfield/lobe_basis.h"
 #include "lightfield/voxel_lobes.h"
 #include "radiance/outgoing_radiance.h"
 
@@ -37,7 +37,7 @@ struct VoxelMembers {
   std::vector<std::array<std::int32_t, 3>> voxels;
   std::vector<std::uint64_t> start;  // voxels + 1 entries into facet / weight
   std::vector<std::uint32_t> facet;
-  std::vector<float> areaInVoxel;    // m²
+  std::vector<float> areaInVoxel;  // m²
 };
 
 VoxelMembers binFacets(const Scene& scene, double voxelSize_m);

@@ -21,8 +21,8 @@ BackgroundEstimatorSweep runBackgroundEstimatorSweep(const StudyContext& context
 
   const auto addRow = [&](BackgroundEstimatorRow row, const OneBounce& b) {
     row.scene = errorAgainst(scene, b.total, referenceBounce.total, &b.stderr_, c);
-    row.atProbes =
-        valuesAtProbes(context.probes, [&](std::size_t f) { return b.total.at(f, c); }, sweep.reference, self.largest);
+    row.atProbes = valuesAtProbes(
+        context.probes, [&](std::size_t f) { return b.total.at(f, c); }, sweep.reference, self.largest);
     sweep.rows.push_back(row);
   };
   addRow({reference.method,

@@ -13,9 +13,9 @@ namespace plenoscene {
 
 struct BackgroundEstimatorRow {
   std::string estimator;
-  int raysPerFacet = 0;              // K; 0 for the exact pair sum
-  ProbeValues atProbes;              // E_bkg (W m-2 nm-1), error relative to the reference
-  FieldError scene;                  // over all facets
+  int raysPerFacet = 0;  // K; 0 for the exact pair sum
+  ProbeValues atProbes;  // E_bkg (W m-2 nm-1), error relative to the reference
+  FieldError scene;      // over all facets
   std::uint64_t rays = 0;
   std::size_t entries = 0;
   double seconds = 0;  // matrix + one bounce

@@ -78,7 +78,8 @@ BounceSweep runBounceSweep(const StudyContext& context, const BackgroundReferenc
     BounceRow row;
     row.bounces = b;
     const std::vector<double>& E = bkgAfter[b - 1];
-    row.atProbes = valuesAtProbes(context.probes, [&](std::size_t f) { return E[f]; }, sweep.converged, largest);
+    row.atProbes = valuesAtProbes(
+        context.probes, [&](std::size_t f) { return E[f]; }, sweep.converged, largest);
     for (std::size_t f = 0; f < n; ++f) {
       if (E_in[f * C + c] > 0)
         row.largestMissing = std::max(row.largestMissing, (converged[f] - E[f]) / E_in[f * C + c]);

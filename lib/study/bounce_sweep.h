@@ -13,11 +13,11 @@ namespace plenoscene {
 
 struct BounceRow {
   int bounces = 0;
-  ProbeValues atProbes;              // E_bkg after `bounces`, relative to the converged one
-  double largestMissing = 0;         // max over facets of (converged − this) E_bkg / converged E_in
-  double lastBounceShare = 0;        // max over facets of this bounce / E_in so far
-  bool autoStopsHere = false;        // the scene's tolerance would stop the auto mode after this bounce
-  double seconds = 0;                // bounces 1..b
+  ProbeValues atProbes;        // E_bkg after `bounces`, relative to the converged one
+  double largestMissing = 0;   // max over facets of (converged − this) E_bkg / converged E_in
+  double lastBounceShare = 0;  // max over facets of this bounce / E_in so far
+  bool autoStopsHere = false;  // the scene's tolerance would stop the auto mode after this bounce
+  double seconds = 0;          // bounces 1..b
 };
 
 struct BounceSweep {

@@ -30,10 +30,9 @@ double directRadiance(const StudyContext& context, std::size_t f, const Vec3d& t
 std::vector<StudyTable::Cell> withCsvCells(std::vector<StudyTable::Cell> cells, const StoreMeasurement& m) {
   using T = StudyTable;
   cells.insert(cells.end(), {T::number(double(m.voxels)), T::number(double(m.coefficients)),
-                             T::number(m.valueBytesPerVoxel), T::number(m.fileBytes),
-                             T::number(m.fileBytesPerVoxel()), T::number(m.lobeError.rms),
-                             T::number(m.lobeError.largest), T::number(m.queryRms), T::number(m.query95),
-                             T::number(double(m.queryMisses))});
+                             T::number(m.valueBytesPerVoxel), T::number(m.fileBytes), T::number(m.fileBytesPerVoxel()),
+                             T::number(m.lobeError.rms), T::number(m.lobeError.largest), T::number(m.queryRms),
+                             T::number(m.query95), T::number(double(m.queryMisses))});
   for (std::size_t i = 0; i < m.probeValue.size(); ++i) {
     cells.insert(cells.end(), {T::number(m.probeValue[i]), T::number(m.probeError[i])});
   }
@@ -161,12 +160,11 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
 
 SweepTables storeSweepTables(std::vector<std::string> csvSetting, std::vector<std::string> shownSetting,
                              const std::vector<Probe>& probes) {
-  csvSetting.insert(csvSetting.end(), {"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes",
-                                       "file_bytes_per_voxel", "lobe_rms_error", "lobe_largest_error",
-                                       "query_rms_error", "query_p95_error", "query_misses"});
-  shownSetting.insert(shownSetting.end(),
-                      {"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
-                       "lobe RMS error (largest)", "query RMS error (95 %)", "misses"});
+  csvSetting.insert(csvSetting.end(),
+                    {"active_voxels", "coefficients", "value_bytes_per_voxel", "file_bytes", "file_bytes_per_voxel",
+                     "lobe_rms_error", "lobe_largest_error", "query_rms_error", "query_p95_error", "query_misses"});
+  shownSetting.insert(shownSetting.end(), {"voxels", "coefficients", "bytes per voxel: values, file", "file (MB)",
+                                           "lobe RMS error (largest)", "query RMS error (95 %)", "misses"});
   return {csvHeadersPerProbe(std::move(csvSetting), probes, {"_L_W_m-2_sr-1_nm-1", "_relative_error"},
                              {"build_seconds", "write_seconds"}),
           shownHeadersPerProbe(std::move(shownSetting), probes, "L ", " (error)", {"fit + write (s)"})};

@@ -25,8 +25,8 @@ struct RelativeBox {
 };
 
 RelativeBox relativeTo(const Vec3f& origin, const Box3f& box) {
-  const float pad = 1e-6f * (largestMagnitude(origin) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) +
-                    1e-12f;
+  const float pad =
+      1e-6f * (largestMagnitude(origin) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) + 1e-12f;
   RelativeBox r;
   for (int a = 0; a < 3; ++a) {
     r.lo[a] = box.lo[a] - origin[a] - pad;
@@ -229,7 +229,8 @@ OccluderSet OccluderBounds::above(std::size_t f, int visitBudget) const {
       continue;
     }
     Box3f part;
-    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) triangleAbove(plane, mesh_, facetOrder_[i], &part);
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+      triangleAbove(plane, mesh_, facetOrder_[i], &part);
     if (!part.empty()) set.add(part);
   }
   return set;

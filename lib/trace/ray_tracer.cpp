@@ -89,23 +89,25 @@ RayTracer::RayTracer(const LocalMesh& mesh, const FacetTable& facets, BuildQuali
   // ROBUST makes the triangle test watertight: without it, rays through shared edges
   // of the sphere slipped through (seen as specks in previews, and as leaks of sun or
   // sky through closed meshes).
-  const RTCBuildQuality embreeQuality = quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+  const RTCBuildQuality embreeQuality =
+      quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
   rtcSetSceneBuildQuality(impl_->scene, embreeQuality);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
 
   RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(geometry, embreeQuality);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                               std::max<std::size_t>(mesh.vertices_m.size(), 1)));
+  auto* vertices =
+      static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                  3 * sizeof(float), std::max<std::size_t>(mesh.vertices_m.size(), 1)));
   for (std::size_t v = 0; v < mesh.vertices_m.size(); ++v) {
     vertices[3 * v] = mesh.vertices_m[v].x;
     vertices[3 * v + 1] = mesh.vertices_m[v].y;
     vertices[3 * v + 2] = mesh.vertices_m[v].z;
   }
   const std::size_t validCount = facets.size() - facets.degenerateCount;
-  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), std::max<std::size_t>(validCount, 1)));
+  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+                                                                      RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t),
+                                                                      std::max<std::size_t>(validCount, 1)));
   impl_->facetOfPrimitive.reserve(validCount);
   std::size_t p = 0;
   for (std::size_t f = 0; f < facets.size(); ++f) {

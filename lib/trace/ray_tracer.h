@@ -45,8 +45,7 @@ class RayTracer {
 
   // facet[k] = the first facet hit by the ray from `origin` along directions[k], or -1;
   // rays in packets of 16.
-  void firstHitsFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count,
-                          std::int32_t* facet) const;
+  void firstHitsFromPoint(const Vec3f& origin, const Vec3f* directions, std::size_t count, std::int32_t* facet) const;
 
   struct Hit {
     std::int64_t facet = -1;  // -1: the ray escaped
