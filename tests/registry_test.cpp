@@ -151,7 +151,7 @@ TEST_CASE("registry: every family's names are the documented ones", "[registry]"
   }
   CHECK(namesOf(atmosphereModels()) == atmospheres);
   // docs/scene-format.md §8, the `rule` row; §8b, the `estimator` row.
-  CHECK(namesOf(quadratureRules()) == namesInRow(sectionOf("scene-format.md", "## 8. `accuracy.sky`"), "rule"));
+  CHECK(namesOf(skyRules()) == namesInRow(sectionOf("scene-format.md", "## 8. `accuracy.sky`"), "rule"));
   CHECK(namesOf(backgroundEstimators()) ==
         namesInRow(sectionOf("scene-format.md", "## 8b. `accuracy.background`"), "estimator"));
   // docs/scene-format.md §9, the first column of the table of types.
@@ -189,6 +189,7 @@ TEST_CASE("registry: every family lists its names when asked for one it does not
   check(atmosphereModels());
   check(geometryTypes());
   check(quadratureRules());
+  check(skyRules());
   check(backgroundEstimators());
   check(cameraModels());
   check(imageWriters());

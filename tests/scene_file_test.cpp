@@ -333,9 +333,21 @@ TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimato
                         Contains(geometryTypes().entries().front().doc));
   d = good;
   d["accuracy"] = {{"sky", {{"rule", "simpson"}}}};
-  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/rule: expected \"rectangle\", \"trapezoid\" or "
-                                           "\"gauss\", got \"simpson\"") &&
-                                      Contains("sky quadrature rules:") && Contains("\n    gauss "));
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/rule: expected \"rectangle\", \"trapezoid\", "
+                                           "\"gauss\", \"fibonacci\" or \"adaptive\", got \"simpson\"") &&
+                                      Contains("sky rules:") && Contains("\n    adaptive "));
+  // accuracy.tolerance outside (0, 0.5], and a key of another rule, name the key.
+  d = good;
+  d["accuracy"] = {{"tolerance", 0.7}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/tolerance: expected a tolerance in (0, 0.5], got 0.7"));
+  d["accuracy"] = {{"tolerance", 0}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/tolerance: expected a tolerance in (0, 0.5], got 0"));
+  d["accuracy"] = {{"sky", {{"rule", "adaptive"}, {"zenith_samples", 6}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/zenith_samples: a key of the product rules only"));
+  d["accuracy"] = {{"sky", {{"rule", "gauss"}, {"max_depth", 3}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/max_depth: a key of the rule \"adaptive\" only"));
+  d["accuracy"] = {{"sky", {{"max_depth", 13}}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/max_depth"));
   d = good;
   d["accuracy"] = {{"background", {{"estimator", "radiosity"}}}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/background/estimator: expected \"gathering\", "

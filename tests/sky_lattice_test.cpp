@@ -63,3 +63,27 @@ TEST_CASE("Fibonacci sky rule: below a sphere it converges to the view factor", 
     CHECK(std::abs(E.at(facet, 0) / expected - 1) < bound);
   }
 }
+
+TEST_CASE("Fibonacci sky rule: the nearest node by the inverse mapping is within a quarter spacing of the nearest",
+          "[sky_lattice]") {
+  // Reference: brute force over every node. The lookup table answers for the centre of a
+  // cell of a grid four times finer than the node spacing √(π/N), so its node is at most
+  // about a quarter spacing farther than the true nearest one.
+  for (int N : {48, 180, 720}) {
+    const SkyQuadrature q = makeFibonacciSkyQuadrature(N);
+    const double spacing = std::sqrt(kPi / N);
+    std::uint64_t state = 12345;
+    for (int trial = 0; trial < 2000; ++trial) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const double u1 = (state >> 11) * 0x1.0p-53;
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const double u2 = (state >> 11) * 0x1.0p-53;
+      const Vec3d d(std::sqrt(u1) * std::cos(2 * kPi * u2), std::sqrt(u1) * std::sin(2 * kPi * u2), std::sqrt(1 - u1));
+      double best = -1;
+      for (const Vec3d& node : q.localDirections) best = std::max(best, node ^ d);
+      const double found = q.localDirections[q.nearestNode(d)] ^ d;
+      CAPTURE(N, u1, u2);
+      CHECK(std::acos(std::min(1.0, found)) <= std::acos(std::min(1.0, best)) + 0.3 * spacing);
+    }
+  }
+}

@@ -12,11 +12,7 @@ using namespace plenoscene;
 namespace {
 
 SkySampling sampling(QuadratureRule rule, int zenith, int azimuth) {
-  SkySampling s;
-  s.zenithRule = rule;
-  s.zenithSamples = zenith;
-  s.azimuthSamples = azimuth;
-  return s;
+  return SkySampling::productRule(rule, zenith, azimuth);
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ std::function<void()> addListCommand(CLI::App& app) {
     print(brfModels());
     print(atmosphereModels());
     print(geometryTypes());
-    print(quadratureRules());
+    print(skyRules());
     print(backgroundEstimators());
     print(lobeBases());
     print(cameraModels());

@@ -1,6 +1,7 @@
 #include "irradiance/sky_quadrature.h"
 
 #include "core/units.h"
+#include "irradiance/sky_lattice.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 namespace plenoscene {
 
 SkyQuadrature SkyQuadrature::make(const SkySampling& sampling) {
+  if (sampling.method != SkyMethod::ProductRule) return makeFibonacciSkyQuadrature(sampling.latticeDirections);
   const Quadrature1D zenith = makeQuadrature(sampling.zenithRule, sampling.zenithSamples, 0.0, kPi / 2);
   const Quadrature1D azimuth = makePeriodicQuadrature(sampling.azimuthSamples, 0.0, 2 * kPi);
   SkyQuadrature q;
@@ -27,6 +29,7 @@ SkyQuadrature SkyQuadrature::make(const SkySampling& sampling) {
 }
 
 std::size_t SkyQuadrature::nearestNode(const Vec3d& local) const {
+  if (layout == Layout::Lattice) return nearestLatticeNode(*this, local);
   const double theta = std::acos(std::clamp(local.z, -1.0, 1.0));
   std::size_t i = 0;
   for (std::size_t k = 1; k < zenithNodes_rad.size(); ++k) {

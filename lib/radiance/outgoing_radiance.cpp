@@ -53,6 +53,7 @@ struct FrameTables {
   std::vector<double> sun;             // [j · channels + c]: ρ(ω_sun, ω_j)/π
   std::vector<char> covered;           // [k]: the sky model defines radiance toward node k
   std::vector<double> sky;             // [k · channels + c]: w_k·Ls(ω_k), 0 where not covered
+  std::vector<double> skyTotal;        // [c]: Σ_k w_k·Ls(ω_k), a facet that sees every covered node
   std::vector<double> openSky;         // [j · channels + c]: Σ_k w_k Ls(ω_k) ρ(ω_k, ω_j)/π
 };
 
@@ -95,16 +96,43 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
   t.covered.assign(K, 0);
   t.sky.assign(K * channels, 0.0);
   t.openSky.assign(J * channels, 0.0);
+  t.skyTotal.assign(channels, 0.0);
   for (std::size_t k = 0; k < K; ++k) {
     const Vec3d world = frame.worldFromLocal(quadrature.localDirections[k]);
     if (!sky.covers(world)) continue;
     t.covered[k] = 1;
     const std::vector<double> Ls = sky.radiance(world);
-    for (std::size_t c = 0; c < channels; ++c) t.sky[k * channels + c] = quadrature.weights[k] * Ls[c];
+    for (std::size_t c = 0; c < channels; ++c) {
+      t.sky[k * channels + c] = quadrature.weights[k] * Ls[c];
+      t.skyTotal[c] += t.sky[k * channels + c];
+    }
     for (std::size_t j = 0; j < J; ++j) {
       for (std::size_t c = 0; c < channels; ++c) {
         t.openSky[j * channels + c] += t.sky[k * channels + c] * t.brf[(k * J + j) * channels + c];
       }
+    }
+  }
+}
+
+// s_i(λ) = E_sky,i / Σ_k V_ik w_k Ls(ω_k): the sky of facet i's visible nodes, scaled to its
+// E_sky (5), which error control computes with more directions than the nodes of (13).
+// When the nodes see (almost) none of the sky E_sky came through, the node distribution
+// says nothing: s = 0 and weight·E_sky is spread as diffuse light (`unresolved`).
+void skyScale(const SkyVisibility& visibility, const SpectralField& E_sky, std::uint32_t f, const FrameTables& t,
+              double* scale, double* unresolved, double weight) {
+  const std::size_t channels = E_sky.channels(), K = t.covered.size();
+  for (std::size_t c = 0; c < channels; ++c) scale[c] = t.skyTotal[c];
+  for (std::size_t k = 0; k < K; ++k) {
+    if (!t.covered[k] || visibility.visible(f, k)) continue;
+    for (std::size_t c = 0; c < channels; ++c) scale[c] -= t.sky[k * channels + c];
+  }
+  for (std::size_t c = 0; c < channels; ++c) {
+    const double seen = scale[c];
+    if (seen > 1e-3 * t.skyTotal[c]) {
+      scale[c] = E_sky.at(f, c) / seen;
+    } else {
+      scale[c] = 0;
+      unresolved[c] += weight * E_sky.at(f, c);
     }
   }
 }
@@ -115,14 +143,14 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
 // the touched nodes, and cleared there after use.
 struct OutgoingRadiance::NodeTerms {
   std::vector<double> delta;   // [k · channels + c]
-  std::vector<double> unseen;  // [k]: Σ w_i over the facets that do not see node k
+  std::vector<double> unseen;  // [k · channels + c]: Σ w_i s_i(λ) over the facets that do not see node k
   std::vector<char> touched;
   std::vector<std::uint32_t> nodes;  // the touched nodes
 
   void prepare(std::size_t K, std::size_t channels) {
-    if (delta.size() != K * channels || unseen.size() != K) {
+    if (delta.size() != K * channels) {
       delta.assign(K * channels, 0.0);
-      unseen.assign(K, 0.0);
+      unseen.assign(K * channels, 0.0);
       touched.assign(K, 0);
       nodes.clear();
     }
@@ -137,7 +165,7 @@ struct OutgoingRadiance::NodeTerms {
   void clear(std::size_t channels) {
     for (std::uint32_t k : nodes) {
       std::fill_n(&delta[k * channels], channels, 0.0);
-      unseen[k] = 0;
+      std::fill_n(&unseen[k * channels], channels, 0.0);
       touched[k] = 0;
     }
     nodes.clear();
@@ -235,27 +263,32 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
   // δ_k(λ): background carried at node k, less the sky of node k that facets do not see.
   thread_local NodeTerms terms;
   terms.prepare(K, channels);
+  std::vector<double> W_sky(channels, 0.0), E_unresolved(channels, 0.0), scale(channels);
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint32_t f = group[i];
     if (!facets.valid[f]) continue;
+    skyScale(visibility_, E_sky_, f, t, scale.data(), E_unresolved.data(), weights[i]);
+    for (std::size_t c = 0; c < channels; ++c) W_sky[c] += weights[i] * scale[c];
     for (std::size_t k = 0; k < K; ++k) {
       if (t.covered[k] && !visibility_.visible(f, k)) {
         terms.touch(k, channels);
-        terms.unseen[k] += weights[i];
+        for (std::size_t c = 0; c < channels; ++c) terms.unseen[k * channels + c] += weights[i] * scale[c];
       }
     }
     addBackground(f, weights[i], frame, terms);
   }
   const std::size_t J = t.visible.size();
   std::vector<double> sum(J * channels);
+  std::vector<float> unresolved(E_unresolved.begin(), E_unresolved.end()), diffuseL(channels);
   for (std::size_t j = 0; j < J; ++j) {
+    model.radianceFromDiffuse(unresolved.data(), out[t.visible[j]], diffuseL.data());
     for (std::size_t c = 0; c < channels; ++c) {
-      sum[j * channels + c] = W * t.openSky[j * channels + c] + E_sun[c] * t.sun[j * channels + c];
+      sum[j * channels + c] = W_sky[c] * t.openSky[j * channels + c] + E_sun[c] * t.sun[j * channels + c] + diffuseL[c];
     }
   }
   for (std::uint32_t k : terms.nodes) {
     double* d_k = &terms.delta[k * channels];
-    for (std::size_t c = 0; c < channels; ++c) d_k[c] -= terms.unseen[k] * t.sky[k * channels + c];
+    for (std::size_t c = 0; c < channels; ++c) d_k[c] -= terms.unseen[k * channels + c] * t.sky[k * channels + c];
     const float* rho = &t.brf[k * J * channels];
     for (std::size_t j = 0; j < J; ++j) {
       for (std::size_t c = 0; c < channels; ++c) sum[j * channels + c] += d_k[c] * rho[j * channels + c];

@@ -1,8 +1,10 @@
 // Formula (13): the radiance a facet sends toward any direction, from what it receives —
 //   Lo(ω_o) = ρ(ω_s, ω_o)/π · E_dir                                  (the sun, one direction)
-//           + Σ_k V_k w_k Ls(ω_k) · ρ(ω_k, ω_o)/π                   (the sky, quadrature nodes)
+//           + s · Σ_k V_k w_k Ls(ω_k) · ρ(ω_k, ω_o)/π               (the sky, quadrature nodes)
 //           + Σ_e w_e L(s_e → t) · ρ(ω_e, ω_o)/π                    (the other facets, transport row)
-// with each background entry carried at the sky node nearest its direction ω_e (node
+// with s = E_sky / Σ_k V_k w_k Ls(ω_k) per channel, so that the sky part integrates to the
+// facet's E_sky of formula (5) however that was computed (error control samples more
+// directions than the nodes), and each background entry carried at the sky node nearest its direction ω_e (node
 // spacing 90°/n_θ × 360°/n_φ), so that both diffuse terms share one BRF table.
 // The incident distribution is kept per facet as the sky-visibility bits of the
 // quadrature (24 bytes for 180 directions), its row of the transport matrix (4 bytes per

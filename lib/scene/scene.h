@@ -4,7 +4,7 @@
 
 #include "atmosphere/atmosphere.h"
 #include "atmosphere/sun.h"
-#include "core/quadrature.h"
+#include "core/quadrature_rules.h"
 #include "core/spectral_grid.h"
 #include "reflectance/material.h"
 #include "scene/effects_settings.h"
@@ -18,15 +18,38 @@
 
 namespace plenoscene {
 
+// accuracy.sky (scene-format.md §8): how formula (5) and the visibility kept for (13) are sampled.
 struct SkySampling {
-  QuadratureRule zenithRule = QuadratureRule::GaussLegendre;
+  SkyMethod method = SkyMethod::ErrorControlled;
+  QuadratureRule zenithRule = QuadratureRule::GaussLegendre;  // product rule: n_θ × n_φ nodes
   int zenithSamples = 6;
   int azimuthSamples = 30;
+  // The Fibonacci lattice's N: the rule itself (Lattice), or the directions whose visibility
+  // bits formula (13) keeps per facet (ErrorControlled).
+  int latticeDirections = 180;
+  // Error control (stratified_sky_irradiance.h): n1 zenith strata at the start (× 4 n1 in
+  // azimuth), the depth limit of 2 × 2 splits, the sky's target error relative to the
+  // reference of accuracy.tolerance (0: its share of it).
+  int zenithStrata = 8;
+  int maxDepth = 5;
+  double tolerance = 0;
+  std::uint64_t seed = 1;
 
   // `samples` split as n_θ × n_φ with n_φ ≈ 4 n_θ (the azimuth range is four times the
   // zenith range): n_θ is the divisor of `samples` closest to √(samples/4), at least 2
   // for the trapezoid rule (whose end points carry no weight).
   static SkySampling fromTotal(QuadratureRule rule, long samples);
+  static SkySampling productRule(QuadratureRule rule, int zenithSamples, int azimuthSamples);
+};
+
+// accuracy.tolerance (docs/accuracy.md): the error of each facet's E_in relative to the
+// larger of its E_in and 5 % of an open horizontal facet's E_in. The estimated errors of
+// the components (sky, direct, background) add in quadrature, each given an equal share.
+struct AccuracySettings {
+  double tolerance = 2e-3;
+  static constexpr double kDarkFloor = 0.05;   // of an open horizontal facet's E_in
+  static constexpr int kComponents = 3;        // sky, direct, background
+  double componentShare() const;               // tolerance / √kComponents
 };
 
 // Formulas (6)–(12): the background estimator and bounces (accuracy.background).
@@ -74,6 +97,7 @@ struct Scene {
   // The "sun" and "atmosphere" objects with every file they name carried as text
   // (atmosphere/embedded_atmosphere.h): what a store keeps to rebuild them.
   std::shared_ptr<const nlohmann::json> atmosphereModel;
+  AccuracySettings accuracy;
   SkySampling sky;
   BackgroundSettings background;
   EffectsSettings effects;

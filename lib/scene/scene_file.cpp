@@ -29,8 +29,19 @@ SkySampling SkySampling::fromTotal(QuadratureRule rule, long samples) {
     if (samples % d == 0 && std::abs(double(d) - target) < std::abs(double(best) - target)) best = d;
   }
   if (rule == QuadratureRule::Trapezoid && best < 2) best = 2;
-  return {rule, static_cast<int>(best), static_cast<int>(samples / best)};
+  return productRule(rule, static_cast<int>(best), static_cast<int>(samples / best));
 }
+
+SkySampling SkySampling::productRule(QuadratureRule rule, int zenithSamples, int azimuthSamples) {
+  SkySampling sky;
+  sky.method = SkyMethod::ProductRule;
+  sky.zenithRule = rule;
+  sky.zenithSamples = zenithSamples;
+  sky.azimuthSamples = azimuthSamples;
+  return sky;
+}
+
+double AccuracySettings::componentShare() const { return tolerance / std::sqrt(double(kComponents)); }
 
 namespace {
 
@@ -70,20 +81,68 @@ SpectralGrid readWavelengths(const JsonReader& w) {
   return grid;
 }
 
-SkySampling readSkySampling(const JsonReader& s) {
-  SkySampling sky;
-  sky.zenithRule = quadratureRules().get(s, "rule", "gauss");
+// A tolerance in (0, 0.5] at `key`, or `fallback` when absent.
+double readTolerance(const JsonReader& o, const std::string& key, double fallback) {
+  if (!o.has(key)) return fallback;
+  const double t = o.number(key);
+  if (!(t > 0 && t <= 0.5)) o.fail(key, "a tolerance in (0, 0.5]");
+  return t;
+}
+
+// Keys that only some sky rules take: an error naming the key and its rules.
+void rejectKeys(const JsonReader& s, const std::vector<std::string>& keys, const std::string& rules) {
+  for (const std::string& key : keys) {
+    if (s.has(key)) throw InputError(s.where(key) + ": a key of the " + rules + " only, not of this rule");
+  }
+}
+
+SkySampling readProductRule(const JsonReader& s, SkySampling sky) {
   if (s.has("samples")) {
     if (s.has("zenith_samples") || s.has("azimuth_samples")) {
       throw InputError(s.where("samples") + ": give either samples or zenith_samples and azimuth_samples");
     }
-    sky = SkySampling::fromTotal(sky.zenithRule, s.integer("samples", 2, 1'000'000));
-  } else {
-    sky.zenithSamples = static_cast<int>(s.integer("zenith_samples", 1, 100'000, sky.zenithSamples));
-    sky.azimuthSamples = static_cast<int>(s.integer("azimuth_samples", 1, 100'000, sky.azimuthSamples));
+    return SkySampling::fromTotal(sky.zenithRule, s.integer("samples", 2, 1'000'000));
   }
+  sky.zenithSamples = static_cast<int>(s.integer("zenith_samples", 1, 100'000, sky.zenithSamples));
+  sky.azimuthSamples = static_cast<int>(s.integer("azimuth_samples", 1, 100'000, sky.azimuthSamples));
   if (sky.zenithRule == QuadratureRule::Trapezoid && sky.zenithSamples < 2) {
     s.fail("zenith_samples", "at least 2 for the trapezoid rule");
+  }
+  return sky;
+}
+
+SkySampling readErrorControl(const JsonReader& s, SkySampling sky) {
+  sky.latticeDirections = static_cast<int>(s.integer("visibility_directions", 1, 100'000, sky.latticeDirections));
+  sky.zenithStrata = static_cast<int>(s.integer("start_strata", 1, 64, sky.zenithStrata));
+  sky.maxDepth = static_cast<int>(s.integer("max_depth", 0, 12, sky.maxDepth));
+  sky.tolerance = readTolerance(s, "tolerance", 0);
+  sky.seed = static_cast<std::uint64_t>(s.integer("seed", 0, std::numeric_limits<long>::max(), 1));
+  return sky;
+}
+
+SkySampling readSkySampling(const JsonReader& s) {
+  SkySampling sky;
+  const SkyRule rule = skyRules().get(s, "rule", "adaptive");
+  sky.method = rule.method;
+  sky.zenithRule = rule.zenith;
+  const std::vector<std::string> productKeys{"zenith_samples", "azimuth_samples"};
+  const std::vector<std::string> adaptiveKeys{"visibility_directions", "start_strata", "max_depth", "tolerance",
+                                              "seed"};
+  switch (sky.method) {
+    case SkyMethod::ProductRule:
+      rejectKeys(s, adaptiveKeys, "rule \"adaptive\"");
+      sky = readProductRule(s, sky);
+      break;
+    case SkyMethod::Lattice:
+      rejectKeys(s, adaptiveKeys, "rule \"adaptive\"");
+      rejectKeys(s, productKeys, "product rules");
+      sky.latticeDirections = static_cast<int>(s.integer("samples", 1, 1'000'000, sky.latticeDirections));
+      break;
+    case SkyMethod::ErrorControlled:
+      rejectKeys(s, productKeys, "product rules");
+      rejectKeys(s, {"samples"}, "product rules and rule \"fibonacci\" (rule \"adaptive\" takes start_strata and max_depth)");
+      sky = readErrorControl(s, sky);
+      break;
   }
   s.finish();
   return sky;
@@ -268,6 +327,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.background.tolerance = scene.effects.tolerance;
   if (root.has("accuracy")) {
     const JsonReader accuracy = root.object("accuracy");
+    scene.accuracy.tolerance = readTolerance(accuracy, "tolerance", scene.accuracy.tolerance);
     scene.sky =
         readSkySampling(accuracy.has("sky") ? accuracy.object("sky") : JsonReader(empty, file, "/accuracy/sky"));
     if (accuracy.has("background")) {

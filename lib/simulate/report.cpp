@@ -68,6 +68,26 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
                           {"transport_MiB", background.matrixBytes / 1048576.0}};
 }
 
+nlohmann::json skySettingsReport(const Scene& scene) {
+  const SkySampling& sky = scene.sky;
+  switch (sky.method) {
+    case SkyMethod::ProductRule:
+      return {{"rule", nameOf(sky.zenithRule)},
+              {"zenith_rule", nameOf(sky.zenithRule)},
+              {"zenith_samples", sky.zenithSamples},
+              {"azimuth_rule", "periodic (equally spaced)"},
+              {"azimuth_samples", sky.azimuthSamples}};
+    case SkyMethod::Lattice: return {{"rule", "fibonacci"}, {"samples", sky.latticeDirections}};
+    case SkyMethod::ErrorControlled: break;
+  }
+  return {{"rule", "adaptive"},
+          {"tolerance", sky.tolerance > 0 ? sky.tolerance : scene.accuracy.componentShare()},
+          {"start_strata", {sky.zenithStrata, 4 * sky.zenithStrata}},
+          {"max_depth", sky.maxDepth},
+          {"visibility_directions", sky.latticeDirections},
+          {"seed", sky.seed}};
+}
+
 nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralField*>& fields,
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds) {
@@ -102,11 +122,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
               {"azimuth_deg", degreesFromRadians(scene.sun.azimuth_rad)},
               {"azimuth_convention", "from East (+x), counter-clockwise toward North (+y)"}};
   r["atmosphere"] = scene.atmosphere->description();
-  r["settings"] = {{"sky",
-                    {{"zenith_rule", nameOf(scene.sky.zenithRule)},
-                     {"zenith_samples", scene.sky.zenithSamples},
-                     {"azimuth_rule", "periodic (equally spaced)"},
-                     {"azimuth_samples", scene.sky.azimuthSamples}}}};
+  r["settings"] = {{"sky", skySettingsReport(scene)}};
   nlohmann::json stageList = nlohmann::json::array();
   std::uint64_t rays = 0;
   double traceSeconds = 0;

@@ -15,6 +15,9 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds);
 
+// report.json settings.sky: the sky rule and its parameters as used.
+nlohmann::json skySettingsReport(const Scene& scene);
+
 // The background estimator, bounces and the sun/sky shares of E_bkg.
 void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background);
 

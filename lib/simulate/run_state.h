@@ -7,6 +7,7 @@
 #include "core/stage_stats.h"
 #include "core/work_range.h"
 #include "irradiance/background_irradiance.h"
+#include "irradiance/stratified_sky_irradiance.h"
 #include "irradiance/sky_quadrature.h"
 #include "irradiance/sky_visibility.h"
 #include "lightfield/lobe_basis.h"
@@ -42,6 +43,8 @@ struct RunState {
   SkyQuadrature quadrature;
   SkyVisibility skyVisibility;  // V per facet and quadrature node, for (13)
   SpectralField E_sky;          // (5)
+  SpectralField E_sky_err;      // its estimated error, under error control (accuracy.sky.rule "adaptive")
+  SkyErrorSummary skyError;     // what error control achieved
   BackgroundDecision backgroundDecision;
   BackgroundResult background;                       // (6)-(12)
   SpectralField E_in;                                // (1) = E_dir + E_sky + E_bkg
@@ -53,6 +56,7 @@ struct RunState {
   LobeError lobeError;  // their reconstruction error
 
   std::vector<StageStats> stages;  // what each stage did and cost, in the order run
+  std::vector<std::string> warnings;  // what a stage could not achieve (stderr and report.json)
   std::vector<Product> made;       // the products made so far
 
   // Traces with a caller's tracer of this scene instead of building one.

@@ -4,6 +4,7 @@
 #include "core/wall_clock.h"
 #include "io/atomic_file.h"
 #include "lightfield/lightfield_file.h"
+#include "simulate/accuracy_report.h"
 #include "simulate/facet_preview.h"
 #include "simulate/pipeline.h"
 #include "simulate/ply_writer.h"
@@ -98,10 +99,7 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
   d.atmosphere = scene.atmosphere->description();
   d.atmosphereModel = *scene.atmosphereModel;
   d.settings = {{"scene", scene.file},
-                {"sky",
-                 {{"rule", nameOf(scene.sky.zenithRule)},
-                  {"zenith_samples", scene.sky.zenithSamples},
-                  {"azimuth_samples", scene.sky.azimuthSamples}}},
+                {"sky", skySettingsReport(scene)},
                 {"background_rays", scene.background.raysPerFacet},
                 {"voxel_size_m", lobes.voxelSize_m}};
   d.halfFloats = scene.store.halfFloats;
@@ -133,6 +131,7 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
   IrradianceResult result;
   result.E_dir = std::move(run.E_dir);
   result.E_sky = std::move(run.E_sky);
+  result.E_sky_err = std::move(run.E_sky_err);
   result.quadrature = std::move(run.quadrature);
   result.skyVisibility = std::move(run.skyVisibility);
   result.background = std::move(run.background);
@@ -152,10 +151,12 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   const auto timed = [&](const std::string& name, auto&& work) { run.stages.push_back(measuredStep(name, work)); };
   const Pipeline pipeline = Pipeline::standard();
   pipeline.run(run, {Product::IncidentIrradiance, Product::ViewRadiance});
+  for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
 
   std::filesystem::create_directories(outputDirectory);
   const BackgroundResult& bkg = run.background;
   std::vector<const SpectralField*> fields{&run.E_dir, &run.E_sky};
+  if (run.E_sky_err.facetCount == scene.facets.size()) fields.push_back(&run.E_sky_err);
   std::vector<const SpectralField*> pictured{&run.E_dir, &run.E_sky};
   const SpectralField sunShare = sunShareOf(bkg);
   if (scene.background.estimator != BackgroundSettings::Estimator::None) {
@@ -191,6 +192,8 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   nlohmann::json report = makeReport(scene, fields, run.stages, outputs, secondsSince(start));
   addBackgroundToReport(report, scene, bkg);
   report["effects"] = run.effects;
+  report["accuracy"] = accuracyReport(run);
+  report["warnings"] = run.warnings;
   if (!storeReport.is_null()) report["store"] = storeReport;
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},

@@ -20,6 +20,7 @@ namespace plenoscene {
 struct IrradianceResult {
   SpectralField E_dir;
   SpectralField E_sky;
+  SpectralField E_sky_err;  // its estimated error under error control (empty for a fixed rule)
   SkyQuadrature quadrature;
   SkyVisibility skyVisibility;  // V per facet and quadrature node, for formula (13)
   BackgroundResult background;

@@ -60,17 +60,51 @@ class DirectStage final : public Stage {
 class SkyStage final : public Stage {
  public:
   std::string name() const override { return "sky"; }
-  std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan}; }
+  std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan, Product::DirectIrradiance}; }
   std::vector<Product> outputs() const override { return {Product::SkyIrradiance}; }
   std::vector<StageStats> run(RunState& run) const override {
     StageStats stats;
     run.quadrature = SkyQuadrature::make(run.scene.sky);
     run.skyVisibility.resize(run.scene.facets.size(), run.quadrature.size());
     run.E_sky = emptyField(run, "E_sky");
-    computeSkyIrradiance(run.scene, *run.tracer, run.quadrature, run.facets, &run.planner->skyRays(), run.E_sky,
-                         &run.skyVisibility, stats, run.showProgress);
+    const RayFilter* filter = &run.planner->skyRays();
+    if (run.scene.sky.method != SkyMethod::ErrorControlled) {
+      computeSkyIrradiance(run.scene, *run.tracer, run.quadrature, run.facets, filter, run.E_sky, &run.skyVisibility,
+                           stats, run.showProgress);
+    } else {
+      // (13) keeps V at the lattice's nodes; E_sky itself comes from error control.
+      SpectralField E_nodes = emptyField(run, "E_sky");
+      StageStats visibility;
+      computeSkyIrradiance(run.scene, *run.tracer, run.quadrature, run.facets, filter, E_nodes, &run.skyVisibility,
+                           visibility, false);
+      run.E_sky_err = emptyField(run, "E_sky_err");
+      const SkyErrorControl control = SkyErrorControl::of(run.scene);
+      const KnownVisibility known{&run.quadrature, &run.skyVisibility};
+      run.skyError = computeSkyIrradianceToTolerance(run.scene, *run.tracer, control, run.facets, filter, run.E_dir,
+                                                     run.E_sky, run.E_sky_err, stats, run.showProgress, &known);
+      stats.rays += visibility.rays;
+      stats.raysSkipped += visibility.raysSkipped;
+      stats.seconds += visibility.seconds;
+      stats.method += fmt::format("; V of (13) at {} Fibonacci-lattice directions ({} bytes per facet)",
+                                  run.quadrature.size(), run.skyVisibility.bytesPerFacet());
+      warnIfShort(run, control);
+      requireFiniteNonNegative(name(), run.E_sky_err, run.facets);
+    }
     requireFiniteNonNegative(name(), run.E_sky, run.facets);
     return {stats};
+  }
+
+ private:
+  static void warnIfShort(RunState& run, const SkyErrorControl& control) {
+    const SkyErrorSummary& e = run.skyError;
+    if (e.aboveTolerance == 0) return;
+    std::string facets;
+    for (std::uint32_t f : e.shortFacets) facets += (facets.empty() ? "" : ", ") + std::to_string(f);
+    run.warnings.push_back(fmt::format(
+        "sky: {} of {} facets stay above the tolerance {:g} at max_depth {} (largest estimated error {:.3g}); "
+        "facets {}{}; raise accuracy.sky.max_depth or the tolerance",
+        e.aboveTolerance, e.facets, control.tolerance, control.maxDepth, e.largest, facets,
+        e.aboveTolerance > e.shortFacets.size() ? ", ..." : ""));
   }
 };
 

@@ -1,0 +1,42 @@
+#include "simulate/accuracy_report.h"
+
+#include <algorithm>
+
+namespace plenoscene {
+namespace {
+
+const StageStats* stageNamed(const RunState& run, const std::string& name) {
+  const auto it = std::find_if(run.stages.begin(), run.stages.end(), [&](const StageStats& s) { return s.name == name; });
+  return it == run.stages.end() ? nullptr : &*it;
+}
+
+nlohmann::json skyAccuracy(const RunState& run) {
+  const StageStats* stage = stageNamed(run, "sky");
+  if (run.scene.sky.method != SkyMethod::ErrorControlled) {
+    return {{"error_control", false}, {"reason", "a fixed sky rule (accuracy.sky.rule) has no error estimate"}};
+  }
+  const SkyErrorSummary& e = run.skyError;
+  const SkyErrorControl control = SkyErrorControl::of(run.scene);
+  return {{"error_control", true},
+          {"tolerance", control.tolerance},
+          {"estimate", "E_sky_err: two standard errors of the stratified estimate (about 95 %)"},
+          {"largest_estimated_error", e.largest},
+          {"rms_estimated_error", e.rms},
+          {"share_of_facets_above_tolerance", e.facets ? double(e.aboveTolerance) / e.facets : 0.0},
+          {"facets_above_tolerance", e.shortFacets},
+          {"mean_rays_per_facet", e.meanDirections},
+          {"rays", stage ? stage->rays : 0},
+          {"seconds", stage ? stage->seconds : 0.0},
+          {"visibility_bytes_per_facet", run.skyVisibility.bytesPerFacet()}};
+}
+
+}  // namespace
+
+nlohmann::json accuracyReport(const RunState& run) {
+  return {{"tolerance", run.scene.accuracy.tolerance},
+          {"reference", "each facet's error relative to max(E_in, 5 % of an open horizontal facet's E_in), "
+                        "components in quadrature, each effect a share tolerance/sqrt(3)"},
+          {"sky", skyAccuracy(run)}};
+}
+
+}  // namespace plenoscene
