@@ -30,7 +30,7 @@ plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::H
 # Sensor queries (14) from a store: no mesh, no ray tracer, no irradiance stage.
 plenoscene_layer(query LAYERS core io atmosphere reflectance lightfield)
 # The scene: file reader, meshes, facets, effects settings.
-plenoscene_layer(scene LAYERS core io atmosphere reflectance PRIVATE tinyobjloader::tinyobjloader)
+plenoscene_layer(scene LAYERS core io atmosphere reflectance PRIVATE tinyobjloader::tinyobjloader_double)
 # Rays (Embree) and the occluder bounds.
 plenoscene_layer(trace LAYERS core scene PRIVATE embree)
 # Formulas (2)-(12): direct, sky and background irradiance.

@@ -1,7 +1,9 @@
 // The local origin (scene/geo_origin.h): geo-referenced coordinates are recentred in
 // double precision, so a scene far from the world origin simulates like the same scene
 // near it.
+#include "generate/obj_writer.h"
 #include "scene/geo_origin.h"
+#include "scene/obj_loader.h"
 #include "scene_fixtures.h"
 
 #include <catch2/catch.hpp>
@@ -28,7 +30,7 @@ TEST_CASE("Local origin: world origin for small scenes, rounded bounding-box cen
   CHECK(chooseLocalOrigin(near) == Vec3d(0, 0, 0));
   TriangleMesh far;
   far.vertices = {{500000.2, 4000000.7, 10.2}, {500100.4, 4000001.9, 11.0}};
-  CHECK(chooseLocalOrigin(far) == Vec3d(500050, 4000001, 11));
+  CHECK(chooseLocalOrigin(far) == Vec3d(500050, 4000001, 0));  // z = 0: heights stay heights
 }
 
 TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 4000000, 0) m gives the same fields",
@@ -38,8 +40,8 @@ TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 400000
   // below 10 m and keeps ~1 µm, so the two runs agree to float rounding (1e-5 allowed).
   const Scene here = makeScene(sphereOverGround(0, 0, 0));
   const Scene there = makeScene(sphereOverGround(500000, 4000000, 0));
-  // The bounding box spans z = 0..14 m: its centre, rounded, is the local origin.
-  CHECK(there.mesh.origin_m == Vec3d(500000, 4000000, 7));
+  // The bounding box's centre, rounded, in x and y; z = 0.
+  CHECK(there.mesh.origin_m == Vec3d(500000, 4000000, 0));
   CHECK(here.mesh.origin_m == Vec3d(0, 0, 0));
 
   const Irradiance a = computeIrradiance(here), b = computeIrradiance(there);
@@ -50,7 +52,7 @@ TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 400000
     // Same facet, same place: local centroid + origin.
     const Vec3f& ca = here.facets.centroid_m[f];
     const Vec3f& cb = there.facets.centroid_m[f];
-    REQUIRE(std::abs(cb.z + 7 - ca.z) < 1e-5);
+    REQUIRE(std::abs(cb.z - ca.z) < 1e-5);
     REQUIRE(std::abs(cb.x - ca.x) < 1e-5);
     for (std::size_t c = 0; c < 2; ++c) {
       if (differs(a.E_dir.at(f, c), b.E_dir.at(f, c)) || differs(a.E_sky.at(f, c), b.E_sky.at(f, c))) {
@@ -76,4 +78,58 @@ TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 400000
   }
   CAPTURE(coarseMismatches);
   CHECK(coarseMismatches > 100);
+}
+
+TEST_CASE("Local origin: the sphere-over-ground scene as OBJ files in UTM coordinates gives the same fields",
+          "[geo_origin]") {
+  // Reference: translation invariance, as above, through the OBJ reader: vertices read in
+  // double (tinyobjloader's double build) keep 0.1 mm at y = 4 000 000 m, as written; in
+  // float they would move by up to 0.25 m and make facets degenerate.
+  const TempDirectory dir;
+  const Scene primitives = makeScene(sphereOverGround(0, 0, 0));
+  const auto objScene = [&](double dx, double dy) {
+    json document = baseScene();
+    document["materials"]["sphere"] = {{"reflectance", 0.3}};
+    json geometry = json::array();
+    for (const auto& [name, material, item] :
+         {std::tuple{"ground", "grey", rectangle(10, 10, 20000)}, {"sphere", "sphere", sphere(2, 2400, {0, 0, 12})}}) {
+      json one = baseScene();
+      one["geometry"] = json::array({item});
+      TriangleMesh mesh;
+      const Scene s = makeScene(one);
+      for (const Vec3f& v : s.mesh.vertices_m) mesh.vertices.emplace_back(v.x + dx, v.y + dy, v.z);
+      mesh.triangles = s.mesh.triangles;
+      const std::string file = (dir.path() / (std::string(name) + std::to_string(dx) + ".obj")).string();
+      writeObj(file, mesh, "test mesh");
+      geometry.push_back({{"type", "obj"}, {"file", file}, {"material", material}});
+    }
+    document["geometry"] = geometry;
+    return makeScene(document);
+  };
+  const Scene here = objScene(0, 0), there = objScene(500000, 4000000);
+  CHECK(there.mesh.origin_m == Vec3d(500000, 4000000, 0));
+  CHECK(there.facets.degenerateCount == 0);
+  REQUIRE(here.facets.size() == primitives.facets.size());
+  const Irradiance a = computeIrradiance(here), b = computeIrradiance(there);
+  std::size_t mismatches = 0;
+  for (std::size_t f = 0; f < a.E_dir.facetCount; ++f) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      for (const auto& [x, y] : {std::pair{a.E_dir.at(f, c), b.E_dir.at(f, c)}, {a.E_sky.at(f, c), b.E_sky.at(f, c)}}) {
+        mismatches += std::abs(x - y) > 1e-5 * std::max(std::abs(x), 1e-6f);
+      }
+    }
+  }
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("OBJ: a vertex coordinate that is not a finite number is an error naming the file and line", "[geo_origin]") {
+  // tinyobjloader itself would read "nan" as 0.
+  const TempDirectory dir;
+  for (const std::string& bad : {"v nan 1 1", "v 1 inf 1", "v 1 2", "v 1 2 3x", "v 1e400 0 0"}) {
+    const std::string file = dir.write("bad.obj", "# test\nv 0 0 0\nv 1 0 0\n" + bad + "\nf 1 2 3\n").string();
+    CAPTURE(bad);
+    CHECK_THROWS_WITH(loadObj(file, 0), Catch::Contains(file + ":4: vertex coordinate"));
+  }
+  const std::string good = dir.write("good.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0.5 1.0\nf 1 2 3\n").string();
+  CHECK(loadObj(good, 0).triangles.size() == 1);
 }

@@ -20,7 +20,7 @@ Vec3d chooseLocalOrigin(const TriangleMesh& world) {
   }
   if (largest <= kFarFromOrigin_m) return Vec3d(0, 0, 0);
   const Vec3d centre = (lo + hi) * 0.5;
-  return Vec3d(std::round(centre.x), std::round(centre.y), std::round(centre.z));
+  return Vec3d(std::round(centre.x), std::round(centre.y), 0);  // heights stay heights
 }
 
 }  // namespace plenoscene

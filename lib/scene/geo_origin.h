@@ -6,9 +6,9 @@
 
 namespace plenoscene {
 
-// The centre of the bounding box rounded to whole metres when any coordinate exceeds
-// 10 km in magnitude; the world origin (0, 0, 0) otherwise, so that small scenes keep
-// their own coordinates.
+// When any coordinate exceeds 10 km in magnitude, the centre of the bounding box in x and y
+// rounded to whole metres, with z = 0 (local z stays the height of the world's datum); the
+// world origin (0, 0, 0) otherwise, so that small scenes keep their own coordinates.
 Vec3d chooseLocalOrigin(const TriangleMesh& world);
 
 }  // namespace plenoscene

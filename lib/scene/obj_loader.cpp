@@ -6,12 +6,42 @@
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
+#include <charconv>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace plenoscene {
+namespace {
+
+// tinyobjloader reads a coordinate it cannot parse ("nan", "1.2.3", "x") as 0: each
+// vertex line's first three coordinates must be finite numbers, checked before it parses.
+void checkVertexLines(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    std::istringstream fields(line.substr(2));
+    std::string token;
+    for (int k = 0; k < 3; ++k) {
+      double value = 0;
+      const bool read = static_cast<bool>(fields >> token);
+      const auto [end, error] = read ? std::from_chars(token.data(), token.data() + token.size(), value)
+                                     : std::from_chars_result{token.data(), std::errc::invalid_argument};
+      if (!read || error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
+        throw InputError(fmt::format("{}:{}: vertex coordinate {} is {}, expected a finite number", path, number,
+                                     "xyz"[k], read ? "\"" + token + "\"" : "missing"));
+      }
+    }
+  }
+}
+
+}  // namespace
 
 TriangleMesh loadObj(const std::string& path, std::uint32_t material) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such OBJ file");
+  checkVertexLines(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

@@ -1,4 +1,5 @@
-// Triangulated geometry from a Wavefront OBJ file (tinyobjloader).
+// Triangulated geometry from a Wavefront OBJ file (tinyobjloader, its double-precision
+// build: geo-referenced coordinates such as UTM keep 1e-9 m before the origin shift).
 #pragma once
 
 #include "scene/triangle_mesh.h"
@@ -10,7 +11,8 @@ namespace plenoscene {
 class JsonReader;
 
 // Every face of every shape, triangulated, with the given material id. Throws InputError
-// naming the file for a missing file, a parse error or a face index outside the vertices.
+// naming the file for a missing file, a parse error or a face index outside the vertices,
+// and naming the file and line for a vertex coordinate that is not a finite number.
 TriangleMesh loadObj(const std::string& path, std::uint32_t material);
 
 // The scene file's "obj" item: its "file", relative to `baseDirectory` unless absolute

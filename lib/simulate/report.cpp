@@ -112,6 +112,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                 {"frame", "x East, y North, z Up, metres; outputs are relative to origin_m"},
                 {"origin_m", {o.x, o.y, o.z}},
                 {"crs", scene.crs},
+                {"north", scene.crs.empty() ? "the world frame's +y" : "grid north of the crs (+y)"},
                 {"facets", scene.facets.size()},
                 {"degenerate_facets", scene.facets.degenerateCount},
                 {"vertices", scene.mesh.vertices_m.size()},
