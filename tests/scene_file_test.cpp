@@ -339,7 +339,8 @@ TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimato
   // accuracy.tolerance outside (0, 0.5], and a key of another rule, name the key.
   d = good;
   d["accuracy"] = {{"tolerance", 0.7}};
-  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/tolerance: expected a tolerance in (0, 0.5], got 0.7"));
+  CHECK_THROWS_WITH(makeScene(d),
+                    Contains("test.json: /accuracy/tolerance: expected a tolerance in (0, 0.5], got 0.7"));
   d["accuracy"] = {{"tolerance", 0}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/tolerance: expected a tolerance in (0, 0.5], got 0"));
   d["accuracy"] = {{"sky", {{"rule", "adaptive"}, {"zenith_samples", 6}}}};
@@ -348,6 +349,8 @@ TEST_CASE("Scene file: an unknown geometry type, sky rule or background estimato
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/max_depth: a key of the rule \"adaptive\" only"));
   d["accuracy"] = {{"sky", {{"max_depth", 13}}}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/sky/max_depth"));
+  d["accuracy"] = {{"shadow_edges", "corner"}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/shadow_edges: expected \"area\" or \"centroid\""));
   d = good;
   d["accuracy"] = {{"background", {{"estimator", "radiosity"}}}};
   CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /accuracy/background/estimator: expected \"gathering\", "

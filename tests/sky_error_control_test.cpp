@@ -168,8 +168,7 @@ TEST_CASE("Sky error control: the foot of a long wall next to open ground", "[sk
   }
 }
 
-TEST_CASE("Sky error control: every facet of a sphere over ground, sky ending at the horizon",
-          "[sky_error_control]") {
+TEST_CASE("Sky error control: every facet of a sphere over ground, sky ending at the horizon", "[sky_error_control]") {
   // Reference: nothing above a convex sphere's facet's plane hides the sky (the ground lies
   // below the horizon), so each facet of tilt β gets π Ls (1 + cos β)/2 exactly. The
   // estimates are honest when the true error is below E_sky_err on at least 90 % of the

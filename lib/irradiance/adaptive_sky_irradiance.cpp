@@ -166,7 +166,8 @@ struct AdaptiveSkyIntegrator::Impl {
       for (std::size_t j = 0; j < sectors; ++j)
         cornerDirections.push_back(cornerLocal(std::int64_t(i) * R, std::int64_t(j) * R));
     }
-    openRule = SkyQuadrature::make(SkySampling::productRule(QuadratureRule::GaussLegendre, settings.zenithCells, settings.azimuthCells));
+    openRule = SkyQuadrature::make(
+        SkySampling::productRule(QuadratureRule::GaussLegendre, settings.zenithCells, settings.azimuthCells));
     baseCorners.resize((rings + 1) * sectors);
     openSum = sky.makeAccumulator();
     blockedSum = sky.makeAccumulator();

@@ -25,7 +25,7 @@ class OpenSkyIntegral {
 
  private:
   std::size_t channels_;
-  double weight_;                 // 4π/N, sr
+  double weight_;                  // 4π/N, sr
   std::vector<Vec3d> directions_;  // the covered points
   std::vector<double> radiance_;   // [point · channels + c]
 };

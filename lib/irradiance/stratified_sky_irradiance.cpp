@@ -58,7 +58,7 @@ struct Scratch {
   std::vector<float> values, nextValues;  // [leaf · 2C + point · C + c]: (1 − V) times the stratum's mean Ls
   std::vector<char> divided;              // per leaf: split at this step
   std::unordered_map<std::uint64_t, int> hiddenAt;  // every stratum sampled, by key(level, i, j)
-  Vec3f openNormal{0, 0, 0};                         // E_open of the last normal seen
+  Vec3f openNormal{0, 0, 0};                        // E_open of the last normal seen
   std::vector<double> open;
   std::vector<Vec3d> directions_d;
   std::vector<Vec3f> directions;
@@ -140,9 +140,7 @@ class FacetSky {
     double azimuthShift = 0;
   };
 
-  static double random(Facet& facet) {
-    return (splitMix64Hash(facet.stream + facet.draws++) >> 11) * 0x1.0p-53;
-  }
+  static double random(Facet& facet) { return (splitMix64Hash(facet.stream + facet.draws++) >> 11) * 0x1.0p-53; }
 
   int zenithCount(int level) const { return control_.zenithStrata << level; }
   int azimuthCount(int level) const { return 4 * control_.zenithStrata << level; }
@@ -381,7 +379,8 @@ class FacetSky {
       if (!s.divided[l]) continue;
       const Stratum& st = s.leaves[l];
       for (std::uint32_t di = 0; di < 2; ++di) {
-        for (std::uint32_t dj = 0; dj < 2; ++dj) s.next.push_back({st.level + 1, 2 * st.i + di, 2 * st.j + dj, 0, false});
+        for (std::uint32_t dj = 0; dj < 2; ++dj)
+          s.next.push_back({st.level + 1, 2 * st.i + di, 2 * st.j + dj, 0, false});
       }
     }
     s.nextValues.resize(s.next.size() * 2 * channels_);
@@ -404,10 +403,10 @@ class FacetSky {
 }  // namespace
 
 SkyErrorSummary computeSkyIrradianceToTolerance(const Scene& scene, const RayTracer& tracer,
-                                                const SkyErrorControl& control, WorkRange work,
-                                                const RayFilter* filter, const SpectralField& E_dir,
-                                                SpectralField& E_sky, SpectralField& E_sky_err, StageStats& stats,
-                                                bool showProgress, const KnownVisibility* known) {
+                                                const SkyErrorControl& control, WorkRange work, const RayFilter* filter,
+                                                const SpectralField& E_dir, SpectralField& E_sky,
+                                                SpectralField& E_sky_err, StageStats& stats, bool showProgress,
+                                                const KnownVisibility* known) {
   const auto start = std::chrono::steady_clock::now();
   const FacetTable& facets = scene.facets;
   const FacetSky facetSky(scene, tracer, control, filter, known);

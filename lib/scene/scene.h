@@ -47,9 +47,12 @@ struct SkySampling {
 // the components (sky, direct, background) add in quadrature, each given an equal share.
 struct AccuracySettings {
   double tolerance = 2e-3;
-  static constexpr double kDarkFloor = 0.05;   // of an open horizontal facet's E_in
-  static constexpr int kComponents = 3;        // sky, direct, background
-  double componentShare() const;               // tolerance / √kComponents
+  // accuracy.shadow_edges: "area" (lit_fraction.h) or "centroid" (one ray, the default: the
+  // effects planner's shadow-ray list is a test of the centroid's ray).
+  bool areaAveragedShadowEdges = false;
+  static constexpr double kDarkFloor = 0.05;  // of an open horizontal facet's E_in
+  static constexpr int kComponents = 3;       // sky, direct, background
+  double componentShare() const;              // tolerance / √kComponents
 };
 
 // Formulas (6)–(12): the background estimator and bounces (accuracy.background).

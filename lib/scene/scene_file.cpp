@@ -140,7 +140,8 @@ SkySampling readSkySampling(const JsonReader& s) {
       break;
     case SkyMethod::ErrorControlled:
       rejectKeys(s, productKeys, "product rules");
-      rejectKeys(s, {"samples"}, "product rules and rule \"fibonacci\" (rule \"adaptive\" takes start_strata and max_depth)");
+      rejectKeys(s, {"samples"},
+                 "product rules and rule \"fibonacci\" (rule \"adaptive\" takes start_strata and max_depth)");
       sky = readErrorControl(s, sky);
       break;
   }
@@ -328,6 +329,9 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   if (root.has("accuracy")) {
     const JsonReader accuracy = root.object("accuracy");
     scene.accuracy.tolerance = readTolerance(accuracy, "tolerance", scene.accuracy.tolerance);
+    const std::string edges = accuracy.string("shadow_edges", "centroid");
+    if (edges != "area" && edges != "centroid") accuracy.fail("shadow_edges", "\"area\" or \"centroid\"");
+    scene.accuracy.areaAveragedShadowEdges = edges == "area";
     scene.sky =
         readSkySampling(accuracy.has("sky") ? accuracy.object("sky") : JsonReader(empty, file, "/accuracy/sky"));
     if (accuracy.has("background")) {

@@ -6,7 +6,8 @@ namespace plenoscene {
 namespace {
 
 const StageStats* stageNamed(const RunState& run, const std::string& name) {
-  const auto it = std::find_if(run.stages.begin(), run.stages.end(), [&](const StageStats& s) { return s.name == name; });
+  const auto it =
+      std::find_if(run.stages.begin(), run.stages.end(), [&](const StageStats& s) { return s.name == name; });
   return it == run.stages.end() ? nullptr : &*it;
 }
 
@@ -30,12 +31,28 @@ nlohmann::json skyAccuracy(const RunState& run) {
           {"visibility_bytes_per_facet", run.skyVisibility.bytesPerFacet()}};
 }
 
+nlohmann::json directAccuracy(const RunState& run) {
+  if (!run.scene.accuracy.areaAveragedShadowEdges) {
+    return {{"error_control", false}, {"reason", "accuracy.shadow_edges \"centroid\": one shadow ray per facet"}};
+  }
+  const LitFractionSummary& e = run.litFraction;
+  return {{"error_control", true},
+          {"tolerance", run.scene.accuracy.componentShare()},
+          {"estimate", "E_dir_err: two standard errors of the stratified lit fraction, on facets a shadow edge cuts"},
+          {"facets_cut_by_a_shadow_edge", e.facetsCut},
+          {"largest_estimated_error", e.largest},
+          {"rms_estimated_error_over_cut_facets", e.rms},
+          {"facets_above_tolerance", e.aboveTolerance}};
+}
+
 }  // namespace
 
 nlohmann::json accuracyReport(const RunState& run) {
   return {{"tolerance", run.scene.accuracy.tolerance},
-          {"reference", "each facet's error relative to max(E_in, 5 % of an open horizontal facet's E_in), "
-                        "components in quadrature, each effect a share tolerance/sqrt(3)"},
+          {"reference",
+           "each facet's error relative to max(E_in, 5 % of an open horizontal facet's E_in), "
+           "components in quadrature, each effect a share tolerance/sqrt(3)"},
+          {"direct", directAccuracy(run)},
           {"sky", skyAccuracy(run)}};
 }
 

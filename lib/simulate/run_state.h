@@ -7,9 +7,10 @@
 #include "core/stage_stats.h"
 #include "core/work_range.h"
 #include "irradiance/background_irradiance.h"
-#include "irradiance/stratified_sky_irradiance.h"
+#include "irradiance/lit_fraction.h"
 #include "irradiance/sky_quadrature.h"
 #include "irradiance/sky_visibility.h"
+#include "irradiance/stratified_sky_irradiance.h"
 #include "lightfield/lobe_basis.h"
 #include "lightfield/voxel_lobes.h"
 #include "radiance/outgoing_radiance.h"
@@ -39,7 +40,9 @@ struct RunState {
   const RayTracer* tracer = nullptr;  // the run's own (ownedTracer) or a caller's (useTracer)
   std::unique_ptr<RayTracer> ownedTracer;
   std::unique_ptr<const EffectsPlanner> planner;
-  SpectralField E_dir;  // (2)
+  SpectralField E_dir;      // (2)
+  SpectralField E_dir_err;  // its estimated error where a shadow edge cuts a facet (accuracy.shadow_edges "area")
+  LitFractionSummary litFraction;
   SkyQuadrature quadrature;
   SkyVisibility skyVisibility;  // V per facet and quadrature node, for (13)
   SpectralField E_sky;          // (5)
@@ -55,9 +58,9 @@ struct RunState {
   VoxelLobes lobes;     // the store's lobes
   LobeError lobeError;  // their reconstruction error
 
-  std::vector<StageStats> stages;  // what each stage did and cost, in the order run
+  std::vector<StageStats> stages;     // what each stage did and cost, in the order run
   std::vector<std::string> warnings;  // what a stage could not achieve (stderr and report.json)
-  std::vector<Product> made;       // the products made so far
+  std::vector<Product> made;          // the products made so far
 
   // Traces with a caller's tracer of this scene instead of building one.
   void useTracer(const RayTracer& callerTracer) {

@@ -156,6 +156,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   std::filesystem::create_directories(outputDirectory);
   const BackgroundResult& bkg = run.background;
   std::vector<const SpectralField*> fields{&run.E_dir, &run.E_sky};
+  if (run.E_dir_err.facetCount == scene.facets.size()) fields.push_back(&run.E_dir_err);
   if (run.E_sky_err.facetCount == scene.facets.size()) fields.push_back(&run.E_sky_err);
   std::vector<const SpectralField*> pictured{&run.E_dir, &run.E_sky};
   const SpectralField sunShare = sunShareOf(bkg);

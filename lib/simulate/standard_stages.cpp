@@ -1,6 +1,8 @@
 #include "simulate/standard_stages.h"
 
 #include "irradiance/direct_irradiance.h"
+#include "irradiance/lit_fraction.h"
+#include "irradiance/open_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "simulate/invariants.h"
 #include "store/voxel_lobe_builder.h"
@@ -43,6 +45,14 @@ class PlanningStage final : public Stage {
   }
 };
 
+// The facets whose sun ray may be blocked: the planner's list, or every facet.
+std::vector<std::uint32_t> shadowRayList(const RunState& run) {
+  if (const std::vector<std::uint32_t>* listed = run.planner->shadowRayFacets()) return *listed;
+  std::vector<std::uint32_t> all(run.scene.facets.size());
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = static_cast<std::uint32_t>(f);
+  return all;
+}
+
 class DirectStage final : public Stage {
  public:
   std::string name() const override { return "direct"; }
@@ -52,6 +62,19 @@ class DirectStage final : public Stage {
     StageStats stats;
     run.E_dir = emptyField(run, "E_dir");
     computeDirectIrradiance(run.scene, *run.tracer, run.facets, run.planner->shadowRayFacets(), run.E_dir, stats);
+    if (run.scene.accuracy.areaAveragedShadowEdges) {
+      run.E_dir_err = emptyField(run, "E_dir_err");
+      std::vector<double> floor;
+      for (double E : openHorizontalIrradiance(run.scene)) floor.push_back(AccuracySettings::kDarkFloor * E);
+      run.litFraction =
+          averageOverShadowEdges(run.scene, *run.tracer, run.facets, shadowRayList(run),
+                                 run.scene.accuracy.componentShare(), floor, run.E_dir, run.E_dir_err, stats);
+      stats.method +=
+          fmt::format("; lit fraction averaged over {} facets a shadow edge cuts", run.litFraction.facetsCut);
+      stats.errorEstimate = run.litFraction.largest;
+      stats.errorMeaning = "largest E_dir_err (2 standard errors) relative to max(E_dir, 5 % of open E_in)";
+      requireFiniteNonNegative(name(), run.E_dir_err, run.facets);
+    }
     requireFiniteNonNegative(name(), run.E_dir, run.facets);
     return {stats};
   }

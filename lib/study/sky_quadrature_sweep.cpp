@@ -113,8 +113,10 @@ SkyQuadratureSweep runSkyQuadratureSweep(const StudyContext& context) {
   // Adaptive refinement far finer than any row, checked on another cell grid.
   const AdaptiveSkySettings fine{quick ? 32 : 64, quick ? 128 : 256, quick ? 5 : 7, 10};
   const AdaptiveSkySettings check{quick ? 24 : 48, quick ? 96 : 192, quick ? 4 : 6, 10};
-  const SkySampling openRule = SkySampling::productRule(QuadratureRule::GaussLegendre, quick ? 200 : 400, quick ? 800 : 1600);
-  const SkySampling openCheck = SkySampling::productRule(QuadratureRule::Rectangle, openRule.zenithSamples, openRule.azimuthSamples);
+  const SkySampling openRule =
+      SkySampling::productRule(QuadratureRule::GaussLegendre, quick ? 200 : 400, quick ? 800 : 1600);
+  const SkySampling openCheck =
+      SkySampling::productRule(QuadratureRule::Rectangle, openRule.zenithSamples, openRule.azimuthSamples);
   sweep.referenceMethod = "adaptive " + fine.description();
   sweep.checkMethod = "adaptive " + check.description();
   sweep.openReferenceMethod = fmt::format("gauss {} x {}, V = 1", openRule.zenithSamples, openRule.azimuthSamples);

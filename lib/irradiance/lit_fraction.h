@@ -1,0 +1,37 @@
+// The direct sun on facets that a shadow edge cuts: the area average of formula (2),
+//   E_dir = τd E0 cos θs' · F,   F = (1/A) ∫_facet V_sun dA,
+// instead of V_sun at the centroid. A facet whose shadow ray may be blocked is tested at
+// its centroid and near its three corners; when they disagree, F is estimated from n × n
+// points stratified over the triangle (the area-preserving map of the unit square,
+// √r1 and r2; Osada et al. 2002), one random point per stratum, with the variance of
+// collapsed pairs of strata (an overestimate, Cochran 1977 §5A.11). When the 8 × 8 points
+// agree, no shadow edge crosses the facet and F is 0 or 1; otherwise n doubles (to 64)
+// while two standard errors exceed the tolerance relative to max(E_dir, 5 % of an open
+// horizontal facet's E_in). E_dir_err is those two standard errors; 0 on uncut facets.
+#pragma once
+
+#include "core/spectral_field.h"
+#include "core/stage_stats.h"
+#include "core/work_range.h"
+#include "scene/scene.h"
+#include "trace/ray_tracer.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plenoscene {
+
+struct LitFractionSummary {
+  std::size_t facetsCut = 0;       // facets whose corners and centroid disagree
+  std::size_t aboveTolerance = 0;  // of them, still above the tolerance at 64 × 64 points
+  double largest = 0, rms = 0;     // estimated error relative to the reference, over the facets cut
+};
+
+// Replaces E_dir on the facets of `candidates` (within `facets`) that a shadow edge cuts
+// by the lit fraction's average, and writes E_dir_err (W m-2 nm-1) of every facet in `facets`.
+LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& tracer, WorkRange facets,
+                                          const std::vector<std::uint32_t>& candidates, double tolerance,
+                                          const std::vector<double>& darkFloor, SpectralField& E_dir,
+                                          SpectralField& E_dir_err, StageStats& stats);
+
+}  // namespace plenoscene
