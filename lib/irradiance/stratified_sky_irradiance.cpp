@@ -67,6 +67,7 @@ struct Scratch {
   std::unique_ptr<SkyAccumulator> accumulator;
   FilteredRays filtered;
   std::vector<Hint> hints;
+  std::unordered_map<std::uint64_t, std::size_t> leafAt;  // leaf index by key(level, i, j)
   std::vector<float> meanLs;
 };
 
@@ -298,14 +299,23 @@ class FacetSky {
     }
   }
 
-  // A traced lattice node inside the stratum disagrees with both its points.
-  bool hintDisagrees(const Scratch& s, const Stratum& st) const {
-    if (st.hidden == 1) return false;
-    const double n1 = zenithCount(st.level), n2 = azimuthCount(st.level);
+  // Marks the leaves below maxDepth that a traced lattice node falls in and disagrees with
+  // both their points.
+  void markContradicted(Scratch& s, std::vector<char>& divided) const {
+    s.leafAt.clear();
+    for (std::size_t l = 0; l < s.leaves.size(); ++l)
+      s.leafAt[key(s.leaves[l].level, s.leaves[l].i, s.leaves[l].j)] = l;
     for (const Hint& h : s.hints) {
-      if (h.hidden != (st.hidden == 2) && std::floor(h.u1 * n1) == st.i && std::floor(h.u2 * n2) == st.j) return true;
+      for (int level = 0; level < control_.maxDepth; ++level) {
+        const auto i = static_cast<std::uint32_t>(h.u1 * zenithCount(level));
+        const auto j = static_cast<std::uint32_t>(h.u2 * azimuthCount(level));
+        const auto it = s.leafAt.find(key(level, i, j));
+        if (it == s.leafAt.end()) continue;
+        const Stratum& st = s.leaves[it->second];
+        if (st.hidden != 1 && h.hidden != (st.hidden == 2)) divided[it->second] = 1;
+        break;
+      }
     }
-    return false;
   }
 
   // A uniform stratum next to one hidden differently.
@@ -337,16 +347,17 @@ class FacetSky {
   // otherwise also the largest contributors to the variance, in order, until the rest
   // would meet a quarter of the tolerance's variance, and the uniform leaves whose
   // neighbour is hidden differently (an edge between points that may cross either).
-  std::size_t chooseSplits(const Scratch& s, const std::vector<double>& reference, bool contradictedOnly,
+  std::size_t chooseSplits(Scratch& s, const std::vector<double>& reference, bool contradictedOnly,
                            std::vector<char>& divided) const {
     const std::size_t L = s.leaves.size();
     divided.assign(L, 0);
+    markContradicted(s, divided);
     std::vector<std::pair<double, std::size_t>> contributors;
     double total = 0;
     for (std::size_t l = 0; l < L; ++l) {
       const Stratum& st = s.leaves[l];
       if (st.level >= control_.maxDepth) continue;
-      if (hintDisagrees(s, st) || (!contradictedOnly && st.hidden != 1 && edgeAt(s, st))) divided[l] = 1;
+      if (!contradictedOnly && st.hidden != 1 && edgeAt(s, st)) divided[l] = 1;
       if (contradictedOnly || st.hidden != 1) continue;
       const double v = normalisedVariance(s, l, reference);
       contributors.push_back({v, l});
