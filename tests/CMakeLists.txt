@@ -17,3 +17,11 @@ add_test(NAME query_link_closure
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_link_closure.py ${PROJECT_SOURCE_DIR} plenoscene_query
                  embree plenoscene_trace plenoscene_irradiance plenoscene_radiance plenoscene_scene
                  plenoscene_store plenoscene_simulate)
+# The command line: an unknown command is named, the commands listed, exit 2 (a usage
+# error); --version gives the version and the libraries'.
+add_test(NAME cli_unknown_command COMMAND sh -c "$<TARGET_FILE:plenoscene_cli> frobnicate 2>&1; echo exit=$?")
+set_tests_properties(cli_unknown_command PROPERTIES PASS_REGULAR_EXPRESSION
+                     "unknown command \"frobnicate\"; the commands are simulate, brf, .*list.*exit=2")
+add_test(NAME cli_version COMMAND sh -c "$<TARGET_FILE:plenoscene_cli> --version; echo exit=$?")
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^plenoscene [0-9]+\\.[0-9]+\\.[0-9]+\n  cairo .*embree [0-9.]+.*tbb .*exit=0")

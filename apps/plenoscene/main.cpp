@@ -1,13 +1,44 @@
 // plenoscene: spectral light field of 3D scenes for optical remote sensing.
 #include "commands.h"
 #include "core/error.h"
+#include "simulate/report.h"
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
+#include <string>
 #include <vector>
+
+namespace {
+
+std::string versionText() {
+  std::string text = "plenoscene " PLENOSCENE_VERSION;
+  const nlohmann::json libraries = plenoscene::libraryVersions();
+  for (const auto& [library, version] : libraries.items()) {
+    text += fmt::format("\n  {} {}", library, version.get<std::string>());
+  }
+  return text;
+}
+
+// The first argument when it is neither an option nor a command: an error that names it and
+// lists the commands (exit 2, a usage error).
+bool isUnknownCommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->check_name(argv[1])) return false;
+  }
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  fmt::print(stderr, "error: unknown command \"{}\"; the commands are {} (plenoscene --help)\n", argv[1], names);
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"plenoscene: spectral light field of 3D scenes for optical remote sensing"};
@@ -19,6 +50,8 @@ int main(int argc, char** argv) {
       plenoscene::cli::addQueryCommand(app),      plenoscene::cli::addStudyCommand(app),
       plenoscene::cli::addGenerateCommand(app),   plenoscene::cli::addListCommand(app),
   };
+  app.set_version_flag("--version", versionText());
+  if (isUnknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

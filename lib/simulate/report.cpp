@@ -68,6 +68,15 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
                           {"transport_MiB", background.matrixBytes / 1048576.0}};
 }
 
+nlohmann::json libraryVersions() {
+  return {{"embree", RayTracer::embreeVersion()},
+          {"tbb", TBB_VERSION_STRING},
+          {"cairo", cairoVersion()},
+          {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                                std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                                std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+}
+
 nlohmann::json skySettingsReport(const Scene& scene) {
   const SkySampling& sky = scene.sky;
   switch (sky.method) {
@@ -94,12 +103,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   nlohmann::json r;
   // Format 2: "effects" is the effects planner's list (docs/scene-format.md §8c), no longer an object.
   r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 2}};
-  r["libraries"] = {{"embree", RayTracer::embreeVersion()},
-                    {"tbb", TBB_VERSION_STRING},
-                    {"cairo", cairoVersion()},
-                    {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                          std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
-                                          std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+  r["libraries"] = libraryVersions();
   nlohmann::json wavelengths = nlohmann::json::array(), fwhm = nlohmann::json::array();
   for (const SpectralChannel& c : scene.grid.channels()) {
     wavelengths.push_back(c.centre_nm);

@@ -15,6 +15,9 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                           const std::vector<StageStats>& stages, const std::vector<std::string>& outputs,
                           double wallSeconds);
 
+// The versions of the libraries a run uses (report.json "libraries", `plenoscene --version`).
+nlohmann::json libraryVersions();
+
 // report.json settings.sky: the sky rule and its parameters as used.
 nlohmann::json skySettingsReport(const Scene& scene);
 
