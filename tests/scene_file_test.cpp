@@ -254,6 +254,20 @@ TEST_CASE("Scene file: invalid JSON syntax names the line", "[scene_file]") {
                       Contains("absent.json") && Contains("cannot open"));
 }
 
+TEST_CASE("Scene file: a key given twice in one object is an error naming its path", "[scene_file]") {
+  // JSON parsers keep the last of two equal keys; a material defined twice would win silently.
+  TempDirectory dir;
+  const auto file = dir.write("twice.json",
+                              "{\"materials\": {\"grey\": {\"reflectance\": 0.5},\n"
+                              "  \"grey\": {\"reflectance\": 0.1}}, \"geometry\": []}\n");
+  REQUIRE_THROWS_WITH(loadScene(file.string()),
+                      Contains("twice.json: /materials/grey: the key appears twice in its object"));
+  // The same key in two objects of an array is not a duplicate.
+  const auto array =
+      dir.write("array.json", "{\"geometry\": [{\"type\": \"a\"}, {\"type\": \"b\"}], \"x\": {\"type\": 1}}");
+  CHECK(JsonReader::parseFile(array.string())["geometry"].size() == 2);
+}
+
 TEST_CASE("Scene file: errors raised below the reader still name file and key", "[scene_file]") {
   // Reference: STYLE.md "User errors point at the input": the scene file and the JSON
   // pointer of the key, even when the check lives in a lower layer (quadrature rule,

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace plenoscene {
@@ -56,8 +58,32 @@ nlohmann::json JsonReader::parseFile(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
+  // nlohmann keeps the last of a key given twice in one object: a duplicate is an error.
+  std::vector<std::set<std::string>> keysOfOpenObjects;
+  std::vector<std::string> keyPath;  // the key being read at each depth
+  std::string duplicate;
+  const nlohmann::json::parser_callback_t checkKeys = [&](int depth, nlohmann::json::parse_event_t event,
+                                                          nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keysOfOpenObjects.emplace_back();
+    if (event == Event::object_end) keysOfOpenObjects.pop_back();
+    if (event == Event::key) {
+      const std::string key = parsed.get<std::string>();
+      keyPath.resize(static_cast<std::size_t>(std::max(depth - 1, 0)));  // a key of depth d is the d-th of its path
+      keyPath.push_back(key);
+      if (!keysOfOpenObjects.back().insert(key).second && duplicate.empty()) {
+        for (const std::string& k : keyPath) duplicate += "/" + k;
+      }
+    }
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text.str());
+    nlohmann::json document = nlohmann::json::parse(text.str(), checkKeys);
+    if (!duplicate.empty()) {
+      throw InputError(
+          fmt::format("{}: {}: the key appears twice in its object; expected each key once", path, duplicate));
+    }
+    return document;
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset nlohmann reports into a line and column.
     const std::string s = text.str();
