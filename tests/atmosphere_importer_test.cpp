@@ -68,6 +68,17 @@ TEST_CASE("Importers: CSV tables for E0, tau_d, sky radiance and path terms", "[
   CHECK_THROWS_WITH(scene.atmosphere->path(ground, Vec3d(1000, 0, 100)), Catch::Contains("view zenith"));
   CHECK_THROWS_WITH(makeScene(sceneAt(atmosphere, {800}, 30)), Catch::Contains("e0.csv") && Catch::Contains("800"));
   CHECK_THROWS_WITH(makeScene(sceneAt(atmosphere, {550}, 70)), Catch::Contains("0..60 deg"));
+  // A path table whose τu is not a transmittance, or whose L_path is negative, names the line.
+  for (const auto& [row, message] : {std::pair{"60,1000,700,3,0.02", "path_bad.csv:5: tau_u 3 is outside [0, 1]"},
+                                     {"60,1000,700,0.8,-1", "path_bad.csv:5: L_path_W_m2_sr_nm -1 is negative"}}) {
+    const auto badPath = dir.write("path_bad.csv", std::string("view_zenith_deg,sensor_height_m,wavelength_nm,tau_u,"
+                                                               "L_path_W_m2_sr_nm\n0,1000,400,0.8,0.02\n"
+                                                               "0,1000,700,0.9,0.01\n60,1000,400,0.6,0.04\n") +
+                                                       row + "\n");
+    json withBadPath = atmosphere;
+    withBadPath["path"] = {{"file", badPath.string()}};
+    CHECK_THROWS_WITH(makeScene(sceneAt(withBadPath, {550}, 30)), Catch::Contains(message));
+  }
   const auto broken = dir.write("broken.csv", "wavelength_nm,E0\n400,1\n");
   json wrong = atmosphere;
   wrong["E0"] = {{"file", broken.string()}};

@@ -31,6 +31,12 @@ std::unique_ptr<PathTable> PathTable::fromCsv(const std::string& path, const Spe
 std::unique_ptr<PathTable> PathTable::fromCsvTable(const CsvTable& t, const SpectralGrid& grid) {
   const std::string& path = t.file;
   t.requireHeader({"view_zenith_deg", "sensor_height_m", "wavelength_nm", "tau_u", "L_path_W_m2_sr_nm"});
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {  // (14): a transmittance and a radiance
+    if (!(t.rows[r][3] >= 0 && t.rows[r][3] <= 1))
+      throw InputError(fmt::format("{}: tau_u {} is outside [0, 1]", t.where(r), t.rows[r][3]));
+    if (!(t.rows[r][4] >= 0))
+      throw InputError(fmt::format("{}: L_path_W_m2_sr_nm {} is negative", t.where(r), t.rows[r][4]));
+  }
   const auto groups = groupByKeys(t, 3, 2);
   std::set<double> zeniths, heights;
   for (const auto& [key, g] : groups) {
