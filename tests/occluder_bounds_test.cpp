@@ -109,6 +109,37 @@ TEST_CASE("Occluder bounds: rays the boxes rule out are unoccluded when traced",
   CHECK(blocked > 0);
 }
 
+TEST_CASE("Occluder bounds: the bounding cones hold every ray the boxes may block", "[occluder_bounds]") {
+  const Scene s = mixedScene();
+  const OccluderBounds bounds(s.mesh, s.facets);
+  // Reference: the boxes' own slab test on random directions of each facet's hemisphere;
+  // and the cones must rule rays out too (they are not the whole hemisphere).
+  std::mt19937 random(11);
+  std::normal_distribution<double> gauss;
+  std::size_t mayBlock = 0, outsideCones = 0;
+  for (std::size_t f = 0; f < s.facets.size(); ++f) {
+    const OccluderSet set = bounds.above(f);
+    const Vec3f origin = rayOriginAbove(s.facets, f);
+    DirectionCone cones[RayFilter::kMaxCones];
+    const int count = set.boundingCones(origin, cones);
+    if (set.empty()) REQUIRE(count == 0);
+    if (count < 0) continue;
+    for (int k = 0; k < 64; ++k) {
+      Vec3d d(gauss(random), gauss(random), gauss(random));
+      d.normalize();
+      if ((d ^ toDouble(s.facets.normal[f])) <= 0) d = -d;
+      bool inCone = false;
+      for (int c = 0; c < count; ++c) inCone = inCone || (d ^ cones[c].axis) >= cones[c].cosHalf;
+      const bool blocks = set.mayBlock(origin, toFloat(d));
+      CAPTURE(f, d.x, d.y, d.z);
+      REQUIRE((!blocks || inCone));
+      mayBlock += blocks, outsideCones += !inCone;
+    }
+  }
+  CHECK(mayBlock > 0);
+  CHECK(outsideCones > 0);
+}
+
 TEST_CASE("Occluder bounds: the projected solid angle bound holds the view factor of a sphere", "[occluder_bounds]") {
   // Howell B-21: a differential element facing a sphere of radius R at distance h from its
   // centre sees it with F = (R/h)²; π F is the projected solid angle.

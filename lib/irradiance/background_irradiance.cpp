@@ -17,7 +17,6 @@
 namespace plenoscene {
 namespace {
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, StageStats& stats, bool showProgress,
                                const RayFilter* gatheringRays) {

@@ -50,7 +50,6 @@ class EntryBlocks {
   std::vector<std::vector<Entry, HugePageAllocator<Entry>>> blocks_;
 };
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 // π·F(dA_t → facet s): E_t = weight · L_s for a uniform L over facet s.
 double transportWeight(const Scene& scene, std::size_t t, std::size_t s, double nearFieldRatio) {

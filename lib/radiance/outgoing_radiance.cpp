@@ -14,7 +14,6 @@
 namespace plenoscene {
 namespace {
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 std::atomic<std::uint64_t> instances{0};
 

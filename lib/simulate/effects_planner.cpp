@@ -22,10 +22,6 @@ namespace {
 
 constexpr const char* kUnit = "W m-2 nm-1";
 
-Vec3f toFloat(const Vec3d& v) {
-  return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
-}
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
@@ -94,6 +90,11 @@ class EffectsPlanner::HemisphereFilter : public CountingFilter {
       return counted(all(1, count, trace), count);
     if (mode_ == EffectMode::Off || open_[f]) return counted(all(0, count, trace), count);
     return counted(bounds_.above(f).mayBlock(origin, directions, count, trace), count);
+  }
+  int boundingCones(std::size_t f, const Vec3f& origin, DirectionCone* cones) const override {
+    if (mode_ == EffectMode::On || (mode_ == EffectMode::Auto && traceAll_[f])) return -1;
+    if (mode_ == EffectMode::Off || open_[f]) return 0;
+    return bounds_.above(f).boundingCones(origin, cones);
   }
 
  private:

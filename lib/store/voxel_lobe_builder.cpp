@@ -27,7 +27,6 @@ std::array<std::int32_t, 3> voxelOf(const Vec3d& p, double h) {
           static_cast<std::int32_t>(std::floor(p.z / h + 0.5))};
 }
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 }  // namespace
 

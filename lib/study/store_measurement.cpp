@@ -18,7 +18,6 @@
 namespace plenoscene {
 namespace {
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 double directRadiance(const StudyContext& context, std::size_t f, const Vec3d& toViewer) {
   std::vector<float> L(context.scene.grid.size());

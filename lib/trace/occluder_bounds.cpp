@@ -13,7 +13,6 @@ namespace {
 constexpr std::uint32_t kLeafSize = 4;
 constexpr int kStackDepth = 128;
 
-Vec3d toDouble(const Vec3f& v) { return Vec3d(v.x, v.y, v.z); }
 
 float largestMagnitude(const Vec3f& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
@@ -141,6 +140,23 @@ std::size_t OccluderSet::mayBlock(const Vec3f& origin, const Vec3f* directions, 
     total += any;
   }
   return total;
+}
+
+static_assert(OccluderSet::kMaxBoxes <= RayFilter::kMaxCones);
+
+int OccluderSet::boundingCones(const Vec3f& origin, DirectionCone* cones) const {
+  constexpr double kMargin = 1e-6;  // rad: float rays, rounded boxes
+  for (int i = 0; i < count_; ++i) {
+    const Vec3d lo = toDouble(boxes_[i].lo), hi = toDouble(boxes_[i].hi);
+    const double radius = 0.5 * (hi - lo).length() * (1 + 1e-6) + 1e-9;
+    const Vec3d towardCentre = 0.5 * (lo + hi) - toDouble(origin);
+    const double distance = towardCentre.length();
+    if (distance <= radius) return -1;
+    const double half = std::asin(radius / distance) + kMargin;
+    if (half >= kPi) return -1;
+    cones[i] = {towardCentre / distance, std::cos(half), std::sin(half)};
+  }
+  return count_;
 }
 
 double OccluderSet::projectedSolidAngleBound(const Vec3d& point, const Vec3d& normal) const {

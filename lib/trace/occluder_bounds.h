@@ -21,6 +21,7 @@
 
 #include "core/direction.h"
 #include "scene/facet_table.h"
+#include "trace/ray_filter.h"
 
 #include <cstdint>
 #include <vector>
@@ -55,6 +56,11 @@ class OccluderSet {
   // The same for many rays from one origin: blocked[k] = 0 only when ray k meets no box.
   // Returns the number of rays that may be blocked.
   std::size_t mayBlock(const Vec3f& origin, const Vec3f* directions, std::size_t count, std::uint8_t* blocked) const;
+
+  // Cones from `origin` holding every ray that meets a box (each box by its bounding
+  // sphere, widened by 1e-6 rad for float rays): returns how many, or -1 when `origin`
+  // may lie inside a sphere.
+  int boundingCones(const Vec3f& origin, DirectionCone* cones) const;
 
   // An upper bound (sr) of ∫ cos θ dω over the directions from `point` of the upper
   // hemisphere of `normal` that meet a box (each box by its bounding sphere), at most π:

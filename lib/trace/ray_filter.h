@@ -13,14 +13,26 @@
 
 namespace plenoscene {
 
+// Every direction within a half-angle of a unit axis.
+struct DirectionCone {
+  Vec3d axis;
+  double cosHalf, sinHalf;
+};
+
 class RayFilter {
  public:
+  static constexpr int kMaxCones = 4;
+
   virtual ~RayFilter() = default;
   // trace[k] = 1 for the rays from `origin` (facet f's ray origin) along directions[k]
   // that must be traced, 0 for those taken as escaping; returns the number of 1s.
   // Thread-safe.
   virtual std::size_t select(std::size_t f, const Vec3f& origin, const Vec3f* directions, std::size_t count,
                              std::uint8_t* trace) const = 0;
+  // Cones from `origin` that hold every direction in which select() may pick a ray of
+  // facet f: writes at most kMaxCones into `cones` and returns how many (0: it picks none),
+  // or -1 when no such bound is known. Thread-safe.
+  virtual int boundingCones(std::size_t /*f*/, const Vec3f& /*origin*/, DirectionCone* /*cones*/) const { return -1; }
 };
 
 // Per-thread scratch of the functions below.
