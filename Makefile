@@ -33,7 +33,7 @@ bench: build
 sanitize:
 	@scripts/install-deps.sh sanitizers
 	@cmake --preset sanitizers > /dev/null
-	@cmake --build --preset sanitizers -j $(JOBS) --target plenoscene_tests
+	@cmake --build --preset sanitizers -j $(JOBS) --target plenoscene_tests plenoscene_cli
 	ctest --preset sanitizers -j $(JOBS)
 
 format-check:

@@ -15,7 +15,8 @@
 // exceeds its share (bright sky behind an occluder), to the depth limit; the lattice
 // directions of (13), already traced, mark edges too. The strata kept by a decision get
 // fresh points at the end (conditioned on the decision their points are biased), and
-// refinement resumes if these disagree. φ0 and the points are random per facet (a hash of
+// refinement resumes if these disagree. A stratum that no cone of possible occluders
+// reaches (RayFilter::boundingCones) is open exactly and gets no points. φ0 and the points are random per facet (a hash of
 // seed and facet), so an occluder smaller than both the strata and the lattice spacing is
 // found with the probability of its area, never systematically missed: the estimate
 // stays unbiased, but its error estimate may then miss it.
