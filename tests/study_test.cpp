@@ -158,7 +158,8 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
   const std::filesystem::path out = s.folder.path() / "out";
   for (const char* csv :
        {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv", "background_estimator.csv",
-        "bounces.csv", "sky_via_background.csv", "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv"}) {
+        "bounces.csv", "sky_via_background.csv", "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv",
+        "tolerance.csv"}) {
     CAPTURE(csv);
     const CsvText table = readCsvText((out / csv).string());  // quoted text cells read back whole
     CHECK(table.rows.size() >= 2);
@@ -170,7 +171,8 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
     }
   }
   const std::string md = read(out / "study.md");
-  for (const std::string& title : {s.result.sky.section().title, s.result.background.section().title,
+  for (const std::string& title : {s.result.sky.section().title, s.result.tolerance.section().title,
+                                   s.result.background.section().title,
                                    s.result.bounces.section().title, s.result.skyViaBackground.section().title,
                                    s.result.lobes.section().title, s.result.voxelSize.section().title}) {
     CHECK(md.find("## " + title) != std::string::npos);
@@ -189,6 +191,32 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
   CHECK(s.result.background.referenceMethod == "exact pair sum");
   CHECK(s.result.background.rows.size() == 4);
   CHECK(s.result.bounces.rows.size() >= 2);
+}
+
+TEST_CASE("Study: error control's estimates hold against a finer run, and beat Gauss 180", "[study]") {
+  // Reference: error control at a fifth of the finest tolerance, two levels deeper, in the
+  // same run; each facet's true error against it. The criterion of honesty: the true error
+  // is at most the estimate on 90 % of the facets, and the estimated RMS is at most 3x the
+  // true RMS. The finer tolerance must buy a smaller true error, below the sky's share, and
+  // less than Gauss 180's at a fraction of it.
+  const ToleranceSweep& sweep = quickStudy().result.tolerance;
+  std::vector<ToleranceSweepRow> controlled;
+  const ToleranceSweepRow* gauss180 = nullptr;
+  for (const ToleranceSweepRow& r : sweep.rows) {
+    if (r.series == "error control") controlled.push_back(r);
+    if (r.series == "gauss" && r.setting == "180 directions") gauss180 = &r;
+  }
+  REQUIRE(controlled.size() == 2);
+  REQUIRE(gauss180 != nullptr);
+  for (const ToleranceSweepRow& r : controlled) {
+    CAPTURE(r.setting, r.honestShare, r.estimatedRms, r.trueRms, r.skyShare);
+    CHECK(r.honestShare >= 0.9);
+    CHECK(r.estimatedRms <= 3 * r.trueRms);
+    CHECK(r.trueRms <= r.skyShare);
+  }
+  CHECK(controlled[1].tolerance < controlled[0].tolerance);
+  CHECK(controlled[1].trueRms < controlled[0].trueRms);
+  CHECK(gauss180->trueRms > 5 * controlled[1].trueRms);
 }
 
 TEST_CASE("Study: gathering converges to the exact pair sum, and bounces to their limit", "[study]") {

@@ -93,6 +93,8 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
 
   say(options, "sky quadrature sweep");
   result.sky = runSkyQuadratureSweep(context);
+  say(options, "tolerance sweep");
+  result.tolerance = runToleranceSweep(context);
   {
     say(options, "background reference");
     const BackgroundReference reference = buildBackgroundReference(context);
@@ -124,7 +126,7 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
       scene.grid.label(context.channel), result.seconds, std::thread::hardware_concurrency(),
       probeTable(scene, result.probes).markdown());
   for (const StudySection& section :
-       {result.sky.section(), result.background.section(), result.bounces.section(), result.skyViaBackground.section(),
+       {result.sky.section(), result.tolerance.section(), result.background.section(), result.bounces.section(), result.skyViaBackground.section(),
         result.lobes.section(), result.voxelSize.section()}) {
     md += writeSection(section, folder, result.files);
   }

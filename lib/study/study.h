@@ -1,5 +1,5 @@
 // `plenoscene study`: what each accuracy setting costs in time and buys in error, on one
-// scene. Runs the sweeps of lib/study (sky quadrature, background estimator, bounces,
+// scene. Runs the sweeps of lib/study (sky quadrature, tolerance, background estimator, bounces,
 // sky via background, lobe basis, voxel size), each against a converged reference
 // computed in the same run, and writes into the output folder one CSV per table, PNG
 // plots (error against cost, log–log) and study.md, a markdown report that shows them all.
@@ -10,6 +10,7 @@
 #include "study/lobe_sweep.h"
 #include "study/sky_quadrature_sweep.h"
 #include "study/sky_via_background_sweep.h"
+#include "study/tolerance_sweep.h"
 #include "study/voxel_size_sweep.h"
 
 #include <memory>
@@ -38,6 +39,7 @@ class StudySession {
 struct StudyResult {
   std::vector<Probe> probes;
   SkyQuadratureSweep sky;
+  ToleranceSweep tolerance;
   BackgroundEstimatorSweep background;
   BounceSweep bounces;
   SkyViaBackgroundSweep skyViaBackground;
