@@ -13,7 +13,7 @@ namespace plenoscene {
 enum class SkyMethod {
   ProductRule,     // n_θ zenith nodes by a QuadratureRule × n_φ periodic azimuth nodes
   Lattice,         // the cosine-weighted Fibonacci lattice, one fixed set of N directions
-  ErrorControlled  // randomised lattices per facet, refined until the estimated error meets the tolerance
+  ErrorControlled  // stratified random pairs per facet, refined until the estimated error meets the tolerance
 };
 
 struct SkyRule {
