@@ -15,9 +15,13 @@ deps:
 
 # ccache, when installed, keeps rebuilds of unchanged sources short.
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# A unity build (8 sources per compiler call) halves a fresh build: the heavy headers
+# (nlohmann/json, CLI11, OpenVDB, Catch2) are parsed and instantiated once per batch.
+# UNITY=OFF compiles one source per call, which keeps edit-rebuild cycles short.
+UNITY ?= ON
 
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) > /dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=$(UNITY) $(LAUNCHER) > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build

@@ -16,7 +16,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-const AtmosphereValues kAtmosphere;
 double Ls450() { return linear(kAtmosphere.Ls_400, kAtmosphere.Ls_700, 450); }
 
 struct Result {

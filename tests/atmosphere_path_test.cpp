@@ -4,21 +4,16 @@
 #include "atmosphere/clear_sky_atmosphere.h"
 #include "atmosphere/clear_sky_physics.h"
 #include "core/units.h"
+#include "sun_fixture.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 using namespace plenoscene;
+using namespace plenoscene::test;
 
 namespace {
-
-Sun sunAt(double zenith_deg, double azimuth_deg = 0) {
-  Sun s;
-  s.zenith_rad = radiansFromDegrees(zenith_deg);
-  s.azimuth_rad = radiansFromDegrees(azimuth_deg);
-  return s;
-}
 
 // Rayleigh and aerosol only (no water vapour, no ozone; au = 0 at 550 nm), so τu is pure
 // Beer–Lambert.

@@ -9,6 +9,7 @@
 #include "core/units.h"
 #include "io/csv_table.h"
 #include "scene_fixtures.h"
+#include "sun_fixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -53,13 +54,6 @@ ClearSkyParameters g173Conditions() {
   p.skyZenithStep_deg = 30;
   p.skyAzimuthStep_deg = 90;
   return p;
-}
-
-Sun sunAt(double zenith_deg, double azimuth_deg = 0) {
-  Sun s;
-  s.zenith_rad = radiansFromDegrees(zenith_deg);
-  s.azimuth_rad = radiansFromDegrees(azimuth_deg);
-  return s;
 }
 
 }  // namespace

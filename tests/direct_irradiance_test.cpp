@@ -13,7 +13,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-const AtmosphereValues kAtmosphere;
 const double kWavelengths[2] = {450, 650};
 
 // τd · E0 at the fixture's wavelengths (linear tables, scene_fixtures.h).

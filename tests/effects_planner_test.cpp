@@ -19,7 +19,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-const AtmosphereValues kAtmosphere;
 
 struct Run {
   Scene scene;

@@ -19,7 +19,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-double deg(double d) { return radiansFromDegrees(d); }
 
 // A "sky_radiance" grid object with one azimuth node per listed azimuth and the same
 // radiance at both table wavelengths, L(θ, φ) given in degrees.
@@ -56,23 +55,23 @@ TEST_CASE("GriddedSky: bilinear inside a cell, node values at nodes", "[gridded_
   // Reference: bilinear interpolation in (θ, φ) by hand. The sky finds θ and φ with the
   // polynomial acos and atan2 (2.5e-8 rad, core/polynomial_angles.h): values between nodes
   // agree to 1e-7 relative, not to the last bit.
-  GriddedSky sky({0, deg(30), deg(90)}, {0, deg(120), deg(240)}, {{1}, {1}, {1}, {2}, {3}, {4}, {5}, {6}, {7}});
-  CHECK(sky.radiance(directionFromAngles(deg(30), deg(120)))[0] == Approx(3));
-  CHECK(sky.radiance(directionFromAngles(deg(90), deg(240)))[0] == Approx(7));
+  GriddedSky sky({0, radiansFromDegrees(30), radiansFromDegrees(90)}, {0, radiansFromDegrees(120), radiansFromDegrees(240)}, {{1}, {1}, {1}, {2}, {3}, {4}, {5}, {6}, {7}});
+  CHECK(sky.radiance(directionFromAngles(radiansFromDegrees(30), radiansFromDegrees(120)))[0] == Approx(3));
+  CHECK(sky.radiance(directionFromAngles(radiansFromDegrees(90), radiansFromDegrees(240)))[0] == Approx(7));
   // θ = 60° is halfway between rows 30° (2, 3, 4) and 90° (5, 6, 7); φ = 60° halfway
   // between columns 0° and 120°: ((2 + 3)/2 + (5 + 6)/2)/2 = 4.
-  CHECK(sky.radiance(directionFromAngles(deg(60), deg(60)))[0] == Approx(4).epsilon(1e-7));
+  CHECK(sky.radiance(directionFromAngles(radiansFromDegrees(60), radiansFromDegrees(60)))[0] == Approx(4).epsilon(1e-7));
   // θ = 15°, φ = 180°: rows 0° (1, 1, 1) and 30° (2, 3, 4), azimuth halfway 120°..240°:
   // row 0° → 1, row 30° → 3.5, half-way in θ → 2.25.
-  CHECK(sky.radiance(directionFromAngles(deg(15), deg(180)))[0] == Approx(2.25).epsilon(1e-7));
+  CHECK(sky.radiance(directionFromAngles(radiansFromDegrees(15), radiansFromDegrees(180)))[0] == Approx(2.25).epsilon(1e-7));
   // The weights of one direction sum to 1 (partition of unity).
-  const auto w = sky.interpolationWeights(directionFromAngles(deg(47), deg(311)));
+  const auto w = sky.interpolationWeights(directionFromAngles(radiansFromDegrees(47), radiansFromDegrees(311)));
   CHECK(w.weight[0] + w.weight[1] + w.weight[2] + w.weight[3] == Approx(1).epsilon(1e-14));
   // Below the last zenith node the grid defines no radiance.
-  GriddedSky upper({0, deg(80)}, {0}, {{1}, {1}});
-  CHECK(upper.covers(directionFromAngles(deg(79), 0)));
-  CHECK_FALSE(upper.covers(directionFromAngles(deg(81), 0)));
-  CHECK(upper.radiance(directionFromAngles(deg(81), 0))[0] == 0);
+  GriddedSky upper({0, radiansFromDegrees(80)}, {0}, {{1}, {1}});
+  CHECK(upper.covers(directionFromAngles(radiansFromDegrees(79), 0)));
+  CHECK_FALSE(upper.covers(directionFromAngles(radiansFromDegrees(81), 0)));
+  CHECK(upper.radiance(directionFromAngles(radiansFromDegrees(81), 0))[0] == 0);
 }
 
 TEST_CASE("GriddedSky: azimuth wraps continuously through 360 degrees", "[gridded_sky]") {
@@ -80,8 +79,8 @@ TEST_CASE("GriddedSky: azimuth wraps continuously through 360 degrees", "[gridde
   // wrap cell runs from 280° to 370° (= 10°), 90° wide. Row θ = 0° holds 1, 2, 3, 4 and
   // row θ = 90° holds 5, 6, 7, 8; at θ = 45° both rows count half. Angles from the
   // polynomial acos and atan2: 1e-7 relative.
-  GriddedSky sky({0, deg(90)}, {deg(10), deg(100), deg(190), deg(280)}, {{1}, {2}, {3}, {4}, {5}, {6}, {7}, {8}});
-  const auto L = [&](double azimuth_deg) { return sky.radiance(directionFromAngles(deg(45), deg(azimuth_deg)))[0]; };
+  GriddedSky sky({0, radiansFromDegrees(90)}, {radiansFromDegrees(10), radiansFromDegrees(100), radiansFromDegrees(190), radiansFromDegrees(280)}, {{1}, {2}, {3}, {4}, {5}, {6}, {7}, {8}});
+  const auto L = [&](double azimuth_deg) { return sky.radiance(directionFromAngles(radiansFromDegrees(45), radiansFromDegrees(azimuth_deg)))[0]; };
   const auto expected = [](double t) {  // t: fraction of the way from 280° to 370°
     return 0.5 * ((4 + (1 - 4) * t) + (8 + (5 - 8) * t));
   };
@@ -121,7 +120,7 @@ TEST_CASE("GriddedSky: L = a + b theta is interpolated exactly; E = pi a + 2 pi 
   //   E = 2π ∫₀^{π/2} (a + bθ) cos θ sin θ dθ = π a + 2π b ∫₀^{π/2} θ sin θ cos θ dθ = π a + π² b/4.
   // The integrand is smooth, so 24 Gauss nodes leave only float rounding (1e-7).
   const double a = 0.05, b = 0.02;
-  const json grid = skyGrid({0, 20, 50, 90}, {0, 180}, [&](double z, double) { return a + b * deg(z); });
+  const json grid = skyGrid({0, 20, 50, 90}, {0, 180}, [&](double z, double) { return a + b * radiansFromDegrees(z); });
   const SpectralField E = skyIrradiance(grid, 24, 8);
   CHECK(E.at(0, 0) == Approx(kPi * a + kPi * kPi * b / 4).epsilon(1e-6));
   CHECK(E.at(1, 1) == Approx(kPi * a + kPi * kPi * b / 4).epsilon(1e-6));
@@ -138,16 +137,16 @@ TEST_CASE("GriddedSky: L = a + b cos(theta) on a 2-degree grid gives pi a + 2 pi
   // against the interpolation band π b Δ²/8 = 1.3e-4 of E.
   const double a = 0.03, b = 0.06, step = 2.0;
   const std::vector<double> zenith = evenlySpaced(0, 90, 46);
-  const json grid = skyGrid(zenith, {0}, [&](double z, double) { return a + b * std::cos(deg(z)); });
+  const json grid = skyGrid(zenith, {0}, [&](double z, double) { return a + b * std::cos(radiansFromDegrees(z)); });
   const SpectralField E = skyIrradiance(grid, 96, 4);
   const double exact = kPi * a + 2 * kPi * b / 3;
-  const double band = kPi * b * deg(step) * deg(step) / 8;
+  const double band = kPi * b * radiansFromDegrees(step) * radiansFromDegrees(step) / 8;
 
   // The exact integral of the interpolant, piecewise: on [θ0, θ1] with L = α + βθ,
   // ∫ (α + βθ) sin θ cos θ dθ = [α sin²θ/2 + β(sin 2θ/8 − θ cos 2θ/4)].
   double interpolated = 0;
   for (std::size_t k = 0; k + 1 < zenith.size(); ++k) {
-    const double t0 = deg(zenith[k]), t1 = deg(zenith[k + 1]);
+    const double t0 = radiansFromDegrees(zenith[k]), t1 = radiansFromDegrees(zenith[k + 1]);
     const double beta = b * (std::cos(t1) - std::cos(t0)) / (t1 - t0), alpha = a + b * std::cos(t0) - beta * t0;
     const auto F = [&](double t) {
       return alpha * std::sin(t) * std::sin(t) / 2 + beta * (std::sin(2 * t) / 8 - t * std::cos(2 * t) / 4);
@@ -165,10 +164,10 @@ TEST_CASE("GriddedSky: L = a + b cos(theta) on a 2-degree grid gives pi a + 2 pi
 
 TEST_CASE("GriddedSky: grid errors", "[gridded_sky]") {
   // Reference: the constructor's contract.
-  REQUIRE_THROWS_AS(GriddedSky({deg(5), deg(90)}, {0}, {{1}, {1}}), InputError);
-  REQUIRE_THROWS_AS(GriddedSky({0, deg(90), deg(60)}, {0}, {{1}, {1}, {1}}), InputError);
-  REQUIRE_THROWS_AS(GriddedSky({0, deg(90)}, {0, deg(360)}, {{1}, {1}, {1}, {1}}), InputError);
-  REQUIRE_THROWS_AS(GriddedSky({0, deg(90)}, {0, deg(180)}, {{1}, {1}, {1}}), InputError);
+  REQUIRE_THROWS_AS(GriddedSky({radiansFromDegrees(5), radiansFromDegrees(90)}, {0}, {{1}, {1}}), InputError);
+  REQUIRE_THROWS_AS(GriddedSky({0, radiansFromDegrees(90), radiansFromDegrees(60)}, {0}, {{1}, {1}, {1}}), InputError);
+  REQUIRE_THROWS_AS(GriddedSky({0, radiansFromDegrees(90)}, {0, radiansFromDegrees(360)}, {{1}, {1}, {1}, {1}}), InputError);
+  REQUIRE_THROWS_AS(GriddedSky({0, radiansFromDegrees(90)}, {0, radiansFromDegrees(180)}, {{1}, {1}, {1}}), InputError);
 }
 
 TEST_CASE("GriddedSky: E_sky with occlusion equals the sum of radiance() over the visible nodes", "[gridded_sky]") {

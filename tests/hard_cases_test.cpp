@@ -16,7 +16,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-const AtmosphereValues kAtmosphere;
 
 IrradianceResult irradianceOf(const Scene& scene) {
   const RayTracer tracer(scene.mesh, scene.facets);

@@ -14,7 +14,6 @@ using namespace plenoscene;
 
 namespace {
 
-double deg(double d) { return radiansFromDegrees(d); }
 
 RossLi kernelsOnly(bool hotSpot) {
   RossLiShape shape;
@@ -22,7 +21,7 @@ RossLi kernelsOnly(bool hotSpot) {
   return RossLi({{0.3, 0.1, 0.03}}, shape);
 }
 
-BrfGeometry at(double zi, double zo, double phi) { return brfGeometryFromAngles(deg(zi), deg(zo), deg(phi)); }
+BrfGeometry at(double zi, double zo, double phi) { return brfGeometryFromAngles(radiansFromDegrees(zi), radiansFromDegrees(zo), radiansFromDegrees(phi)); }
 
 // Black-sky albedo of one kernel: (1/π)∫K cos θ dω, Gauss–Legendre 64 (μ) × 180 (φ).
 template <class Kernel>
@@ -91,7 +90,7 @@ TEST_CASE("Ross-Li reproduces libRadtran's DISORT 3 Ross-Li over an empty atmosp
   RossLiShape shape;
   shape.hotSpot = true;
   const RossLi m({{kPi * 0.091, 4 * 0.02 / 3, kPi * 0.0086}}, shape);
-  const double mu0 = std::cos(deg(30));
+  const double mu0 = std::cos(radiansFromDegrees(30));
   for (std::size_t i = 0; i < block.umu.size(); ++i) {
     for (std::size_t j = 0; j < block.phi_deg.size(); ++j) {
       INFO("umu " << block.umu[i] << " phi " << block.phi_deg[j]);
@@ -113,7 +112,7 @@ TEST_CASE("Ross-Li kernel albedos match the MODIS black-sky and white-sky polyno
   const auto vol = [&](const BrfGeometry& g) { return m.volumetricKernel(g); };
   const auto geo = [&](const BrfGeometry& g) { return m.geometricKernel(g); };
   for (double zenith : {0.0, 20.0, 40.0, 60.0}) {
-    const double t = deg(zenith);
+    const double t = radiansFromDegrees(zenith);
     INFO("solar zenith " << zenith);
     CHECK(kernelAlbedo(t, vol) == Approx(-0.007574 - 0.070987 * t * t + 0.307588 * t * t * t).margin(2e-2));
     CHECK(kernelAlbedo(t, geo) == Approx(-1.284909 - 0.166314 * t * t + 0.041840 * t * t * t).margin(7e-3));
@@ -129,7 +128,7 @@ TEST_CASE("Ross-Li kernel albedos match the MODIS black-sky and white-sky polyno
   CHECK(whiteGeo == Approx(-1.377622).margin(4e-3));
   // The model's albedo for a physical weight set follows (BRF > 0 except within 1° of the horizon).
   for (double zenith : {0.0, 30.0, 60.0}) {
-    const double t = deg(zenith);
+    const double t = radiansFromDegrees(zenith);
     const double polynomial = 0.3 + 0.1 * (-0.007574 - 0.070987 * t * t + 0.307588 * t * t * t) +
                               0.03 * (-1.284909 - 0.166314 * t * t + 0.041840 * t * t * t);
     CHECK(m.albedoByQuadrature(t, 0) == Approx(polynomial).margin(3e-3));  // 0.1 × the K_vol fit error
@@ -137,13 +136,13 @@ TEST_CASE("Ross-Li kernel albedos match the MODIS black-sky and white-sky polyno
   }
   // Energy: A < 1 up to 80° incidence. Beyond, Ross-Thick's 1/(μi + μo) makes the kernel
   // model exceed 1 (a known limit of the kernels at grazing incidence; see docs/reflectance.md).
-  for (double zenith = 0; zenith <= 80; zenith += 10) CHECK(m.albedoByQuadrature(deg(zenith), 0) < 1);
+  for (double zenith = 0; zenith <= 80; zenith += 10) CHECK(m.albedoByQuadrature(radiansFromDegrees(zenith), 0) < 1);
 }
 
 TEST_CASE("Ross-Li stays finite and continuous at the hot spot, the horizon and the azimuth wrap", "[ross_li]") {
   const RossLi m = kernelsOnly(true);
   const auto rho = [&](double zi, double zo, double phi) {
-    const auto [in, out] = directionsFromAngles(deg(zi), deg(zo), deg(phi));
+    const auto [in, out] = directionsFromAngles(radiansFromDegrees(zi), radiansFromDegrees(zo), radiansFromDegrees(phi));
     return m.brf(in, out, 0);
   };
   CHECK(std::isfinite(rho(30, 30, 0)));

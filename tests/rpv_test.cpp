@@ -13,13 +13,12 @@ using namespace plenoscene;
 
 namespace {
 
-double deg(double d) { return radiansFromDegrees(d); }
 
 // Grassland, visible: Rahman et al. 1993 Table 1 (as the default of Eradiate's RPVSurface).
 Rpv grass() { return Rpv({{0.183, 0.780, -0.1, 0.183}}); }
 
 double brfAt(const DirectionalModel& m, double zi, double zo, double phi, std::size_t c = 0) {
-  const auto [in, out] = directionsFromAngles(deg(zi), deg(zo), deg(phi));
+  const auto [in, out] = directionsFromAngles(radiansFromDegrees(zi), radiansFromDegrees(zo), radiansFromDegrees(phi));
   return m.brf(in, out, c);
 }
 
@@ -66,7 +65,7 @@ TEST_CASE("RPV reproduces libRadtran's DISORT RPV over an empty atmosphere", "[r
   const test::UvspecBlock block = test::readUvspecBlock("/work/shared/data/samples/libradtran_UVSPEC_BRDF.out");
   REQUIRE(block.umu.size() == 34);
   const Rpv m({{0.076, 0.648, -0.290, 0.076}});
-  const double mu0 = std::cos(deg(30));
+  const double mu0 = std::cos(radiansFromDegrees(30));
   int compared = 0;
   for (std::size_t i = 0; i < block.umu.size(); ++i) {
     if (block.umu[i] < kGrazingCosine) continue;  // umu 0.001 lies below our grazing floor (0.01)
@@ -89,15 +88,15 @@ TEST_CASE("RPV albedo stays below 1 for the published parameter sets", "[rpv]") 
   const Rpv m({{0.183, 0.780, -0.1, 0.183}, {0.076, 0.648, -0.290, 0.076}});
   for (std::size_t c = 0; c < 2; ++c) {
     for (double zenith = 0; zenith <= 90; zenith += 5) {
-      const double a = m.albedoByQuadrature(deg(zenith), c);
+      const double a = m.albedoByQuadrature(radiansFromDegrees(zenith), c);
       CHECK(a > 0);
       CHECK(a < 1);
     }
     CHECK(m.largestAlbedo(c) < 1);
   }
   // Table against the direct quadrature at an off-node incidence (interpolation error).
-  CHECK(m.directionalAlbedo(directionFromAngles(deg(37.3), 0), 0) ==
-        Approx(m.albedoByQuadrature(deg(37.3), 0)).epsilon(1e-4));
+  CHECK(m.directionalAlbedo(directionFromAngles(radiansFromDegrees(37.3), 0), 0) ==
+        Approx(m.albedoByQuadrature(radiansFromDegrees(37.3), 0)).epsilon(1e-4));
 }
 
 TEST_CASE("RPV stays finite and continuous at the hot spot, the horizon and the azimuth wrap", "[rpv]") {

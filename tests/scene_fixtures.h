@@ -31,6 +31,7 @@ struct AtmosphereValues {
   double tau_400 = 0.5, tau_700 = 0.8;  // direct transmittance
   double Ls_400 = 0.09, Ls_700 = 0.03;  // W m-2 sr-1 nm-1
 };
+inline const AtmosphereValues kAtmosphere{};  // what tableAtmosphere() writes by default
 
 inline double linear(double at_400, double at_700, double wavelength_nm) {
   return at_400 + (at_700 - at_400) * (wavelength_nm - 400.0) / 300.0;

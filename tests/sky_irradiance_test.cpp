@@ -14,7 +14,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-const AtmosphereValues kAtmosphere;
 const double kWavelengths[2] = {450, 650};
 
 double Ls(std::size_t channel) { return linear(kAtmosphere.Ls_400, kAtmosphere.Ls_700, kWavelengths[channel]); }

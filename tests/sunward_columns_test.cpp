@@ -6,6 +6,7 @@
 #include "atmosphere/clear_sky_atmosphere.h"
 #include "atmosphere/sunward_columns.h"
 #include "core/units.h"
+#include "sun_fixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,15 +15,9 @@
 #include <random>
 
 using namespace plenoscene;
+using namespace plenoscene::test;
 
 namespace {
-
-Sun sunAt(double zenith_deg, double azimuth_deg) {
-  Sun s;
-  s.zenith_rad = radiansFromDegrees(zenith_deg);
-  s.azimuth_rad = radiansFromDegrees(azimuth_deg);
-  return s;
-}
 
 double relative(double value, double reference) {
   return std::abs(value - reference) / std::max(std::abs(reference), 1e-300);

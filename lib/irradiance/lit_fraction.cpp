@@ -16,7 +16,6 @@
 namespace plenoscene {
 namespace {
 
-constexpr double kCoverage = 2;  // two standard errors
 constexpr int kStartPoints = 8, kMaxPoints = 64;
 
 struct Triangle {
@@ -118,7 +117,7 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
         for (std::size_t c = 0; c < channels; ++c) {
           const double full = tau_d[c] * E0[c] * cosine;  // (2) with F = 1
           const double reference = std::max(full * e.fraction, darkFloor[c]);
-          if (reference > 0) relative = std::max(relative, kCoverage * e.standardError * full / reference);
+          if (reference > 0) relative = std::max(relative, AccuracySettings::kCoverage * e.standardError * full / reference);
         }
         if (relative <= tolerance) break;
       }
@@ -126,7 +125,7 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
       for (std::size_t c = 0; c < channels; ++c) {
         const double full = tau_d[c] * E0[c] * cosine;
         E_dir.row(f)[c] = static_cast<float>(full * e.fraction);  // (2), area-averaged F
-        E_dir_err.row(f)[c] = static_cast<float>(kCoverage * e.standardError * full);
+        E_dir_err.row(f)[c] = static_cast<float>(AccuracySettings::kCoverage * e.standardError * full);
       }
       total.above += relative > tolerance;
       total.largest = std::max(total.largest, relative);

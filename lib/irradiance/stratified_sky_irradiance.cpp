@@ -36,7 +36,6 @@ SkyErrorControl SkyErrorControl::of(const Scene& scene) {
 
 namespace {
 
-constexpr double kCoverage = 2;  // E_sky_err = 2σ: ≈ 95 % of a normal error
 constexpr int kRounds = 3;       // of refinement and resampling
 constexpr std::uint32_t kNone = ~0u;
 
@@ -184,7 +183,7 @@ class FacetSky {
     result.relative = estimate(s, E_dir);
     for (std::size_t c = 0; c < channels_; ++c) {
       E[c] = static_cast<float>(s.sum[c]);
-      err[c] = static_cast<float>(kCoverage * std::sqrt(s.variance[c]));
+      err[c] = static_cast<float>(AccuracySettings::kCoverage * std::sqrt(s.variance[c]));
     }
     return result;
   }
@@ -345,7 +344,7 @@ class FacetSky {
       s.variance[c] = std::max(0.0, s.variance[c]);
       s.sum[c] = std::max(0.0, s.open[c] - s.hidden[c]);
       s.reference[c] = std::max(double(E_dir[c]) + s.sum[c], control_.darkFloor[c]);
-      if (s.reference[c] > 0) relative = std::max(relative, kCoverage * std::sqrt(s.variance[c]) / s.reference[c]);
+      if (s.reference[c] > 0) relative = std::max(relative, AccuracySettings::kCoverage * std::sqrt(s.variance[c]) / s.reference[c]);
     }
     return relative;
   }
@@ -448,7 +447,7 @@ class FacetSky {
     const float* Ls = &s.radiance[st.radiance];
     double v = 0;
     for (std::size_t c = 0; c < channels_; ++c) {
-      const double allowed = control_.tolerance * s.reference[c] / kCoverage;
+      const double allowed = control_.tolerance * s.reference[c] / AccuracySettings::kCoverage;
       if (allowed > 0) v = std::max(v, 0.25 * (w * Ls[c]) * (w * Ls[c]) / (allowed * allowed));
     }
     return v;

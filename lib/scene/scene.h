@@ -51,6 +51,7 @@ struct AccuracySettings {
   // effects planner's shadow-ray list is a test of the centroid's ray).
   bool areaAveragedShadowEdges = false;
   static constexpr double kDarkFloor = 0.05;  // of an open horizontal facet's E_in
+  static constexpr double kCoverage = 2;      // an error estimate is 2 standard errors (≈ 95 % of a normal error)
   static constexpr int kComponents = 3;       // sky, direct, background
   double componentShare() const;              // tolerance / √kComponents
 };
