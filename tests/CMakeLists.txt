@@ -25,3 +25,12 @@ set_tests_properties(cli_unknown_command PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_version COMMAND sh -c "$<TARGET_FILE:plenoscene_cli> --version; echo exit=$?")
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
                      "^plenoscene [0-9]+\\.[0-9]+\\.[0-9]+\n  cairo .*embree [0-9.]+.*tbb .*exit=0")
+# The bad-input corpus: each case's exit code and message, and no non-finite number in any
+# file a case writes (docs/reliability.md).
+add_test(NAME corpus COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/run_corpus.py $<TARGET_FILE:plenoscene_cli>
+                             ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+
+option(PLENOSCENE_FUZZ "Build the fuzz targets (clang's libFuzzer)" OFF)
+if(PLENOSCENE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -66,10 +66,13 @@ TEST_CASE("Local origin: the sphere-over-ground scene shifted by (500000, 400000
   CHECK(mismatches == 0);
   CHECK(shadowed > 2000);  // the comparison covers shadowed facets, not only lit ones
 
-  // The comparison can tell: forcing the local origin to the world origin leaves float
-  // vertices 0.25–0.5 m apart at y = 4 000 000 m, and the fields change on many facets.
+  // The comparison can tell: an origin 900 km away leaves float vertices 6 cm apart, and
+  // the fields change on many facets. At the world origin, 4 000 000 m away (0.25 m apart),
+  // the scene is refused.
   json unrecentred = sphereOverGround(500000, 4000000, 0);
   unrecentred["georeference"] = {{"origin_m", {0, 0, 0}}};
+  CHECK_THROWS_WITH(makeScene(unrecentred), Catch::Contains("from the local origin (0, 0, 0) m"));
+  unrecentred["georeference"] = {{"origin_m", {500000, 3100000, 0}}};
   const Scene coarse = makeScene(unrecentred);
   const Irradiance c = computeIrradiance(coarse);
   std::size_t coarseMismatches = 0;
@@ -125,8 +128,9 @@ TEST_CASE("Local origin: the sphere-over-ground scene as OBJ files in UTM coordi
 TEST_CASE("OBJ: a vertex coordinate that is not a finite number is an error naming the file and line", "[geo_origin]") {
   // tinyobjloader itself would read "nan" as 0.
   const TempDirectory dir;
-  for (const std::string& bad : {"v nan 1 1", "v 1 inf 1", "v 1 2", "v 1 2 3x", "v 1e400 0 0"}) {
-    const std::string file = dir.write("bad.obj", "# test\nv 0 0 0\nv 1 0 0\n" + bad + "\nf 1 2 3\n").string();
+  for (const char* bad : {"v nan 1 1", "v 1 inf 1", "v 1 2", "v 1 2 3x", "v 1e400 0 0"}) {
+    const std::string file =
+        dir.write("bad.obj", "# test\nv 0 0 0\nv 1 0 0\n" + std::string(bad) + "\nf 1 2 3\n").string();
     CAPTURE(bad);
     CHECK_THROWS_WITH(loadObj(file, 0), Catch::Contains(file + ":4: vertex coordinate"));
   }

@@ -1,5 +1,6 @@
-// Reads a libRadtran uvspec output block (umu × phi radiances, docs in
-// /work/shared/data/NOTES.md §5.2) for the reflectance tests. Not a test file itself.
+// Reads a libRadtran uvspec output block (a phi line, then lines of umu, u0u and one radiance
+// per phi; libRadtran's user guide, "output_user" and the umu/phi block) for the reflectance
+// tests. Not a test file itself.
 #pragma once
 
 #include <fstream>

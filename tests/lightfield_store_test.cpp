@@ -244,6 +244,42 @@ TEST_CASE("lightfield store: damaged and foreign files give a clear InputError, 
     });
     CHECK_THAT(openError(path), Catch::Contains("'voxel_size_m' is missing or of the wrong type"));
   }
+  SECTION("metadata out of range or at odds with the grids") {
+    // Each value a query computes with: a voxel size that is zero (a query marched forever),
+    // negative, NaN or unlike the grids' transform; a wavelength list shorter than the
+    // radiance grids (a channel silently dropped).
+    const auto edited = [&](const std::string& name, const std::string& key, openvdb::Metadata::Ptr value) {
+      const std::string path = (dir.path() / name).string();
+      rewrite(good, path, [&](openvdb::GridPtrVec&, openvdb::MetaMap& meta) {
+        meta.removeMeta(key);
+        meta.insertMeta(key, *value);
+      });
+      return openError(path);
+    };
+    const double h = LightFieldStore::open(good).voxelSize_m();
+    for (const double bad : {0.0, -h, std::nan(""), 2 * h}) {
+      CAPTURE(bad);
+      CHECK_THAT(edited("voxel.vdb", "voxel_size_m", openvdb::DoubleMetadata(bad).copy()),
+                 Catch::Contains("metadata 'voxel_size_m'"));
+    }
+    CHECK_THAT(edited("short.vdb", "wavelengths_nm", openvdb::StringMetadata("450").copy()),
+               Catch::Contains("metadata 'wavelengths_nm' is 1 wavelengths; expected 2 wavelengths"));
+    CHECK_THAT(edited("order.vdb", "wavelengths_nm", openvdb::StringMetadata("650,450").copy()),
+               Catch::Contains("metadata 'wavelengths_nm': wavelengths must increase"));
+  }
+  SECTION("a coefficient that is not a finite number") {
+    const std::string path = (dir.path() / "nan.vdb").string();
+    const std::string poisoned = fmt::format("L_{}_000", s->scene.grid.label(0));
+    rewrite(good, path, [&](openvdb::GridPtrVec& grids, openvdb::MetaMap&) {
+      for (auto& g : grids) {
+        if (g->getName() != poisoned) continue;
+        auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
+        grid->tree().beginValueOn().setValue(std::nanf(""));
+      }
+    });
+    CHECK_THAT(openError(path), Catch::Contains("grid '" + poisoned + "' holds nan at voxel") &&
+                                    Catch::Contains("expected a finite value"));
+  }
   SECTION("a truncated file") {
     // Cut at the header, in the metadata, in the grid descriptors and data, and one byte short.
     const auto size = std::filesystem::file_size(good);

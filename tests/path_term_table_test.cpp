@@ -86,3 +86,36 @@ TEST_CASE("path-term table: zero-length paths are exact and an empty query needs
   CHECK(L == 0.0);
   CHECK(table.quality().atmosphereCalls == 0);
 }
+
+TEST_CASE("path-term table: slant views from orbit keep the far end's altitude", "[sensor]") {
+  // Reference: direct Atmosphere::path calls. A sensor 700 km up sees the scene 45° and 30°
+  // off nadir, 700 and 404 km away horizontally: placed at the wrong end, the surface point
+  // would sit x²/2R ≈ 38 km up on the clear sky's spherical Earth.
+  const SpectralGrid grid = SpectralGrid::fromList({450, 550, 650});
+  const auto atmosphere = clearSky(grid, Sun{});
+  for (const double zenith_deg : {10.0, 30.0, 45.0}) {
+    CAPTURE(zenith_deg);
+    const double offset = 7e5 * std::tan(radiansFromDegrees(zenith_deg));
+    std::vector<PathGeometry> single{{Vec3d(-3, 0, 0), Vec3d(offset - 3, 0, 7e5)}};
+    const PathTermTable one(*atmosphere, Vec3d(0, 0, 0), 1, [&](std::size_t i) { return single[i]; }, {0, 1, 2});
+    const Worst w1 = compare(one, *atmosphere, single, grid.size());
+    CAPTURE(w1.tau, w1.L);
+    CHECK(w1.tau <= 1e-6);
+    CHECK(w1.L <= 1e-6);
+    // An orthographic view: parallel paths from a 10 m x 10 m footprint, one sensor each.
+    std::vector<PathGeometry> parallel;
+    for (int i = 0; i < 400; ++i) {
+      const Vec3d surface(-5 + 0.5 * (i % 20), -5 + 0.5 * (i / 20), 0.1 * (i % 7));
+      parallel.push_back({surface, surface + Vec3d(offset, 0, 7e5)});
+    }
+    const PathTermTable table(*atmosphere, Vec3d(0, 0, 0), parallel.size(), [&](std::size_t i) { return parallel[i]; },
+                              {0, 1, 2});
+    CAPTURE(table.quality().largestTauError, table.quality().largestPathRadianceError);
+    CHECK(std::max(table.quality().largestTauError, table.quality().largestPathRadianceError) <= 1e-4);
+    const std::vector<PathGeometry> unseen(parallel.begin() + 3, parallel.begin() + 3 + 60);
+    const Worst w = compare(table, *atmosphere, unseen, grid.size());
+    CAPTURE(w.tau, w.L);
+    CHECK(w.tau <= 2e-4);
+    CHECK(w.L <= 2e-4);
+  }
+}

@@ -95,3 +95,27 @@ TEST_CASE("points query: a store without an atmosphere model cannot be queried, 
   const LightFieldStore bare = LightFieldStore::open(path);
   CHECK_THAT(inputErrorOf([&] { atmosphereOfStore(bare, path); }), Contains(path) && Contains("no atmosphere model"));
 }
+
+TEST_CASE("points query: a path-term table that misses its tolerance stops the query and names the option",
+          "[sensor]") {
+  // Sensors from 2 m to 700 km up in every direction: more than a 16 000-call table resolves
+  // to 1e-7, so the query must fail rather than return path terms of an error nobody sees.
+  const QueryFixture& f = sharedQueryFixture();
+  const TempDirectory dir;
+  std::string csv = "x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\n";
+  int k = 0;
+  for (const double height : {2.0, 150.0, 12e3, 7e5}) {
+    for (const double zenith : {0.0, 35.0, 60.0, 80.0}) {
+      const double azimuth = (47 * k++) % 360;
+      const Vec3d sensor = directionFromAngles(radiansFromDegrees(zenith), radiansFromDegrees(azimuth)) *
+                           (height / std::cos(radiansFromDegrees(zenith)));
+      csv += fmt::format("{},{},{},{},{}\n", sensor.x, sensor.y, sensor.z, zenith, azimuth);
+    }
+  }
+  const std::string points = dir.write("mixed.csv", csv).string();
+  SensorQuery strict = f.query();
+  strict.pathTolerance = 1e-7;
+  CHECK_THROWS_WITH(runPointQuery(strict, points, (dir.path() / "out.csv").string()),
+                    Contains("above its tolerance 1e-07") && Contains("--path-tolerance"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "out.csv"));
+}

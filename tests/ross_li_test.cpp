@@ -85,7 +85,7 @@ TEST_CASE("Ross-Li reproduces libRadtran's DISORT 3 Ross-Li over an empty atmosp
   // vol 0.02, geo 0.0086, hot spot on; sza 30°): uu = ρ cos θs/π, with libRadtran's
   // weights f_iso = π k_iso, f_vol = 4 k_vol/3, f_geo = π k_geo (Lin et al. 2015), and our
   // φ = 180° − libRadtran's phi.
-  const test::UvspecBlock block = test::readUvspecBlock("/work/shared/data/samples/libradtran_UVSPEC_BRDF_ROSSLI.out");
+  const test::UvspecBlock block = test::readUvspecBlock(PLENOSCENE_ASSETS "/data/samples/libradtran_UVSPEC_BRDF_ROSSLI.out");
   REQUIRE(block.umu.size() == 4);
   RossLiShape shape;
   shape.hotSpot = true;

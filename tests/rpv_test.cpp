@@ -62,7 +62,7 @@ TEST_CASE("RPV reproduces libRadtran's DISORT RPV over an empty atmosphere", "[r
   // Reference: libRadtran 2.0.2 examples/UVSPEC_BRDF.OUT (plowed field ρ0 0.076, k 0.648,
   // Θ −0.290; sza 30°; output_quantity transmittance): uu = ρ·cos θs/π. libRadtran's
   // phi − phi0 = 0 is the forward direction, so our φ = 180° − phi.
-  const test::UvspecBlock block = test::readUvspecBlock("/work/shared/data/samples/libradtran_UVSPEC_BRDF.out");
+  const test::UvspecBlock block = test::readUvspecBlock(PLENOSCENE_ASSETS "/data/samples/libradtran_UVSPEC_BRDF.out");
   REQUIRE(block.umu.size() == 34);
   const Rpv m({{0.076, 0.648, -0.290, 0.076}});
   const double mu0 = std::cos(radiansFromDegrees(30));

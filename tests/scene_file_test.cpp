@@ -254,6 +254,38 @@ TEST_CASE("Scene file: invalid JSON syntax names the line", "[scene_file]") {
                       Contains("absent.json") && Contains("cannot open"));
 }
 
+TEST_CASE("Scene file: a number beyond a double and a folder given as the scene are errors naming them",
+          "[scene_file]") {
+  TempDirectory dir;
+  const auto file = dir.write("huge.json", "{\"name\": \"x\",\n \"sun\": {\"zenith_deg\": 1e400}}\n");
+  REQUIRE_THROWS_WITH(loadScene(file.string()), Contains("huge.json: /sun/zenith_deg") && Contains("1e400") &&
+                                                    Contains("expected a number within"));
+  REQUIRE_THROWS_WITH(loadScene(dir.path().string()), Contains(dir.path().string()) && Contains("is a directory"));
+}
+
+TEST_CASE("Scene file: a vertex far from the local origin or a geometry of no area is an error", "[scene_file]") {
+  // Local coordinates are floats: a sphere at 1e300 m (which moves the automatic origin to
+  // 5e299 m) or a vertex 1.5e6 m from an origin the scene fixes would give infinite or
+  // collapsed facets. Within 1e6 m they keep 6 cm.
+  json d = withGround(baseScene());
+  d["geometry"].push_back(sphere(1, 400, {1e300, 0, 5}));
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/") && Contains("from the local origin") &&
+                                      Contains("within 1e+06 m"));
+  d = withGround(baseScene());
+  d["geometry"].push_back(sphere(1, 400, {1.5e6, 0, 5}));
+  d["georeference"] = {{"origin_m", {0, 0, 0}}};
+  CHECK_THROWS_WITH(makeScene(d), Contains("test.json: /geometry/1") && Contains("1.5e+06"));
+  d["georeference"] = {{"origin_m", {7.5e5, 0, 0}}};  // within 1e6 m of both: accepted
+  CHECK(makeScene(d).facets.size() > 400);
+  // Three collinear vertices: the only triangle has no area.
+  TempDirectory dir;
+  dir.write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  d = baseScene();
+  d["geometry"] = {{{"type", "obj"}, {"file", "line.obj"}, {"material", "grey"}}};
+  CHECK_THROWS_WITH(sceneFromJson(d, "test.json", dir.path().string()),
+                    Contains("test.json: /geometry") && Contains("none of the 1 triangles"));
+}
+
 TEST_CASE("Scene file: a key given twice in one object is an error naming its path", "[scene_file]") {
   // JSON parsers keep the last of two equal keys; a material defined twice would win silently.
   TempDirectory dir;
@@ -290,10 +322,6 @@ TEST_CASE("Scene file: errors raised below the reader still name file and key", 
                                       Contains("start at 0"));
 }
 
-// FAILS against the current library (see the report): a bad count for a procedural
-// primitive is reported at "/geometry/0/type (rectangle)" (readGeometryItem wraps every
-// error of makeRectangle/makeUvSphere with g.where("type")), not at the key that holds
-// the bad value, "/geometry/0/facets" or "/geometry/0/triangles".
 TEST_CASE("Scene file: a bad primitive count names its own key", "[scene_file]") {
   // Reference: STYLE.md "User errors point at the input".
   json d = withGround(baseScene());

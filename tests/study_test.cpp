@@ -20,11 +20,11 @@ using namespace plenoscene::test;
 
 namespace {
 
-const double R = 2, h = 12;  // the sphere of METHOD.md §4, over a coarse ground
+const double kRadius = 2, kCentreZ = 12;  // the sphere of METHOD.md §4, over a coarse ground
 
 json studyScene() {
   json document = baseScene();
-  document["geometry"] = json::array({rectangle(10, 10, 2 * 21 * 21), sphere(R, 2400, {0, 0, h})});
+  document["geometry"] = json::array({rectangle(10, 10, 2 * 21 * 21), sphere(kRadius, 2400, {0, 0, kCentreZ})});
   return document;
 }
 
@@ -110,8 +110,8 @@ TEST_CASE("Study: the sky sweep's converged references agree with the analytic o
   // (adaptive_sky_irradiance_test.cpp); plus the spread of the two references.
   const std::size_t i = probeIndex(s.result, "below_occluder");
   const Vec3f c = s.scene.facets.centroid_m[s.result.probes[i].facet];
-  const double d = std::sqrt(c.x * c.x + c.y * c.y + (h - c.z) * (h - c.z));
-  const double expected = kPi * Ls() * (1 - (R / d) * (R / d) * ((h - c.z) / d));
+  const double d = std::sqrt(c.x * c.x + c.y * c.y + (kCentreZ - c.z) * (kCentreZ - c.z));
+  const double expected = kPi * Ls() * (1 - (kRadius / d) * (kRadius / d) * ((kCentreZ - c.z) / d));
   const double spread = std::abs(sky.referenceCheck[i] / sky.reference[i] - 1);
   CAPTURE(sky.reference[i], sky.referenceCheck[i], expected);
   CHECK(spread < 2e-4);

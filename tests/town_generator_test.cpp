@@ -7,6 +7,7 @@
 #include "core/units.h"
 #include "generate/surface_spectra.h"
 #include "generate/town_scene.h"
+#include "input_error_message.h"
 #include "io/csv_table.h"
 #include "irradiance/background_irradiance.h"
 #include "lightfield/spherical_harmonics_basis.h"
@@ -18,6 +19,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 using namespace plenoscene;
@@ -174,7 +176,11 @@ TEST_CASE("generate: the sports ground is flat and walls are vertical", "[genera
 
 TEST_CASE("generate: too few facets and wavelengths outside the tables are input errors", "[generate]") {
   TempDirectory dir;
-  CHECK_THROWS_AS(writeTownScene(dir.path().string(), optionsFor(1'500, 1)), InputError);
+  // The error names the count the site needs, and that count is enough.
+  const std::string message = inputErrorOf([&] { writeTownScene(dir.path().string(), optionsFor(1'000, 1)); });
+  std::smatch needed;
+  REQUIRE(std::regex_search(message, needed, std::regex("needs --facets ([0-9]+) or more")));
+  CHECK_NOTHROW(writeTownScene((dir.path() / "least").string(), optionsFor(std::stol(needed[1].str()), 1)));
   TownSceneOptions outside = optionsFor(20'000, 1);
   outside.wavelengths_nm = {400, 550};
   CHECK_THROWS_WITH(writeTownScene(dir.path().string(), outside), Catch::Contains("420"));

@@ -1,6 +1,7 @@
 // plenoscene: spectral light field of 3D scenes for optical remote sensing.
 #include "commands.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
@@ -51,12 +52,18 @@ int main(int argc, char** argv) {
       plenoscene::cli::addGenerateCommand(app),   plenoscene::cli::addListCommand(app),
   };
   app.set_version_flag("--version", versionText());
+  bool force = false;
+  app.add_flag("--force", force,
+               "Run even where the least memory a step needs exceeds the memory available (docs/reliability.md)");
+  app.fallthrough();  // --force may follow the command
   if (isUnknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Help and --version exit 0; every usage error exits 2, whatever CLI11's own code.
+    return app.exit(e) == 0 ? 0 : 2;
   }
+  plenoscene::enforceMemoryBudget(!force);
   try {
     for (const auto& run : commands) run();
   } catch (const plenoscene::InputError& e) {

@@ -60,7 +60,7 @@ std::function<void()> addQueryCommand(CLI::App& app) {
   command
       ->add_option("--path-tolerance", args->pathTolerance,
                    "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
-      ->check(CLI::Range(1e-7, 0.1))
+      ->check(CLI::Range(1e-7, 1.0))
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return [command, args] {

@@ -5,7 +5,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace plenoscene {
 namespace {
@@ -37,9 +40,10 @@ std::vector<LibradtranSpectrum> parseLibradtranOutput(const std::string& content
       try {
         std::size_t used = 0;
         line.values.push_back(std::stod(token, &used));
-        if (used != token.size()) throw std::invalid_argument(token);
+        if (used != token.size() || !std::isfinite(line.values.back())) throw std::invalid_argument(token);
       } catch (const std::exception&) {
-        throw InputError(fmt::format("{}:{}: expected numbers (uvspec output), got \"{}\"", path, number, token));
+        throw InputError(
+            fmt::format("{}:{}: expected finite numbers (uvspec output), got \"{}\"", path, number, token));
       }
     }
     lines.push_back(std::move(line));
@@ -55,6 +59,12 @@ std::vector<LibradtranSpectrum> parseLibradtranOutput(const std::string& content
     if (n < 5 || !(l.values[0] > 1)) bad(l, fmt::format("expected a wavelength line, got {} values", n));
     s.wavelength_nm = l.values[0];
     s.edir = l.values[1], s.edn = l.values[2], s.eup = l.values[3];
+    // The solvers' round-off can leave −1e-12 where an irradiance is zero; anything more
+    // negative is not an irradiance.
+    const double slack = -1e-6 * std::max({std::abs(s.edir), std::abs(s.edn), std::abs(s.eup)});
+    for (const auto& [name, value] : {std::pair{"edir", s.edir}, {"edn", s.edn}, {"eup", s.eup}}) {
+      if (value < slack) bad(l, fmt::format("{} = {:g}: expected an irradiance >= 0", name, value));
+    }
     if (!spectra.empty() && s.wavelength_nm <= spectra.back().wavelength_nm) bad(l, "wavelengths must increase");
     ++i;
     if (n > 7) {  // umu only: pairs after the 7 irradiance columns

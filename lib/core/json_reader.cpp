@@ -5,7 +5,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -54,10 +57,15 @@ JsonReader::JsonReader(const nlohmann::json& object, std::string file, std::stri
 }
 
 nlohmann::json JsonReader::parseFile(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a directory; expected a JSON file");
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  if (!in) throw InputError(fmt::format("{}: cannot open the file ({})", path, std::strerror(errno)));
+  std::stringstream contents;
+  contents << in.rdbuf();
+  return parseText(contents.str(), path);
+}
+
+nlohmann::json JsonReader::parseText(const std::string& text, const std::string& path) {
   // nlohmann keeps the last of a key given twice in one object: a duplicate is an error.
   std::vector<std::set<std::string>> keysOfOpenObjects;
   std::vector<std::string> keyPath;  // the key being read at each depth
@@ -78,7 +86,7 @@ nlohmann::json JsonReader::parseFile(const std::string& path) {
     return true;
   };
   try {
-    nlohmann::json document = nlohmann::json::parse(text.str(), checkKeys);
+    nlohmann::json document = nlohmann::json::parse(text, checkKeys);
     if (!duplicate.empty()) {
       throw InputError(
           fmt::format("{}: {}: the key appears twice in its object; expected each key once", path, duplicate));
@@ -86,7 +94,7 @@ nlohmann::json JsonReader::parseFile(const std::string& path) {
     return document;
   } catch (const nlohmann::json::parse_error& e) {
     // Translate the byte offset nlohmann reports into a line and column.
-    const std::string s = text.str();
+    const std::string& s = text;
     const std::size_t offset = std::min<std::size_t>(e.byte, s.size());
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i + 1 < offset; ++i) {
@@ -98,6 +106,14 @@ nlohmann::json JsonReader::parseFile(const std::string& path) {
       }
     }
     throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", path, line, column, e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double (1e400): the parser stops at the key it was reading.
+    std::string where;
+    for (const std::string& k : keyPath) where += "/" + k;
+    const std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    throw InputError(fmt::format("{}: {}: {}; expected a number within ±1.8e308", path, where.empty() ? "/" : where,
+                                 bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
 }
 

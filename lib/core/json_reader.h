@@ -18,6 +18,7 @@ class JsonReader {
   JsonReader(const nlohmann::json& object, std::string file, std::string pointer = "");
 
   static nlohmann::json parseFile(const std::string& path);  // syntax errors name the line
+  static nlohmann::json parseText(const std::string& text, const std::string& path);  // the same, from memory
 
   // Asking for a key makes it a known key of this object, present or not.
   bool has(const std::string& key) const {

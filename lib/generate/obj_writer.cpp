@@ -26,7 +26,7 @@ class ChunkedWriter {
   }
   void flush() {
     if (std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size())
-      throw std::runtime_error("cannot write " + path_);
+      throw writeFailure(path_);
     text_.clear();
   }
 
@@ -56,7 +56,7 @@ void writeObj(const std::string& path, const TriangleMesh& mesh, const std::stri
     writer.flushIfFull();
   }
   writer.flush();
-  if (std::fclose(out.release()) != 0) throw std::runtime_error("cannot write " + file.temporaryPath());
+  if (std::fclose(out.release()) != 0) throw writeFailure(file.temporaryPath());
   file.commit();
 }
 

@@ -187,10 +187,10 @@ std::size_t TownMesh::facetCount() const {
   return n;
 }
 
-TownMesh tessellateTown(const TownLayout& town, const TerrainRelief& relief, long targetFacets) {
+// Walls, roofs and crowns at `targetFacets` over the whole town; their triangle count.
+std::size_t tessellateObjects(const TownLayout& town, long targetFacets, TownMesh& out) {
   const AreaBudget areas = areasOf(town);
   const double facetArea = (areas.objects_m2 + areas.terrain_m2) / static_cast<double>(targetFacets);
-  TownMesh out;
   TriangleMesh& wall = out.byMaterial[std::size_t(TownMaterial::Wall)];
   TriangleMesh& roof = out.byMaterial[std::size_t(TownMaterial::Roof)];
   TriangleMesh& canopy = out.byMaterial[std::size_t(TownMaterial::Canopy)];
@@ -199,14 +199,38 @@ TownMesh tessellateTown(const TownLayout& town, const TerrainRelief& relief, lon
     const long m = spheroidBandsFor(spheroidArea(t.radius_m, t.halfHeight_m) / facetArea);
     appendSpheroid(canopy, at(t.x, t.y, t.centre_z), t.radius_m, t.halfHeight_m, m);
   }
-  const double objects = static_cast<double>(wall.triangleCount() + roof.triangleCount() + canopy.triangleCount());
-  const double terrainFacets = static_cast<double>(targetFacets) - objects;
-  if (terrainFacets < 0.25 * static_cast<double>(targetFacets)) {
-    throw InputError(
-        fmt::format("{} facets are too few for this town: its {} buildings and {} crowns take {} at "
-                    "least; ask for more facets or a smaller site",
-                    targetFacets, town.buildings.size(), town.trees.size(), objects));
+  return wall.triangleCount() + roof.triangleCount() + canopy.triangleCount();
+}
+
+// The terrain keeps at least a quarter of the facets.
+bool leavesTerrain(std::size_t objects, long targetFacets) {
+  return static_cast<double>(objects) <= 0.75 * static_cast<double>(targetFacets);
+}
+
+// The smallest count from `from` up whose objects leave the terrain its quarter (the objects'
+// tessellation grows more slowly than the count, so the iteration stops).
+long leastFacetsFor(const TownLayout& town, long from) {
+  long n = from;
+  for (int step = 0; step < 64; ++step) {
+    TownMesh trial;
+    const std::size_t objects = tessellateObjects(town, n, trial);
+    if (leavesTerrain(objects, n)) return n;
+    n = std::max(n + 1, static_cast<long>(std::ceil(static_cast<double>(objects) / 0.75)));
   }
+  return n;
+}
+
+TownMesh tessellateTown(const TownLayout& town, const TerrainRelief& relief, long targetFacets) {
+  TownMesh out;
+  const std::size_t objects = tessellateObjects(town, targetFacets, out);
+  if (!leavesTerrain(objects, targetFacets)) {
+    throw InputError(fmt::format("--facets: {} facets are too few for this site: its {} buildings and {} crowns "
+                                 "take {} and the terrain needs a quarter, so the site needs --facets {} or more (or a "
+                                 "smaller --site-size)",
+                                 targetFacets, town.buildings.size(), town.trees.size(), objects,
+                                 leastFacetsFor(town, targetFacets)));
+  }
+  const double terrainFacets = static_cast<double>(targetFacets) - static_cast<double>(objects);
   tessellateTerrain(town, relief, terrainGridFor(town, terrainFacets), out);
   for (std::size_t m = 0; m < kTownMaterialCount; ++m) {
     out.byMaterial[m].materialOfTriangle.assign(out.byMaterial[m].triangleCount(), static_cast<std::uint32_t>(m));

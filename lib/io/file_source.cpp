@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +25,9 @@ std::string MemoryFiles::text(const std::string& name, const std::string& kind) 
 }
 
 std::string readTextFile(const std::string& path, const std::string& kind) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError(fmt::format("{}: is a directory; expected the {} file", path, kind));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the {} file ({})", path, kind, std::strerror(errno)));
   std::ostringstream text;

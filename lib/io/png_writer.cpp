@@ -15,7 +15,7 @@ namespace plenoscene {
 void writePngRgb24(const std::string& path, int width, int height, const unsigned char* pixels, int stride) {
   AtomicFile file(path);
   FILE* out = std::fopen(file.temporaryPath().c_str(), "wb");
-  if (!out) throw std::runtime_error("cannot write " + file.temporaryPath());
+  if (!out) throw writeFailure(file.temporaryPath());
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
@@ -42,7 +42,7 @@ void writePngRgb24(const std::string& path, int width, int height, const unsigne
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(out) != 0) throw std::runtime_error("cannot write " + file.temporaryPath());
+  if (std::fclose(out) != 0) throw writeFailure(file.temporaryPath());
   file.commit();
 }
 

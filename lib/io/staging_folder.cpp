@@ -1,8 +1,10 @@
 #include "io/staging_folder.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <random>
 #include <stdexcept>
 
 namespace plenoscene {
@@ -13,12 +15,17 @@ StagingFolder::StagingFolder(const std::string& finalPath) {
   const fs::path path(finalPath);
   finalFolder_ = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   fileName_ = path.filename();
-  staging_ = finalFolder_ / ("." + fileName_.string() + ".tmp-" + std::to_string(::getpid()));
-  std::error_code error;
-  fs::remove_all(staging_, error);  // left over from an earlier run of a process with this id
-  if (!fs::create_directory(staging_, error)) {
-    throw std::runtime_error("cannot write " + finalPath + ": cannot create the folder " + staging_.string() + ": " +
-                             (error ? error.message() : "it exists"));
+  // .<name>.tmp-<pid>-<random>: created only if nothing is at that name (removeStaleTemporaries
+  // recognises it).
+  std::mt19937_64 random{std::random_device{}()};
+  for (int attempt = 0;; ++attempt) {
+    staging_ = finalFolder_ / fmt::format(".{}.tmp-{}-{:016x}", fileName_.string(), ::getpid(), random());
+    std::error_code error;
+    if (fs::create_directory(staging_, error)) break;
+    if (error || attempt == 15) {
+      throw std::runtime_error("cannot write " + finalPath + ": cannot create the folder " + staging_.string() + ": " +
+                               (error ? error.message() : "it exists"));
+    }
   }
 }
 

@@ -12,7 +12,7 @@ namespace plenoscene {
 
 class StagingFolder {
  public:
-  // Creates <folder of finalPath>/.<file name>.tmp-<pid>; throws std::runtime_error naming
+  // Creates <folder of finalPath>/.<file name>.tmp-<pid>-<random>; throws std::runtime_error naming
   // finalPath when the folder cannot be created.
   explicit StagingFolder(const std::string& finalPath);
   ~StagingFolder();  // removes the staging folder and anything still in it

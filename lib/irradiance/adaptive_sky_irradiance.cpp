@@ -20,7 +20,9 @@
 #include <unordered_map>
 
 namespace plenoscene {
-namespace {
+// The types of AdaptiveSkyIntegrator::Impl's members: Impl has external linkage, so they may
+// not live in an anonymous namespace.
+namespace adaptive_sky {
 
 // Corners on the facet's horizon are looked at from just inside the hemisphere, 0.057°
 // above the facet's plane: the plane itself is the domain's boundary, not an edge.
@@ -93,7 +95,11 @@ struct Nodes {
   }
 };
 
-}  // namespace
+}  // namespace adaptive_sky
+
+using adaptive_sky::CornerTable;
+using adaptive_sky::kHighestCornerZenith;
+using adaptive_sky::Nodes;
 
 std::string AdaptiveSkySettings::description() const {
   return fmt::format("cells {} x {}, depth {}, {} edge steps", zenithCells, azimuthCells, maxDepth, edgeSteps);

@@ -75,7 +75,7 @@ class GridFileWriter : public openvdb::io::Archive {
 
   void end(const std::string& path) {
     file_.close();
-    if (!file_) throw std::runtime_error("cannot write " + path);
+    if (!file_) throw writeFailure(path);
   }
 
  private:

@@ -96,6 +96,54 @@ VoxelLobes packLobes(const openvdb::FloatGrid& surface, const std::vector<openvd
   return lobes;
 }
 
+// The first non-finite (or, for surface_area, negative) value of the packed lobes, named by
+// its grid and voxel; the store's values are what every query multiplies.
+void requireFiniteLobes(const VoxelLobes& lobes, const StoreDescription& d, const std::string& path) {
+  const std::size_t N = lobes.coefficients, C = lobes.channels;
+  const auto fail = [&](const std::string& grid, std::size_t voxel, float value) {
+    const auto& ijk = lobes.voxels[voxel];
+    throw InputError(fmt::format("{}: grid '{}' holds {} at voxel ({}, {}, {}); expected a finite value{}", path, grid,
+                                 value, ijk[0], ijk[1], ijk[2], grid == "surface_area" ? " >= 0" : ""));
+  };
+  for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
+    if (!(std::isfinite(lobes.surfaceArea[v]) && lobes.surfaceArea[v] >= 0)) fail("surface_area", v, lobes.surfaceArea[v]);
+    for (std::size_t k = 0; k < N; ++k) {
+      if (!std::isfinite(lobes.area[v * N + k])) fail(fmt::format("A_{:03d}", k), v, lobes.area[v * N + k]);
+    }
+    for (std::size_t r = 0; r < C * N; ++r) {
+      const float value = lobes.radiance[v * C * N + r];
+      if (!std::isfinite(value)) fail(fmt::format("L_{}_{:03d}", d.grid.label(r / N), r % N), v, value);
+    }
+  }
+}
+
+// Metadata a query computes with: finite, in range, and in agreement with the grids.
+void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, const openvdb::FloatGrid& surface,
+                               std::size_t radianceGrids, std::size_t coefficients, const std::string& path) {
+  const auto bad = [&](const std::string& key, const std::string& expected, const std::string& got) {
+    throw InputError(fmt::format("{}: metadata '{}' is {}; expected {}", path, key, got, expected));
+  };
+  const double transform = surface.voxelSize().x();
+  if (!(std::isfinite(voxelSize_m) && voxelSize_m > 0)) bad("voxel_size_m", "a voxel edge > 0 m", fmt::format("{:g}", voxelSize_m));
+  if (std::abs(transform - voxelSize_m) > 1e-9 * voxelSize_m) {
+    bad("voxel_size_m", fmt::format("the voxel size of the grids' transform, {:g} m", transform),
+        fmt::format("{:g} m", voxelSize_m));
+  }
+  if (radianceGrids != d.grid.size() * coefficients) {
+    bad("wavelengths_nm", fmt::format("{} wavelengths, one per {} radiance grids L_<λ>_*", radianceGrids / coefficients,
+                                      coefficients),
+        fmt::format("{} wavelengths", d.grid.size()));
+  }
+  const Vec3d& o = d.origin_m;
+  if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z))) bad("origin_m", "finite coordinates", "not finite");
+  if (!(std::isfinite(d.sunZenith_deg) && std::isfinite(d.sunAzimuth_deg))) {
+    bad("sun_zenith_deg, sun_azimuth_deg", "finite angles", "not finite");
+  }
+  if (surface.activeVoxelCount() == 0) {
+    throw InputError(path + ": the store holds no surface voxel (grid 'surface_area' is empty)");
+  }
+}
+
 }  // namespace
 
 LightFieldStore::LightFieldStore() = default;
@@ -147,7 +195,11 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     std::vector<SpectralChannel> channels;
     for (std::size_t c = 0; c < wavelengths.size(); ++c)
       channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
-    d.grid = SpectralGrid(channels);
+    try {
+      d.grid = SpectralGrid(channels);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: metadata 'wavelengths_nm': {}", path, e.what()));
+    }
     d.basis = metaValue<std::string>(*meta, "basis", path);
     d.order = metaValue<int>(*meta, "order", path);
     const openvdb::Vec3d o = metaValue<openvdb::Vec3d>(*meta, "origin_m", path);
@@ -179,8 +231,12 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     for (std::size_t c = 0; c < d.grid.size(); ++c) {
       for (std::size_t k = 0; k < N; ++k) radiance.push_back(grid(fmt::format("L_{}_{:03d}", d.grid.label(c), k)));
     }
+    std::size_t radianceGrids = 0;
+    for (const auto& [name, g] : byName) radianceGrids += name.rfind("L_", 0) == 0;
+    requireConsistentMetadata(d, store.voxelSize_m_, *surface, radianceGrids, N, path);
     store.index_->grid = openvdb::Int32Grid::create(-1);
     store.lobes_ = packLobes(*surface, area, radiance, d.grid.size(), store.voxelSize_m_, *store.index_->grid);
+    requireFiniteLobes(store.lobes_, d, path);
     const openvdb::CoordBBox box = surface->evalActiveVoxelBoundingBox();
     const double h = store.voxelSize_m_;
     store.lower_m_ = Vec3d((box.min().x() - 0.5) * h, (box.min().y() - 0.5) * h, (box.min().z() - 0.5) * h);

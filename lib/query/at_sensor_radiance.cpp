@@ -1,12 +1,16 @@
 #include "query/at_sensor_radiance.h"
 
+#include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/progress.h"
 #include "core/wall_clock.h"
 
+#include <fmt/format.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -29,12 +33,31 @@ void forEachRayInTiles(const RaySet& rays, Work&& work) {
                     });
 }
 
+// A table that missed its tolerance at its own check paths would hand out path terms whose
+// error nobody sees: the query stops instead, naming the error and the option that relaxes it.
+void requireWithinTolerance(const PathTableQuality& q) {
+  const double reached = std::max(q.largestTauError, q.largestPathRadianceError);
+  if (reached <= q.tolerance) return;
+  throw NumericalError(fmt::format(
+      "the path-term table of formula (14) reached a relative error of {:.2g} (tau_u) and {:.2g} (L_path) at its {} "
+      "check paths with {}x{}x{}x{} nodes and {} atmosphere calls, above its tolerance {:g}; the query's paths span "
+      "more than the table resolves: query fewer or more alike paths, or accept the error with --path-tolerance {:.2g}",
+      q.largestTauError, q.largestPathRadianceError, q.checkedPaths, q.nodes[0], q.nodes[1], q.nodes[2], q.nodes[3],
+      q.atmosphereCalls, q.tolerance, 1.5 * reached));
+}
+
 }  // namespace
 
 QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays, bool keepParts, RayRadiance& out) {
   const LightFieldStore& store = *query.store;
   const Atmosphere& atmosphere = *query.atmosphere;
   const std::size_t n = rays.size(), C = query.channels.size();
+  // Per ray: L_sensor (and Lo, τu, L_path) per channel, seen, distance, voxel (12 B) and its
+  // index, and the image a writer builds from L_sensor.
+  const double bytesPerRay = 4.0 * C * (keepParts ? 4 : 2) + 1 + 8 + 12 + 8 + 4;
+  requireMemory(bytesPerRay * static_cast<double>(n),
+                fmt::format("query of {} x {} rays", rays.width(), rays.height()),
+                fmt::format("at-sensor radiance at {} wavelengths", C));
   QueryTimes times;
   times.rays = n;
   out.L_sensor.assign(n * C, 0.f);
@@ -121,6 +144,7 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
       [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels, query.pathTolerance);
   times.pathTable_s = secondsSince(start);
   times.pathTable = table.quality();
+  requireWithinTolerance(table.quality());
   start = Clock::now();
   tbb::enumerable_thread_specific<std::vector<double>> terms([&] { return std::vector<double>(2 * C); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, surfaceRays.size(), 1024),

@@ -24,16 +24,25 @@ struct Ranges {
   std::array<double, 4> lo, hi;  // a, b, ln t; [3] unused (the heights below)
   double surfaceZ0 = std::numeric_limits<double>::max(), surfaceZ1 = std::numeric_limits<double>::lowest();
   double sensorZ0 = std::numeric_limits<double>::max(), sensorZ1 = std::numeric_limits<double>::lowest();
-  double x0 = std::numeric_limits<double>::max(), x1 = std::numeric_limits<double>::lowest();
-  double y0 = std::numeric_limits<double>::max(), y1 = std::numeric_limits<double>::lowest();
+  // Horizontal extents of the surface points ([0]) and of the sensors ([1]).
+  std::array<double, 2> x0{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  std::array<double, 2> x1{std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+  std::array<double, 2> y0 = x0, y1 = x1;
   std::size_t paths = 0;
+  void extend(int end, const Vec3d& p) {
+    x0[end] = std::min(x0[end], p.x), x1[end] = std::max(x1[end], p.x);
+    y0[end] = std::min(y0[end], p.y), y1[end] = std::max(y1[end], p.y);
+  }
   Ranges() {
     lo.fill(std::numeric_limits<double>::max());
     hi.fill(std::numeric_limits<double>::lowest());
   }
   void join(const Ranges& o) {
     for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
-    x0 = std::min(x0, o.x0), x1 = std::max(x1, o.x1), y0 = std::min(y0, o.y0), y1 = std::max(y1, o.y1);
+    for (int e = 0; e < 2; ++e) {
+      x0[e] = std::min(x0[e], o.x0[e]), x1[e] = std::max(x1[e], o.x1[e]);
+      y0[e] = std::min(y0[e], o.y0[e]), y1[e] = std::max(y1[e], o.y1[e]);
+    }
     surfaceZ0 = std::min(surfaceZ0, o.surfaceZ0), surfaceZ1 = std::max(surfaceZ1, o.surfaceZ1);
     sensorZ0 = std::min(sensorZ0, o.sensorZ0), sensorZ1 = std::max(sensorZ1, o.sensorZ1);
     paths += o.paths;
@@ -120,8 +129,8 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
           const std::array<double, 4> c = coordinates(p, t);
           if (!(t > 0)) continue;
           for (int k = 0; k < 4; ++k) acc.lo[k] = std::min(acc.lo[k], c[k]), acc.hi[k] = std::max(acc.hi[k], c[k]);
-          acc.x0 = std::min(acc.x0, p.surface_m.x), acc.x1 = std::max(acc.x1, p.surface_m.x);
-          acc.y0 = std::min(acc.y0, p.surface_m.y), acc.y1 = std::max(acc.y1, p.surface_m.y);
+          acc.extend(0, p.surface_m);
+          acc.extend(1, p.sensor_m);
           acc.surfaceZ0 = std::min(acc.surfaceZ0, p.surface_m.z),
           acc.surfaceZ1 = std::max(acc.surfaceZ1, p.surface_m.z);
           acc.sensorZ0 = std::min(acc.sensorZ0, p.sensor_m.z), acc.sensorZ1 = std::max(acc.sensorZ1, p.sensor_m.z);
@@ -137,11 +146,14 @@ PathTermTable::PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToW
     quality_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return;
   }
-  centreX_m_ = 0.5 * (ranges.x0 + ranges.x1);
-  centreY_m_ = 0.5 * (ranges.y0 + ranges.y1);
   // The height axis: the sensor's when it varies less than the surface's (one value for a
-  // pinhole), else the surface point's.
+  // pinhole), else the surface point's. The same end of the path is placed at the centre of
+  // its horizontal extent: on a spherical Earth the other end, up to hundreds of km away for
+  // a slant view from orbit, then keeps its true altitude.
   sensorHeight_ = ranges.sensorZ1 - ranges.sensorZ0 <= ranges.surfaceZ1 - ranges.surfaceZ0;
+  const int anchor = sensorHeight_ ? 1 : 0;
+  centreX_m_ = 0.5 * (ranges.x0[anchor] + ranges.x1[anchor]);
+  centreY_m_ = 0.5 * (ranges.y0[anchor] + ranges.y1[anchor]);
   std::array<double, 4> lo = ranges.lo, hi = ranges.hi;
   lo[3] = sensorHeight_ ? ranges.sensorZ0 : ranges.surfaceZ0;
   hi[3] = sensorHeight_ ? ranges.sensorZ1 : ranges.surfaceZ1;

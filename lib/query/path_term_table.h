@@ -9,9 +9,10 @@
 // length t, and a height: that of S when the sensors' heights vary less than the
 // surface points' (a pinhole, a pushbroom or an orthographic view at a fixed altitude
 // have one, and that axis needs a single node), else that of P. The horizontal position
-// of P is taken at the centre of the query's surface points: the
+// of that end is taken at the centre of the query's sensors or surface points: the
 // atmospheres are horizontally uniform (the clear sky's spherical Earth moves the
-// altitude by x²/2R, 0.8 mm at 100 m). Tabulated are −ln(τu)/t and L_path/t, which vary
+// altitude by x²/2R over a horizontal offset x, 0.8 mm at 100 m), and the other end follows
+// from the direction and length. Tabulated are −ln(τu)/t and L_path/t, which vary
 // slowly with t.
 //
 // Direct calls are made on a tensor grid of Chebyshev–Lobatto nodes over the ranges the
@@ -54,7 +55,7 @@ class PathTermTable {
   // `localToWorld_m` is added to local points before the atmosphere sees them.
   PathTermTable(const Atmosphere& atmosphere, const Vec3d& localToWorld_m, std::size_t count,
                 const std::function<PathGeometry(std::size_t)>& pathOf, std::vector<std::size_t> channels,
-                double tolerance = 1e-4, std::size_t callBudget = 4000);
+                double tolerance = 1e-4, std::size_t callBudget = 16000);
 
   // τu and L_path (W m-2 sr-1 nm-1) for the table's channels into tau[c], L[c].
   void at(const PathGeometry& path, double* tau, double* L) const;
@@ -75,7 +76,7 @@ class PathTermTable {
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
   Vec3d centre_ = Vec3d(0, 0, 1), across1_ = Vec3d(1, 0, 0), across2_ = Vec3d(0, 1, 0);  // projection frame
-  double centreX_m_ = 0, centreY_m_ = 0;                                                 // of the surface points
+  double centreX_m_ = 0, centreY_m_ = 0;  // of the anchored ends: the sensors' with sensorHeight_, else the surface points'
   bool sensorHeight_ = false;  // the height axis is the sensor's (else the surface point's)
   std::array<Axis, 4> axes_;
   std::vector<double> fine_;  // [((a·B + b)·T + t)·Z + z][quantity], quantity = 2·channels

@@ -10,6 +10,11 @@
 
 namespace plenoscene {
 
+// What one facet costs a run at least, measured at 5 M facets (docs/performance.md, memory
+// after each stage): facet table 33 B, local mesh 18 B, Embree's tree and copy 81 B, E_dir and
+// E_sky at one wavelength 8 B.
+constexpr double kLeastBytesPerFacet = 140;
+
 struct FacetTable {
   std::vector<Vec3f> centroid_m;  // local frame
   std::vector<Vec3f> normal;      // unit, right-hand rule on the vertex order

@@ -1,7 +1,9 @@
 #include "scene/primitives.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/units.h"
+#include "scene/facet_table.h"
 #include "scene/geometry_types.h"
 
 #include <fmt/format.h>
@@ -102,12 +104,16 @@ TriangleMesh makeUvSphere(double radius, long triangleCount, std::uint32_t mater
 TriangleMesh readRectangle(const JsonReader& item, std::uint32_t material, const std::string&) {
   const std::vector<double> size = item.numbers("size_m", 2);
   const long facets = item.integer("facets", 2, 2'000'000'000);
+  requireMemory(kLeastBytesPerFacet * static_cast<double>(facets), item.where("facets"),
+                fmt::format("a run with {} facets", facets));
   return builtAt(item, "facets", [&] { return makeRectangle(size[0], size[1], facets, material); });
 }
 
 TriangleMesh readUvSphere(const JsonReader& item, std::uint32_t material, const std::string&) {
   const double radius = item.number("radius_m");
   const long triangles = item.integer("triangles", 8, 2'000'000'000);
+  requireMemory(kLeastBytesPerFacet * static_cast<double>(triangles), item.where("triangles"),
+                fmt::format("a run with {} facets", triangles));
   return builtAt(item, "triangles", [&] { return makeUvSphere(radius, triangles, material); });
 }
 

@@ -3,6 +3,7 @@
 #include "atmosphere/embedded_atmosphere.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "core/memory_budget.h"
 #include "core/quadrature_rules.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
@@ -15,6 +16,7 @@
 #include <Imath/ImathMatrix.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -305,6 +307,39 @@ StudySettings readStudy(const JsonReader& s) {
   return study;
 }
 
+// Local coordinates are floats: within 1e6 m of the origin they keep 6 cm, far enough for
+// any scene one machine can simulate; farther out (or a vertex at 1e30 that moved the
+// automatic origin) facets collapse or become infinite.
+void requireLocalExtent(const TriangleMesh& world, const Vec3d& origin, const std::vector<std::size_t>& firstVertexOfItem,
+                        const std::vector<JsonReader>& items) {
+  constexpr double kLargestLocalCoordinate_m = 1e6;
+  std::size_t farthest = 0;
+  double largest = 0;
+  for (std::size_t v = 0; v < world.vertices.size(); ++v) {
+    const Vec3d local = world.vertices[v] - origin;
+    const double m = std::max({std::abs(local.x), std::abs(local.y), std::abs(local.z)});
+    if (!(m <= largest)) largest = m, farthest = v;
+  }
+  if (largest <= kLargestLocalCoordinate_m) return;
+  const std::size_t item =
+      std::upper_bound(firstVertexOfItem.begin(), firstVertexOfItem.end(), farthest) - firstVertexOfItem.begin() - 1;
+  const Vec3d& p = world.vertices[farthest];
+  throw InputError(fmt::format(
+      "{}: a vertex at ({:g}, {:g}, {:g}) m lies {:g} m from the local origin ({:g}, {:g}, {:g}) m; expected every "
+      "vertex within {:g} m of it (local coordinates are floats; docs/scene-format.md §10)",
+      items[item].whereSelf(), p.x, p.y, p.z, largest, origin.x, origin.y, origin.z, kLargestLocalCoordinate_m));
+}
+
+// Formula (13) keeps one visibility bit per facet and sky direction, and the rule its
+// directions (local, world: 48 B) and weights (8 B).
+void requireSkyMemory(const SkySampling& sky, std::size_t facets, const std::string& where) {
+  const double directions = sky.method == SkyMethod::ProductRule
+                                ? static_cast<double>(sky.zenithSamples) * sky.azimuthSamples
+                                : static_cast<double>(sky.latticeDirections);
+  requireMemory(directions * (static_cast<double>(facets) / 8 + 56), where,
+                fmt::format("{:g} sky directions for {} facets", directions, facets));
+}
+
 }  // namespace
 
 Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory) {
@@ -350,7 +385,11 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   TriangleMesh world;
   const std::vector<JsonReader> items = root.objects("geometry");
   if (items.empty()) throw InputError(root.where("geometry") + ": the scene has no geometry");
-  for (const JsonReader& item : items) world.append(readGeometryItem(item, materialIds, baseDirectory));
+  std::vector<std::size_t> firstVertexOfItem;
+  for (const JsonReader& item : items) {
+    firstVertexOfItem.push_back(world.vertices.size());
+    world.append(readGeometryItem(item, materialIds, baseDirectory));
+  }
 
   Vec3d origin = chooseLocalOrigin(world);
   if (root.has("georeference")) {
@@ -362,8 +401,15 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
     }
     geo.finish();
   }
+  requireLocalExtent(world, origin, firstVertexOfItem, items);
+  requireSkyMemory(scene.sky, world.triangleCount(), root.where("accuracy") + "/sky");
   scene.mesh = LocalMesh::build(world, origin);
   scene.facets = FacetTable::build(world, origin);
+  if (std::none_of(scene.facets.valid.begin(), scene.facets.valid.end(), [](std::uint8_t v) { return v != 0; })) {
+    throw InputError(fmt::format("{}: none of the {} triangles of the geometry has a non-zero area; expected at "
+                                 "least one surface",
+                                 root.where("geometry"), scene.facets.size()));
+  }
   root.finish();
   return scene;
 }

@@ -46,8 +46,10 @@ std::vector<double> largestSum(const SpectralField& a, const SpectralField& b) {
       });
 }
 
+}  // namespace
+
 // Counts, per thread, what a filter let through (a stage asks once per facet).
-class CountingFilter : public RayFilter {
+class EffectsPlanner::CountingFilter : public RayFilter {
  public:
   FilterCounts counts() const {
     FilterCounts total;
@@ -74,8 +76,6 @@ class CountingFilter : public RayFilter {
  private:
   mutable tbb::enumerable_thread_specific<FilterCounts> counts_;
 };
-
-}  // namespace
 
 // Rays into a facet's upper hemisphere (sky view, gathering): none from a facet with an
 // empty upper hemisphere; otherwise those that may meet a box of the geometry above it.

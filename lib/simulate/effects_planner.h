@@ -65,6 +65,7 @@ class EffectsPlanner {
   std::size_t bytes() const;                             // the bounds and the per-facet flags
 
  private:
+  class CountingFilter;
   class HemisphereFilter;
 
   // Σ w·Ls over the sky nodes whose ray may be blocked, per facet (for sky_view = off).

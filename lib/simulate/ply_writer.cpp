@@ -72,7 +72,7 @@ void writeFacetsPly(const std::string& path, const Scene& scene, const std::vect
     out.write(bytes.data(), cursor - bytes.data());
   }
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + file.temporaryPath());
+  if (!out) throw writeFailure(file.temporaryPath());
   file.commit();
 }
 

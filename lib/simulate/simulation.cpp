@@ -3,6 +3,7 @@
 #include "core/units.h"
 #include "core/wall_clock.h"
 #include "io/atomic_file.h"
+#include "io/run_output_folder.h"
 #include "lightfield/lightfield_file.h"
 #include "simulate/accuracy_report.h"
 #include "simulate/facet_preview.h"
@@ -146,6 +147,8 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   const auto start = Clock::now();
   Scene scene;
   const StageStats reading = measuredStep("read scene", [&] { scene = loadScene(scenePath); });
+  // Locked for the run; nothing appears in it before the end.
+  RunOutputFolder output(outputDirectory, {"facets.ply", "previews/", "lightfield.vdb", "report.json"}, "report.json");
   RunState run(scene, options.showProgress);
   run.stages.push_back(reading);
   const auto timed = [&](const std::string& name, auto&& work) { run.stages.push_back(measuredStep(name, work)); };
@@ -153,7 +156,6 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   pipeline.run(run, {Product::IncidentIrradiance, Product::ViewRadiance});
   for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
 
-  std::filesystem::create_directories(outputDirectory);
   const BackgroundResult& bkg = run.background;
   std::vector<const SpectralField*> fields{&run.E_dir, &run.E_sky};
   if (run.E_dir_err.facetCount == scene.facets.size()) fields.push_back(&run.E_dir_err);
@@ -170,7 +172,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   for (const SpectralField& f : run.L_o) fields.push_back(&f);
 
   std::vector<std::string> outputs{"facets.ply"};
-  timed("write facets.ply", [&] { writeFacetsPly(outputDirectory + "/facets.ply", scene, fields); });
+  timed("write facets.ply", [&] { writeFacetsPly(output.staged("facets.ply"), scene, fields); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
       std::vector<PreviewSet> sets{{PreviewCamera::top(), pictured}, {PreviewCamera::side(), pictured}};
@@ -178,7 +180,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
         const auto& [zenith, azimuth] = scene.viewDirections_rad[d];
         sets.push_back({PreviewCamera::along(zenith, azimuth, "view"), {&run.L_o[d]}});
       }
-      const auto written = writePreviews(scene, *run.tracer, sets, outputDirectory + "/previews");
+      const auto written = writePreviews(scene, *run.tracer, sets, output.staged("previews"));
       outputs.insert(outputs.end(), written.begin(), written.end());
     });
   }
@@ -186,7 +188,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   nlohmann::json storeReport;
   if (scene.store.enabled) {
     pipeline.run(run, {Product::Lobes, Product::LobeError});
-    storeReport = writeStore(run, outputDirectory + "/lightfield.vdb", timed);
+    storeReport = writeStore(run, output.staged("lightfield.vdb"), timed);
     outputs.push_back("lightfield.vdb");
   }
   outputs.push_back("report.json");
@@ -200,7 +202,8 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},
       {"view_directions", run.L_o.size()},
       {"incident_distribution_bytes_per_facet", run.radiance->incidentBytesPerFacet()}};
-  writeTextFileAtomically(outputDirectory + "/report.json", report.dump(2) + "\n");
+  writeTextFileAtomically(output.staged("report.json"), report.dump(2) + "\n");
+  output.publish();
   return report;
 }
 

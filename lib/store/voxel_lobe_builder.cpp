@@ -1,5 +1,9 @@
 #include "store/voxel_lobe_builder.h"
 
+#include "core/error.h"
+#include "core/memory_budget.h"
+
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -27,6 +31,41 @@ std::array<std::int32_t, 3> voxelOf(const Vec3d& p, double h) {
           static_cast<std::int32_t>(std::floor(p.z / h + 0.5))};
 }
 
+int partsPerEdge(double longestEdge_m, double h) {
+  return std::max(1, static_cast<int>(std::ceil(longestEdge_m / (0.5 * h))));
+}
+
+double longestEdge(const std::array<Vec3d, 3>& p) {
+  return std::sqrt(std::max({(p[1] - p[0]).length2(), (p[2] - p[1]).length2(), (p[0] - p[2]).length2()}));
+}
+
+std::array<Vec3d, 3> cornersOf(const Scene& scene, std::size_t f) {
+  const auto& t = scene.mesh.triangles[f];
+  return {toDouble(scene.mesh.vertices_m[t[0]]), toDouble(scene.mesh.vertices_m[t[1]]),
+          toDouble(scene.mesh.vertices_m[t[2]])};
+}
+
+// Before anything is allocated: voxel indices within the 21 bits per axis that `packed`
+// keeps, and the parts' memory within what the machine has.
+void requireBinnable(const Scene& scene, double h) {
+  const std::string where = fmt::format("output.store.voxel_size_m = {:g} m", h);
+  double parts = 0, farthest = 0;
+  for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+    if (!scene.facets.valid[f]) continue;
+    const std::array<Vec3d, 3> p = cornersOf(scene, f);
+    const double m = partsPerEdge(std::min(longestEdge(p), 1e12 * h), h);
+    parts += m * m;
+    for (const Vec3d& v : p) farthest = std::max({farthest, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  }
+  constexpr double kLargestIndex = (1 << 20) - 1;
+  if (farthest / h + 0.5 > kLargestIndex) {
+    throw InputError(fmt::format("{}: the scene reaches {:g} m from the origin, {:.3g} voxels; expected at most {:g} "
+                                 "voxels along each axis (a larger voxel size)",
+                                 where, farthest, farthest / h, kLargestIndex));
+  }
+  requireMemory(parts * 2 * sizeof(Part), where, fmt::format("binning the facets into voxels ({:.3g} parts)", parts));
+}
+
 
 }  // namespace
 
@@ -46,15 +85,13 @@ double defaultVoxelSize(const FacetTable& facets) {
 // goes to the voxel holding its centroid, so a facet larger than a voxel covers all the
 // voxels it crosses.
 VoxelMembers binFacets(const Scene& scene, double h) {
+  requireBinnable(scene, h);
   const FacetTable& facets = scene.facets;
   std::vector<Part> parts;
   for (std::size_t f = 0; f < facets.size(); ++f) {
     if (!facets.valid[f]) continue;
-    const auto& t = scene.mesh.triangles[f];
-    const Vec3d a = toDouble(scene.mesh.vertices_m[t[0]]), b = toDouble(scene.mesh.vertices_m[t[1]]),
-                c = toDouble(scene.mesh.vertices_m[t[2]]);
-    const double longest = std::sqrt(std::max({(b - a).length2(), (c - b).length2(), (a - c).length2()}));
-    const int m = std::max(1, static_cast<int>(std::ceil(longest / (0.5 * h))));
+    const auto [a, b, c] = cornersOf(scene, f);
+    const int m = partsPerEdge(longestEdge({a, b, c}), h);
     const float partArea = facets.area_m2[f] / static_cast<float>(m * m);
     for (int i = 0; i < m; ++i) {
       for (int j = 0; i + j < m; ++j) {  // the m² sub-triangles of the barycentric grid

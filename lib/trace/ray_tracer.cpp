@@ -52,7 +52,7 @@ void setLane(RTCRay16& packet, std::size_t k, const Vec3f& o, const Vec3f& d, fl
 }
 
 // Occlusion of `count` rays in packets of 16 (rtcOccluded16: about twice the rate of
-// single rays for rays that escape, see ../shared/LIBRARIES.md).
+// single rays for rays that escape, measured with Embree 3.13 on 2 cores; docs/performance.md).
 template <class OriginOf, class DirectionOf, class TfarOf>
 void traceOcclusion(RTCScene scene, std::size_t count, std::uint8_t* occluded, OriginOf originOf,
                     DirectionOf directionOf, TfarOf tfarOf) {
