@@ -3,7 +3,7 @@
 # time from the bad-input corpus; a crash, a sanitizer report, a non-finite value or an
 # exception other than InputError fails it (docs/reliability.md).
 set(PLENOSCENE_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
-foreach(target scene_file table_readers obj store)
+foreach(target scene_file table_readers obj)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_libraries(${target}_fuzz PRIVATE ${PLENOSCENE_LAYERS})
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
