@@ -137,3 +137,10 @@ TEST_CASE("OBJ: a vertex coordinate that is not a finite number is an error nami
   const std::string good = dir.write("good.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0.5 1.0\nf 1 2 3\n").string();
   CHECK(loadObj(good, 0).triangles.size() == 1);
 }
+
+TEST_CASE("OBJ: a coordinate that tinyobjloader's parser turns into NaN is an error naming the vertex", "[geo_origin]") {
+  // "0e530" is 0 by strtod, but tinyobjloader computes 0 * 10^530 = NaN (found by the OBJ fuzz target).
+  const TempDirectory dir;
+  const std::string file = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0e530\nf 1 2 3\n").string();
+  CHECK_THROWS_WITH(loadObj(file, 0), Catch::Contains(file + ": vertex 3 coordinate z"));
+}

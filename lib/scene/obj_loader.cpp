@@ -37,6 +37,17 @@ void checkVertexLines(const std::string& path) {
   }
 }
 
+// tinyobjloader's own number parser differs from the check above: it reads "0e530" as
+// 0 * 10^530, which is NaN. Its results are checked as well.
+void checkParsedVertices(const std::string& path, const std::vector<tinyobj::real_t>& coordinates) {
+  for (std::size_t i = 0; i < coordinates.size(); ++i) {
+    if (!std::isfinite(coordinates[i])) {
+      throw InputError(fmt::format("{}: vertex {} coordinate {} reads as {}, expected a finite number", path,
+                                   i / 3 + 1, "xyz"[i % 3], coordinates[i]));
+    }
+  }
+}
+
 }  // namespace
 
 TriangleMesh loadObj(const std::string& path, std::uint32_t material) {
@@ -50,6 +61,7 @@ TriangleMesh loadObj(const std::string& path, std::uint32_t material) {
     throw InputError(fmt::format("{}: cannot read OBJ: {}", path, reader.Error()));
   }
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  checkParsedVertices(path, attrib.vertices);
   TriangleMesh mesh;
   const std::size_t vertexCount = attrib.vertices.size() / 3;
   for (std::size_t i = 0; i < vertexCount; ++i) {
