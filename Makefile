@@ -42,7 +42,7 @@ sanitize:
 	@scripts/install-deps.sh sanitizers
 	@cmake --preset sanitizers > /dev/null
 	@cmake --build --preset sanitizers -j $(JOBS) --target plenoscene_tests plenoscene_cli \
-	  scene_file_fuzz table_readers_fuzz obj_fuzz
+	  scene_file_fuzz table_readers_fuzz obj_fuzz store_fuzz
 	ctest --preset sanitizers -j $(JOBS)
 
 format-check:

@@ -9,6 +9,7 @@
 #include <cpl_conv.h>
 #include <cpl_string.h>
 #include <gdal_priv.h>
+#include <sys/statvfs.h>
 
 #include <fmt/format.h>
 
@@ -24,6 +25,18 @@ namespace plenoscene {
 namespace {
 
 constexpr const char* kRadianceUnits = "W m-2 sr-1 nm-1";
+
+// GDAL's message, and the system's reason when the file system is full: GDAL's drivers report
+// a failed write in their own words ("TIFFWriteDirectoryTagData: IO error writing tag data").
+std::string reasonOf(const GdalErrorScope& errors, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  struct statvfs space {};
+  if (::statvfs(parent.empty() ? "." : parent.c_str(), &space) != 0) return errors.lastMessage();
+  const double free = static_cast<double>(space.f_bavail) * static_cast<double>(space.f_frsize);
+  if (free >= 1 << 20) return errors.lastMessage();
+  return fmt::format("{} (No space left on device: {:g} bytes free on the file system of {})", errors.lastMessage(),
+                     free, parent.empty() ? "." : parent.string());
+}
 
 struct DatasetCloser {
   void operator()(GDALDataset* dataset) const { GDALClose(dataset); }
@@ -121,7 +134,7 @@ void setGeoReference(GDALDataset& dataset, const GeoReference& geo, const std::s
   double transform[6] = {geo.left_m, geo.pixelWidth_m, 0, geo.top_m, 0, -geo.pixelHeight_m};
   if (dataset.SetGeoTransform(transform) != CE_None ||
       (!wkt.empty() && dataset.SetProjection(wkt.c_str()) != CE_None)) {
-    throw std::runtime_error("cannot write the geo-reference of " + path + ": " + errors.lastMessage());
+    throw std::runtime_error("cannot write the geo-reference of " + path + ": " + reasonOf(errors, path));
   }
 }
 
@@ -133,7 +146,7 @@ void writeSurfaceSeenMask(GDALDataset& dataset, const SpectralImage& image, cons
       dataset.GetRasterBand(1)->GetMaskBand()->RasterIO(GF_Write, 0, 0, image.width, image.height, mask.data(),
                                                         image.width, image.height, GDT_Byte, 0, 0,
                                                         nullptr) != CE_None) {
-    throw std::runtime_error("cannot write the mask of " + path + ": " + errors.lastMessage());
+    throw std::runtime_error("cannot write the mask of " + path + ": " + reasonOf(errors, path));
   }
 }
 
@@ -145,7 +158,7 @@ void writePixels(GDALDataset& dataset, const SpectralImage& image, const GdalErr
   if (dataset.RasterIO(GF_Write, 0, 0, image.width, image.height, const_cast<float*>(image.radiance.data()),
                        image.width, image.height, GDT_Float32, channels, nullptr, pixelSpacing,
                        pixelSpacing * image.width, sizeof(float), nullptr) != CE_None) {
-    throw std::runtime_error("cannot write the pixels of " + path + ": " + errors.lastMessage());
+    throw std::runtime_error("cannot write the pixels of " + path + ": " + reasonOf(errors, path));
   }
 }
 
@@ -163,7 +176,7 @@ DatasetHandle createDataset(const std::string& stagedPath, const SpectralImage& 
   }
   DatasetHandle dataset(driver->Create(stagedPath.c_str(), image.width, image.height,
                                        static_cast<int>(image.channels()), GDT_Float32, options.List()));
-  if (!dataset) throw std::runtime_error("cannot write " + path + ": " + errors.lastMessage());
+  if (!dataset) throw std::runtime_error("cannot write " + path + ": " + reasonOf(errors, path));
   return dataset;
 }
 
@@ -193,7 +206,7 @@ void writeRaster(const std::string& path, const SpectralImage& image, RasterForm
     if (image.geo) setGeoReference(*dataset, *image.geo, wkt, errors, path);
     writePixels(*dataset, image, errors, path);
   }
-  if (errors.failed()) throw std::runtime_error("cannot write " + path + ": " + errors.lastMessage());
+  if (errors.failed()) throw std::runtime_error("cannot write " + path + ": " + reasonOf(errors, path));
   staging.commit({format == RasterFormat::Envi ? enviHeaderName(path) : std::string()});
 }
 

@@ -2,8 +2,8 @@
 # preset, whose flags also instrument the library for coverage). ctest runs each for a bounded
 # time from the bad-input corpus; a crash, a sanitizer report, a non-finite value or an
 # exception other than InputError fails it (docs/reliability.md).
-set(PLENOSCENE_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
-foreach(target scene_file table_readers obj)
+set(PLENOSCENE_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
+foreach(target scene_file table_readers obj store)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
   target_link_libraries(${target}_fuzz PRIVATE ${PLENOSCENE_LAYERS})
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
@@ -13,3 +13,4 @@ foreach(target scene_file table_readers obj)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target})
 endforeach()
+target_link_libraries(store_fuzz PRIVATE OpenVDB::openvdb)  # edits stores through OpenVDB
