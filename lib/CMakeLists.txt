@@ -18,6 +18,15 @@ endfunction()
 # Units, spectra, frames, quadrature, the JSON reader, errors, progress.
 plenoscene_layer(core PUBLIC Imath::Imath nlohmann_json::nlohmann_json fmt::fmt TBB::tbb)
 target_compile_definitions(plenoscene_core PUBLIC PLENOSCENE_VERSION="${PROJECT_VERSION}")
+# The git revision of the sources, refreshed at every build (core/build_revision.h).
+set(revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/plenoscene_revision.h)
+add_custom_target(plenoscene_revision
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DREVISION_FILE=${revision_header}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/write_revision.cmake
+                  BYPRODUCTS ${revision_header})
+add_dependencies(plenoscene_core plenoscene_revision)
+target_include_directories(plenoscene_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set_source_files_properties(core/build_revision.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Files and formats every layer reads or writes: atomic files, the CSV reader, the plotting
 # layer (the only code that draws with cairo), PNG, images (OpenEXR, GDAL).
 plenoscene_layer(io LAYERS core PRIVATE PkgConfig::CAIRO PNG::PNG OpenEXR::OpenEXR GDAL::GDAL)

@@ -2,7 +2,8 @@
 """Runs the bad-input corpus (tests/corpus/cases.json) against the command line.
 
 Each case runs `plenoscene <run...>` in the corpus folder and must exit with its `exit` code
-and, when it names a `message`, print that fragment on stderr. Every file a case writes is
+and, when it names a `message`, print that fragment on stderr; a case with `"stdout"` prints
+that fragment on stdout, and one with `"silent": true` prints nothing on stderr. Every file a case writes is
 scanned: text files must hold no nan, inf or JSON null where a number belongs, and binary PLY
 files no non-finite float. Usage: run_corpus.py PLENOSCENE CORPUS_FOLDER
 """
@@ -95,6 +96,10 @@ def main():
                 problems.append(f"exit {result.returncode}, expected {case['exit']}")
             if "message" in case and case["message"] not in result.stderr:
                 problems.append(f"stderr lacks {case['message']!r}")
+            if "stdout" in case and case["stdout"] not in result.stdout:
+                problems.append(f"stdout lacks {case['stdout']!r}")
+            if case.get("silent") and result.stderr:
+                problems.append("stderr is not empty")
             scanned = scan_outputs([out] + [a for a in args if a.startswith(shared)])
             if scanned:
                 problems.append(scanned)

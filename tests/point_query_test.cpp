@@ -98,8 +98,9 @@ TEST_CASE("points query: a store without an atmosphere model cannot be queried, 
 
 TEST_CASE("points query: a path-term table that misses its tolerance stops the query and names the option",
           "[sensor]") {
-  // Sensors from 2 m to 700 km up in every direction: more than a 16 000-call table resolves
-  // to 1e-7, so the query must fail rather than return path terms of an error nobody sees.
+  // Sensors from 2 m to 700 km up in every direction: more than a 2 000-call table resolves
+  // to 1e-7 (the default budget is 16 000 calls; a smaller one keeps the test short), so the
+  // query must fail rather than return path terms of an error nobody sees.
   const QueryFixture& f = sharedQueryFixture();
   const TempDirectory dir;
   std::string csv = "x_m,y_m,z_m,view_zenith_deg,view_azimuth_deg\n";
@@ -115,6 +116,7 @@ TEST_CASE("points query: a path-term table that misses its tolerance stops the q
   const std::string points = dir.write("mixed.csv", csv).string();
   SensorQuery strict = f.query();
   strict.pathTolerance = 1e-7;
+  strict.pathCallBudget = 2000;
   CHECK_THROWS_WITH(runPointQuery(strict, points, (dir.path() / "out.csv").string()),
                     Contains("above its tolerance 1e-07") && Contains("--path-tolerance"));
   CHECK_FALSE(std::filesystem::exists(dir.path() / "out.csv"));

@@ -3,6 +3,8 @@
 #include "core/error.h"
 #include "core/spectral_grid.h"
 #include "core/units.h"
+#include "reflectance/brf_table.h"
+#include "reflectance/rpv.h"
 #include "reflectance/tabulated_brf.h"
 
 #include <catch2/catch.hpp>
@@ -122,5 +124,31 @@ TEST_CASE("Tabulated BRF rows are read by the CSV reader: file, line and column 
   std::ofstream(path) << "\n\nincidence_zenith_deg,view_zenith_deg,azimuth_deg,wavelength_nm,brf\n0,0,0,550,0.1\n";
   REQUIRE_THROWS_WITH(TabulatedBrf::fromCsv(path, grid, true),
                       Contains(path + ":3") && Contains("expected the header row") && Contains("azimuth_deg,"));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("Tabulated BRF reads back what `plenoscene brf` writes, with no option set", "[tabulated_brf]") {
+  // Reference: the RPV model the table was written from (Rahman, Pinty & Verstraete 1993,
+  // grass, two channels); at the table's nodes the interpolant is the written value (6 digits).
+  // Not at 90°: both models raise a zenith to the grazing limit (directional_model.cpp), where
+  // the table interpolates between its 84° and 90° rows.
+  const Rpv model({{0.183, 0.780, -0.1, 0.183}, {0.25, 0.7, -0.05, 0.25}});
+  const SpectralGrid grid = SpectralGrid::fromList({550, 650});
+  BrfTableAngles angles;
+  angles.viewStep_deg = 7;  // does not divide 90: the table still ends at 90°
+  const auto path = std::filesystem::temp_directory_path() / "plenoscene_brf_round_trip.csv";
+  std::ofstream(path) << brfTableText(model, grid, angles, "rpv");
+  const auto table = TabulatedBrf::fromCsv(path.string(), grid, false);
+  CHECK(table->axes().view_deg.back() == 90);
+  for (const double zi : {0.0, 30.0, 75.0}) {
+    for (const double zo : {0.0, 14.0, 63.0, 84.0}) {
+      for (const double phi : {0.0, 45.0, 180.0, 300.0}) {
+        for (std::size_t c = 0; c < 2; ++c) {
+          CAPTURE(zi, zo, phi, c);
+          CHECK(at(*table, zi, zo, phi, c) == Approx(brfAt(model, zi, zo, phi, c)).epsilon(1e-5));
+        }
+      }
+    }
+  }
   std::filesystem::remove(path);
 }

@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include "atmosphere/atmosphere_summary.h"
+#include "atmosphere/sensor_above_surface.h"
 #include "core/error.h"
 #include "scene/scene.h"
 
@@ -16,6 +17,7 @@ std::function<void()> addAtmosphereCommand(CLI::App& app) {
     std::string output = "atmosphere";
     std::vector<double> surface{0, 0, 0};
     std::vector<double> sensor{0, 0, 1000};
+    bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command = app.add_subcommand(
@@ -28,12 +30,15 @@ std::function<void()> addAtmosphereCommand(CLI::App& app) {
   command->add_option("--sensor", args->sensor, "Sensor position x y z, world metres")
       ->expected(3)
       ->capture_default_str();
+  addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     const Scene scene = loadScene(args->scene);
     const Vec3d surface(args->surface[0], args->surface[1], args->surface[2]);
     const Vec3d sensor(args->sensor[0], args->sensor[1], args->sensor[2]);
+    requireSensorAboveSurface("--sensor", sensor.z, surface.z, "the surface point (--surface)");
     const auto files = writeAtmosphereSummary(*scene.atmosphere, scene.grid, scene.sun, surface, sensor, args->output);
+    if (args->quiet) return;
     fmt::print(stderr, "atmosphere: {}\n", scene.atmosphere->description());
     for (const auto& f : files) fmt::print(stderr, "  wrote {}\n", f);
   };

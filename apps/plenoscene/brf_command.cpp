@@ -10,7 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/colormap.h"
 #include "io/plot.h"
-#include "reflectance/directional_model.h"
+#include "reflectance/brf_table.h"
 #include "reflectance/material_reader.h"
 #include "scene/scene.h"
 
@@ -24,12 +24,6 @@
 namespace plenoscene::cli {
 
 namespace {
-
-double brfAt(const ReflectanceModel& m, double zi_deg, double zo_deg, double phi_deg, std::size_t c) {
-  const auto [in, out] =
-      directionsFromAngles(radiansFromDegrees(zi_deg), radiansFromDegrees(zo_deg), radiansFromDegrees(phi_deg));
-  return m.brf(in, out, c);
-}
 
 // "key=value": a number, a JSON object/array, or else a string.
 void addParameter(nlohmann::json& material, const std::string& text) {
@@ -71,6 +65,7 @@ void writePrincipalPlane(const std::string& path, const ReflectanceModel& m, std
   panel.y = {"BRF (dimensionless)"};
   panel.y.includeZero = true;
   for (std::size_t k = 0; k < incidences.size(); ++k) {
+    if (incidences[k] >= 90) continue;  // grazing light: no curve to read
     PlotSeries s{fmt::format("θi = {:g}°", incidences[k]), {}};
     for (int step = -180; step <= 180; ++step) {
       s.points.emplace_back(0.5 * step, brfAt(m, incidences[k], std::abs(step) * 0.5, step < 0 ? 180 : 0, c));
@@ -140,12 +135,11 @@ std::function<void()> addBrfCommand(CLI::App& app) {
     std::string model;
     std::vector<std::string> params;
     std::vector<double> wavelengths_nm{550};
-    std::vector<double> incidences_deg{0, 15, 30, 45, 60, 75};
-    double viewStep_deg = 5;
-    double azimuthStep_deg = 15;
+    BrfTableAngles angles;
     double polarIncidence_deg = 30;
     std::size_t channel = 0;
     std::string output = "brf";
+    bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command =
@@ -159,27 +153,29 @@ std::function<void()> addBrfCommand(CLI::App& app) {
   command->add_option("--wavelengths-nm", args->wavelengths_nm, "Without a scene: wavelengths to evaluate")
       ->delimiter(',')
       ->capture_default_str();
-  command->add_option("--incidence-deg", args->incidences_deg, "Incidence zeniths (CSV and principal plane)")
+  command->add_option("--incidence-deg", args->angles.incidence_deg, "Incidence zeniths (CSV and principal plane)")
       ->delimiter(',')
       ->capture_default_str();
-  command->add_option("--view-step-deg", args->viewStep_deg, "View zenith step of the CSV")->capture_default_str();
-  command->add_option("--azimuth-step-deg", args->azimuthStep_deg, "Relative azimuth step of the CSV")
+  command->add_option("--view-step-deg", args->angles.viewStep_deg, "View zenith step of the CSV")
+      ->capture_default_str();
+  command->add_option("--azimuth-step-deg", args->angles.azimuthStep_deg, "Relative azimuth step of the CSV")
       ->capture_default_str();
   command->add_option("--polar-incidence-deg", args->polarIncidence_deg, "Incidence zenith of the polar plot")
       ->capture_default_str();
   command->add_option("--channel", args->channel, "Channel (index into the wavelengths) of the plots")
       ->capture_default_str();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
+  addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     const auto inRange = [](const char* what, double v, double lo, double hi) {
       if (!(v >= lo && v <= hi))
         throw InputError(fmt::format("{}: expected a value in [{}, {}], got {}", what, lo, hi, v));
     };
-    for (double zi : args->incidences_deg) inRange("--incidence-deg", zi, 0, 90);
+    for (double zi : args->angles.incidence_deg) inRange("--incidence-deg", zi, 0, 90);
     inRange("--polar-incidence-deg", args->polarIncidence_deg, 0, 90);
-    inRange("--view-step-deg", args->viewStep_deg, 0.1, 90);
-    inRange("--azimuth-step-deg", args->azimuthStep_deg, 0.1, 360);
+    inRange("--view-step-deg", args->angles.viewStep_deg, 0.1, 90);
+    inRange("--azimuth-step-deg", args->angles.azimuthStep_deg, 0.1, 360);
 
     SpectralGrid grid;
     std::shared_ptr<const ReflectanceModel> model;
@@ -215,30 +211,15 @@ std::function<void()> addBrfCommand(CLI::App& app) {
     }
     std::filesystem::create_directories(args->output);
 
-    std::string csv = "# plenoscene brf: " + label + "; BRF = pi * BRDF; relative azimuth 0 = backscatter\n";
-    csv += "incidence_zenith_deg,view_zenith_deg,relative_azimuth_deg,wavelength_nm,brf\n";
-    const int nView = static_cast<int>(std::floor(90 / args->viewStep_deg + 1e-9));
-    const int nAzimuth = static_cast<int>(std::ceil(360 / args->azimuthStep_deg - 1e-9));
-    for (double zi : args->incidences_deg) {
-      for (int v = 0; v <= nView; ++v) {
-        const double zo = std::min(90.0, v * args->viewStep_deg);
-        for (int a = 0; a < nAzimuth; ++a) {
-          const double phi = a * args->azimuthStep_deg;
-          for (std::size_t c = 0; c < grid.size(); ++c) {
-            csv += fmt::format("{:g},{:g},{:g},{:g},{:.6g}\n", zi, zo, phi, grid[c].centre_nm,
-                               brfAt(*model, zi, zo, phi, c));
-          }
-        }
-      }
-    }
     const std::string base = (std::filesystem::path(args->output) / "brf").string();
-    writeTextFileAtomically(base + ".csv", csv);
+    writeTextFileAtomically(base + ".csv", brfTableText(*model, grid, args->angles, label));
     const std::string wl = grid.label(args->channel);
-    writePrincipalPlane(base + "_principal_plane_" + wl + ".png", *model, args->channel, args->incidences_deg,
+    writePrincipalPlane(base + "_principal_plane_" + wl + ".png", *model, args->channel, args->angles.incidence_deg,
                         fmt::format("{} at {}: BRF in the principal plane", label, wl));
     writePolar(base + fmt::format("_polar_{:g}deg_", args->polarIncidence_deg) + wl + ".png", *model, args->channel,
                args->polarIncidence_deg,
                fmt::format("{} at {}: BRF over the view hemisphere, θi = {:g}°", label, wl, args->polarIncidence_deg));
+    if (args->quiet) return;
     std::string albedo;
     for (std::size_t c = 0; c < grid.size(); ++c) {
       albedo += fmt::format(" {}: {:.4f}", grid.label(c), model->directionalAlbedo({0, 0, 1}, c));

@@ -7,6 +7,12 @@
 
 namespace plenoscene::cli {
 
+// `-q, --quiet`, spelled and meaning the same on every command that writes files: nothing on
+// stderr on success (no progress, no summary); warnings and errors still print.
+inline void addQuietFlag(CLI::App* command, bool& quiet) {
+  command->add_flag("-q,--quiet", quiet, "Nothing on stderr on success (no progress, no summary)");
+}
+
 // Adds `simulate` to the app; the returned function runs it once arguments are parsed.
 std::function<void()> addSimulateCommand(CLI::App& app);
 

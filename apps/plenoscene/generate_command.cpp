@@ -12,6 +12,7 @@ std::function<void()> addGenerateCommand(CLI::App& app) {
   struct Arguments {
     std::string output = "town";
     TownSceneOptions options;
+    bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
   TownSceneOptions& o = args->options;
@@ -30,9 +31,11 @@ std::function<void()> addGenerateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--rays", o.backgroundRays, "Background gathering rays per facet K")->capture_default_str();
   command->add_option("--bounces", o.bounces, "Background bounces (0: auto)")->capture_default_str();
+  addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     const TownSceneSummary s = writeTownScene(args->output, args->options);
+    if (args->quiet) return;
     fmt::print(stderr, "generate: {} facets (target {}), {} buildings, {} trees; {}\n", s.facets,
                args->options.town.facets, s.buildings, s.trees, s.scenePath);
   };

@@ -1,22 +1,26 @@
 // plenoscene: spectral light field of 3D scenes for optical remote sensing.
 #include "commands.h"
+#include "core/build_revision.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "simulate/report.h"
 
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace {
 
 std::string versionText() {
-  std::string text = "plenoscene " PLENOSCENE_VERSION;
+  std::string text =
+      fmt::format("plenoscene {} (git {})\n  CLI11 {}", PLENOSCENE_VERSION, plenoscene::buildRevision(), CLI11_VERSION);
   const nlohmann::json libraries = plenoscene::libraryVersions();
   for (const auto& [library, version] : libraries.items()) {
     text += fmt::format("\n  {} {}", library, version.get<std::string>());
@@ -55,6 +59,14 @@ int main(int argc, char** argv) {
   bool force = false;
   app.add_flag("--force", force,
                "Run even where the least memory a step needs exceeds the memory available (docs/reliability.md)");
+  // --threads before or after the command: CLI11 hands flags, not options with a value, on
+  // to the parent, so every command carries the option too.
+  std::size_t threads = 0;
+  const auto addThreadsOption = [&threads](CLI::App* on) {
+    on->add_option("--threads", threads, "Threads to compute with (default: every core)")->check(CLI::PositiveNumber);
+  };
+  addThreadsOption(&app);
+  for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) addThreadsOption(command);
   app.fallthrough();  // --force may follow the command
   if (isUnknownCommand(app, argc, argv)) return 2;
   try {
@@ -64,6 +76,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   plenoscene::enforceMemoryBudget(!force);
+  std::optional<tbb::global_control> threadCap;
+  if (threads > 0) threadCap.emplace(tbb::global_control::max_allowed_parallelism, threads);
   try {
     for (const auto& run : commands) run();
   } catch (const plenoscene::InputError& e) {

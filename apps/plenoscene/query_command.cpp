@@ -62,7 +62,7 @@ std::function<void()> addQueryCommand(CLI::App& app) {
                    "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
       ->check(CLI::Range(1e-7, 1.0))
       ->capture_default_str();
-  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     const auto start = std::chrono::steady_clock::now();

@@ -21,7 +21,7 @@ std::function<void()> addSimulateCommand(CLI::App& app) {
                          "Irradiance, outgoing radiance and the light-field store of a scene (formulas 1-13)");
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
-  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  addQuietFlag(command, args->quiet);
   command->add_flag("--no-previews", args->noPreviews, "Skip the PNG previews");
   return [command, args] {
     if (!command->parsed()) return;
@@ -29,6 +29,7 @@ std::function<void()> addSimulateCommand(CLI::App& app) {
     options.showProgress = !args->quiet;
     options.writePreviews = !args->noPreviews;
     const nlohmann::json report = runSimulate(args->scene, args->output, options);
+    if (args->quiet) return;
     fmt::print(stderr, "simulate: {} facets, {} rays in {:.3f} s; results in {}/\n",
                report["scene"]["facets"].get<std::size_t>(), report["rays"]["total"].get<std::uint64_t>(),
                report["wall_seconds"].get<double>(), args->output);

@@ -23,13 +23,14 @@ std::function<void()> addStudyCommand(CLI::App& app) {
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
   command->add_flag("--quick", args->quick, "Fewer and smaller settings (seconds, for tests)");
-  command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
+  addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     StudyOptions options;
     options.quick = args->quick;
     options.showProgress = !args->quiet;
     const StudyResult result = runStudy(args->scene, args->output, options);
+    if (args->quiet) return;
     fmt::print(stderr, "study: {} files in {}/ ({:.1f} s); report {}/study.md\n", result.files.size(), args->output,
                result.seconds, args->output);
   };

@@ -135,8 +135,6 @@ TextLayout layoutOf(std::vector<std::string> lines, double size_px) {
 
 }  // namespace
 
-const char* cairoVersion() { return cairo_version_string(); }
-
 bool segmentMeetsBox(double ax, double ay, double bx, double by, const Box& box) {
   // Liang–Barsky: the part of the segment inside each slab.
   double t0 = 0, t1 = 1;

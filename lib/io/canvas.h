@@ -37,9 +37,6 @@ struct Box {
   Box inflated(double d) const { return {x0 - d, y0 - d, x1 + d, y1 + d}; }
 };
 
-// The version of cairo the canvas draws with, e.g. "1.16.0".
-const char* cairoVersion();
-
 // Whether the segment (ax, ay)–(bx, by) meets the box.
 bool segmentMeetsBox(double ax, double ay, double bx, double by, const Box& box);
 

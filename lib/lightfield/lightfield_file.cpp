@@ -155,6 +155,8 @@ GridContent contentOf(std::size_t g, const VoxelLobes& lobes, const StoreDescrip
 
 }  // namespace
 
+const char* openvdbVersion() { return openvdb::getLibraryVersionString(); }
+
 void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d) {
   openvdb::initialize();
   const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size(), grids = 1 + N + C * N;

@@ -39,4 +39,7 @@ struct StoreDescription {
 // Writes through a temporary file renamed when complete.
 void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& description);
 
+// The version of OpenVDB the store is written and read with, e.g. "10.0.1".
+const char* openvdbVersion();
+
 }  // namespace plenoscene

@@ -55,8 +55,7 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   // Per ray: L_sensor (and Lo, τu, L_path) per channel, seen, distance, voxel (12 B) and its
   // index, and the image a writer builds from L_sensor.
   const double bytesPerRay = 4.0 * C * (keepParts ? 4 : 2) + 1 + 8 + 12 + 8 + 4;
-  requireMemory(bytesPerRay * static_cast<double>(n),
-                fmt::format("query of {} x {} rays", rays.width(), rays.height()),
+  requireMemory(bytesPerRay * static_cast<double>(n), fmt::format("query of {} x {} rays", rays.width(), rays.height()),
                 fmt::format("at-sensor radiance at {} wavelengths", C));
   QueryTimes times;
   times.rays = n;
@@ -141,7 +140,7 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   start = Clock::now();
   const PathTermTable table(
       atmosphere, Vec3d(0, 0, store.description().origin_m.z), surfaceRays.size(),
-      [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels, query.pathTolerance);
+      [&](std::size_t k) { return pathOf(surfaceRays[k]); }, query.channels, query.pathTolerance, query.pathCallBudget);
   times.pathTable_s = secondsSince(start);
   times.pathTable = table.quality();
   requireWithinTolerance(table.quality());

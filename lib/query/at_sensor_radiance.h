@@ -24,8 +24,9 @@ namespace plenoscene {
 struct SensorQuery {
   const LightFieldStore* store = nullptr;
   const Atmosphere* atmosphere = nullptr;
-  std::vector<std::size_t> channels;  // store channels, in output order
-  double pathTolerance = 1e-4;        // largest relative error of the tabulated τu and L_path
+  std::vector<std::size_t> channels;   // store channels, in output order
+  double pathTolerance = 1e-4;         // largest relative error of the tabulated τu and L_path
+  std::size_t pathCallBudget = 16000;  // atmosphere calls the path-term table may spend
   bool showProgress = false;
 };
 

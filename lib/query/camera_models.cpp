@@ -1,5 +1,6 @@
 #include "query/camera_models.h"
 
+#include "atmosphere/sensor_above_surface.h"
 #include "query/orthographic_camera.h"
 #include "query/pinhole_camera.h"
 #include "query/pushbroom_camera.h"
@@ -26,11 +27,8 @@ Vec3d localPoint(const JsonReader& r, const std::string& key, const LightFieldSt
 
 void requireAboveGround(const JsonReader& r, const std::string& key, double z_local, const LightFieldStore& store) {
   const double lowest = store.lowerCorner_m().z;
-  if (z_local < lowest) {
-    const double z0 = store.description().origin_m.z;
-    r.fail(key, fmt::format("a sensor above the store's lowest surface (world z ≥ {:.6g} m), not at z = {:.6g} m",
-                            lowest + z0, z_local + z0));
-  }
+  const double z0 = store.description().origin_m.z;
+  requireSensorAboveSurface(r.where(key), z_local + z0, lowest + z0, "the store's lowest surface");
 }
 
 }  // namespace plenoscene

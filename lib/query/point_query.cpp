@@ -1,5 +1,6 @@
 #include "query/point_query.h"
 
+#include "atmosphere/sensor_above_surface.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "io/atomic_file.h"
@@ -35,12 +36,8 @@ std::vector<SensorPoint> readSensorPoints(const std::string& path, const LightFi
     SensorPoint p;
     p.line = line;
     p.sensor_m = Vec3d(v[0], v[1], v[2]) - origin;
-    if (p.sensor_m.z < lowest) {
-      throw InputError(
-          fmt::format("{}:{}: column z_m: the sensor at z = {} m is below the store's lowest surface "
-                      "(z = {:.6g} m): nothing can be seen from below the ground",
-                      path, line, v[2], lowest + origin.z));
-    }
+    requireSensorAboveSurface(fmt::format("{}:{}: column z_m", path, line), v[2], lowest + origin.z,
+                              "the store's lowest surface");
     if (targets) {
       const Vec3d toward = Vec3d(v[3], v[4], v[5]) - origin - p.sensor_m;
       if (!(toward.length() > 0)) {

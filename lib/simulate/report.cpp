@@ -2,11 +2,14 @@
 
 #include "trace/ray_tracer.h"
 
+#include "core/build_revision.h"
 #include "core/process_usage.h"
 #include "core/units.h"
-#include "io/canvas.h"
+#include "io/io_library_versions.h"
+#include "lightfield/lightfield_file.h"
 
-#include <tbb/info.h>
+#include <fmt/format.h>
+#include <tbb/global_control.h>
 #include <tbb/version.h>
 
 #include <algorithm>
@@ -69,12 +72,14 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
 }
 
 nlohmann::json libraryVersions() {
-  return {{"embree", RayTracer::embreeVersion()},
-          {"tbb", TBB_VERSION_STRING},
-          {"cairo", cairoVersion()},
-          {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
-                                std::to_string(NLOHMANN_JSON_VERSION_PATCH)}};
+  nlohmann::json v = {{"embree", RayTracer::embreeVersion()},
+                      {"tbb", TBB_VERSION_STRING},
+                      {"OpenVDB", openvdbVersion()},
+                      {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
+                      {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR,
+                                                    NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH)}};
+  for (const auto& [library, version] : ioLibraryVersions()) v[library] = version;
+  return v;
 }
 
 nlohmann::json skySettingsReport(const Scene& scene) {
@@ -102,7 +107,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
                           double wallSeconds) {
   nlohmann::json r;
   // Format 2: "effects" is the effects planner's list (docs/scene-format.md §8c), no longer an object.
-  r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"report_format", 2}};
+  r["plenoscene"] = {{"version", PLENOSCENE_VERSION}, {"git_revision", buildRevision()}, {"report_format", 2}};
   r["libraries"] = libraryVersions();
   nlohmann::json wavelengths = nlohmann::json::array(), fwhm = nlohmann::json::array();
   for (const SpectralChannel& c : scene.grid.channels()) {
@@ -153,7 +158,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   r["results"] = results;
   r["outputs"] = outputs;
   r["wall_seconds"] = wallSeconds;
-  r["threads"] = tbb::info::default_concurrency();
+  r["threads"] = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
   r["peak_memory_MiB"] = peakResidentMemory_MiB();
   return r;
 }
