@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -91,9 +92,11 @@ void checkForcingOnStaysWithinBound(const json& document, const Run& skipped, co
 
 json occluderScene() {
   // Ground 10 × 10 m of 800 facets (0.5 m cells), a sphere of radius 1 m centred 5 m up;
-  // three bounces, so that runs with different effects bounce alike.
+  // three bounces, so that runs with different effects bounce alike. One shadow ray per
+  // facet (the centroid's), which the ray counts below hold.
   json d = gathering(baseScene(), 64);
   d["accuracy"]["background"]["bounces"] = 3;
+  d["accuracy"]["shadow_edges"] = "centroid";
   d["geometry"] = {rectangle(10, 10, 800), sphere(1, 200, {0, 0, 5})};
   return d;
 }
@@ -104,6 +107,7 @@ TEST_CASE("Planner: a flat open ground traces no ray and equals every effect for
   json d = gathering(baseScene(), 64);
   d["sun"] = {{"zenith_deg", 30}, {"azimuth_deg", 40}};
   d["geometry"] = json::array({rectangle(10, 10, 800)});
+  d["accuracy"]["shadow_edges"] = "centroid";  // one shadow ray per facet, as counted below
   const Run automatic = run(d), forced = run(withEffects(d, "on"));
   // Reference for the rays: nothing lies above a plane's facets, so no ray can meet anything.
   CHECK(automatic.rays("direct") == 0);
@@ -303,4 +307,37 @@ TEST_CASE("Planner: sky via background and the whole background are skipped by t
     // the estimate matches within a few standard errors (E_bkg_stderr), far below the bound.
     checkForcingOnStaysWithinBound(d, automatic, "background");
   }
+}
+
+TEST_CASE("Planner: with area-averaged shadow edges it proves whole facets lit, where the centroid's ray is not enough",
+          "[effects_planner]") {
+  // Coarse ground (1 m cells) below a sphere of radius 1 m, an oblique sun: the shadow's edge
+  // crosses facets whose centroid ray misses the sphere's boxes. Reference: every facet facing
+  // the sun averaged (shadows forced on). A facet the planner proves lit must come out the
+  // same, and the centroid's test alone would have missed some facets the forced run finds cut.
+  json d = baseScene();
+  d["accuracy"]["background"] = {{"estimator", "none"}};
+  d["sun"] = {{"zenith_deg", 35}, {"azimuth_deg", 60}};
+  d["geometry"] = {rectangle(12, 12, 288), sphere(1, 200, {0, 0, 2.5})};
+  json shadowsOn = d;
+  shadowsOn["effects"]["shadows"] = "on";
+  const Run automatic = run(d), forced = run(shadowsOn);
+  json centroid = d;
+  centroid["accuracy"]["shadow_edges"] = "centroid";
+  const Run centroidRun = run(centroid);
+  // Every ground facet is horizontal: a lit one gets the largest E_dir.
+  float lit = 0;
+  for (std::size_t f = 0; f < 288; ++f) lit = std::max(lit, forced.result.E_dir.at(f, 0));
+  std::size_t cut = 0, missedByCentroid = 0;
+  for (std::size_t f = 0; f < 288; ++f) {
+    const float a = automatic.result.E_dir.at(f, 0), b = forced.result.E_dir.at(f, 0);
+    CAPTURE(f);
+    CHECK(a == Approx(b).epsilon(1e-6));
+    const bool isCut = b > 0 && b < lit * (1 - 1e-6);
+    cut += isCut;
+    missedByCentroid += isCut && centroidRun.result.E_dir.at(f, 0) == lit;
+  }
+  CHECK(cut > 0);
+  CHECK(missedByCentroid > 0);
+  CHECK(automatic.effect("shadows")["facets_traced"].get<std::uint64_t>() < 288);
 }

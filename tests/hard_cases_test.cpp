@@ -47,7 +47,8 @@ TEST_CASE("Hard cases: a grazing sun over centimetre facets far from the origin 
   const IrradianceResult r = irradianceOf(scene);
   REQUIRE(allFinite(r.E_in));
   for (const StageStats& stage : r.stages) {
-    if (stage.name == "direct") CHECK(stage.rays == 20000);
+    // The lit fraction's 8 × 8 points per facet, none of which finds a shadow edge.
+    if (stage.name == "direct") CHECK(stage.rays == 20000u * 64u);
     if (stage.name == "sky") CHECK(stage.rays == 20000u * 180u);
   }
   for (std::size_t c = 0; c < 2; ++c) {

@@ -76,8 +76,11 @@ TEST_CASE("Two stages that make one product are rejected", "[pipeline]") {
 
 TEST_CASE("Pipeline stages give what the stage functions give when called directly", "[pipeline]") {
   // Reference: the direct and sky functions with every ray traced (no planner filter): the
-  // planner leaves out only rays whose answer it knows, so the fields are equal.
-  const Scene scene = makeScene(shadedScene());
+  // planner leaves out only rays whose answer it knows, so the fields are equal. The
+  // functions trace one shadow ray per facet, so the scene asks for that.
+  json d = shadedScene();
+  d["accuracy"]["shadow_edges"] = "centroid";
+  const Scene scene = makeScene(d);
   RunState run(scene, false);
   Pipeline::standard().run(run, {Product::IncidentIrradiance});
   const Irradiance direct = computeIrradiance(scene);

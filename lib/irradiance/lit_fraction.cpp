@@ -16,8 +16,6 @@
 namespace plenoscene {
 namespace {
 
-constexpr int kStartPoints = 8, kMaxPoints = 64;
-
 struct Triangle {
   Vec3f a, b, c, normal;
   float offset;  // along the normal, as rayOriginAbove
@@ -27,8 +25,8 @@ Triangle triangleOf(const Scene& scene, std::size_t f) {
   const auto& t = scene.mesh.triangles[f];
   const Vec3f& c = scene.facets.centroid_m[f];
   const float magnitude = std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)});
-  return {scene.mesh.vertices_m[t[0]], scene.mesh.vertices_m[t[1]], scene.mesh.vertices_m[t[2]],
-          scene.facets.normal[f], 2e-5f * (magnitude + std::sqrt(scene.facets.area_m2[f]))};
+  return {scene.mesh.vertices_m[t[0]], scene.mesh.vertices_m[t[1]], scene.mesh.vertices_m[t[2]], scene.facets.normal[f],
+          2e-5f * (magnitude + std::sqrt(scene.facets.area_m2[f]))};
 }
 
 // The point of the triangle at (r1, r2) of the unit square, area-preserving.
@@ -109,15 +107,16 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
       const Triangle t = triangleOf(scene, f);
       Estimate e;
       double relative = 0;
-      for (int n = kStartPoints; n <= kMaxPoints; n *= 2) {
+      for (int n = kLitFractionStartPoints; n <= kLitFractionMaxPoints; n *= 2) {
         e = stratifiedFraction(tracer, t, towardSun, n, splitMix64Hash(f * 0x9e3779b97f4a7c15ull + n));
         total.rays += e.rays;
-        if (n == kStartPoints && (e.fraction == 0 || e.fraction == 1)) break;  // no shadow edge found
+        if (n == kLitFractionStartPoints && (e.fraction == 0 || e.fraction == 1)) break;  // no shadow edge found
         relative = 0;
         for (std::size_t c = 0; c < channels; ++c) {
           const double full = tau_d[c] * E0[c] * cosine;  // (2) with F = 1
           const double reference = std::max(full * e.fraction, darkFloor[c]);
-          if (reference > 0) relative = std::max(relative, AccuracySettings::kCoverage * e.standardError * full / reference);
+          if (reference > 0)
+            relative = std::max(relative, AccuracySettings::kCoverage * e.standardError * full / reference);
         }
         if (relative <= tolerance) break;
       }

@@ -1,13 +1,14 @@
 // The direct sun on facets that a shadow edge cuts: the area average of formula (2),
 //   E_dir = τd E0 cos θs' · F,   F = (1/A) ∫_facet V_sun dA,
-// instead of V_sun at the centroid. A facet whose shadow ray may be blocked is tested at
-// its centroid and near its three corners; when they disagree, F is estimated from n × n
-// points stratified over the triangle (the area-preserving map of the unit square,
-// √r1 and r2; Osada et al. 2002), one random point per stratum, with the variance of
-// collapsed pairs of strata (an overestimate, Cochran 1977 §5A.11). When the 8 × 8 points
-// agree, no shadow edge crosses the facet and F is 0 or 1; otherwise n doubles (to 64)
-// while two standard errors exceed the tolerance relative to max(E_dir, 5 % of an open
-// horizontal facet's E_in). E_dir_err is those two standard errors; 0 on uncut facets.
+// instead of V_sun at the centroid. On each facet whose sun rays may be blocked (the effects
+// planner's test covers the rays of every point of the facet), F is estimated from n × n
+// points stratified over the triangle (the area-preserving map of the unit square, √r1 and
+// r2; Osada et al. 2002), one random point per stratum, with the variance of collapsed pairs
+// of strata (an overestimate, Cochran 1977 §5A.11). When the first 8 × 8 points agree, no
+// shadow edge is taken to cross the facet and F is 0 or 1 (a shadow smaller than a stratum
+// can fall between them); otherwise n doubles, to 64 at most, while two standard errors
+// exceed the tolerance relative to max(E_dir, 5 % of an open horizontal facet's E_in).
+// E_dir_err is those two standard errors; 0 on uncut facets.
 #pragma once
 
 #include "core/spectral_field.h"
@@ -20,6 +21,9 @@
 #include <vector>
 
 namespace plenoscene {
+
+inline constexpr int kLitFractionStartPoints = 8;  // n × n points first
+inline constexpr int kLitFractionMaxPoints = 64;   // n doubles up to this
 
 struct LitFractionSummary {
   std::size_t facetsCut = 0;       // facets whose corners and centroid disagree

@@ -47,9 +47,9 @@ struct SkySampling {
 // the components (sky, direct, background) add in quadrature, each given an equal share.
 struct AccuracySettings {
   double tolerance = 2e-3;
-  // accuracy.shadow_edges: "area" (lit_fraction.h) or "centroid" (one ray, the default: the
-  // effects planner's shadow-ray list is a test of the centroid's ray).
-  bool areaAveragedShadowEdges = false;
+  // accuracy.shadow_edges: "area" (the default: the lit fraction of every facet a shadow edge
+  // may cut, lit_fraction.h) or "centroid" (one ray from the centroid).
+  bool areaAveragedShadowEdges = true;
   static constexpr double kDarkFloor = 0.05;  // of an open horizontal facet's E_in
   static constexpr double kCoverage = 2;      // an error estimate is 2 standard errors (≈ 95 % of a normal error)
   static constexpr int kComponents = 3;       // sky, direct, background

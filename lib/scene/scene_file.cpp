@@ -364,7 +364,8 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   if (root.has("accuracy")) {
     const JsonReader accuracy = root.object("accuracy");
     scene.accuracy.tolerance = readTolerance(accuracy, "tolerance", scene.accuracy.tolerance);
-    const std::string edges = accuracy.string("shadow_edges", "centroid");
+    const std::string edges =
+        accuracy.string("shadow_edges", scene.accuracy.areaAveragedShadowEdges ? "area" : "centroid");
     if (edges != "area" && edges != "centroid") accuracy.fail("shadow_edges", "\"area\" or \"centroid\"");
     scene.accuracy.areaAveragedShadowEdges = edges == "area";
     scene.sky =

@@ -22,7 +22,6 @@ namespace {
 
 constexpr const char* kUnit = "W m-2 nm-1";
 
-
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 nlohmann::json boundJson(const EffectBound& b) {
@@ -132,7 +131,11 @@ EffectsPlanner::EffectsPlanner(const Scene& scene) : scene_(scene), bounds_(scen
         continue;
       }
       open_[f] = 0;
-      mayBeShadowed_[f] = sunUp && (facets.normal[f] ^ towardSun) > 0 && bounds_.mayBlock(f, origin, towardSun);
+      // With area-averaged shadow edges the test covers the rays from every point of the
+      // facet (any of them may be cut); otherwise the centroid's ray, the one traced.
+      mayBeShadowed_[f] = sunUp && (facets.normal[f] ^ towardSun) > 0 &&
+                          (scene.accuracy.areaAveragedShadowEdges ? bounds_.mayShadowAnyPoint(f, origin, towardSun)
+                                                                  : bounds_.mayBlock(f, origin, towardSun));
       const double bound = set.projectedSolidAngleBound(toDouble(facets.centroid_m[f]), toDouble(facets.normal[f]));
       viewBound_[f] = std::nextafter(static_cast<float>(bound), std::numeric_limits<float>::infinity());
     }

@@ -61,8 +61,13 @@ class DirectStage final : public Stage {
   std::vector<StageStats> run(RunState& run) const override {
     StageStats stats;
     run.E_dir = emptyField(run, "E_dir");
-    computeDirectIrradiance(run.scene, *run.tracer, run.facets, run.planner->shadowRayFacets(), run.E_dir, stats);
-    if (run.scene.accuracy.areaAveragedShadowEdges) {
+    // Area-averaged shadow edges replace the centroid's ray on every facet that may be
+    // shadowed: (2) unshadowed first, then the lit fraction of those facets.
+    static const std::vector<std::uint32_t> noShadowRays;
+    const bool byArea = run.scene.accuracy.areaAveragedShadowEdges;
+    computeDirectIrradiance(run.scene, *run.tracer, run.facets, byArea ? &noShadowRays : run.planner->shadowRayFacets(),
+                            run.E_dir, stats);
+    if (byArea) {
       run.E_dir_err = emptyField(run, "E_dir_err");
       std::vector<double> floor;
       for (double E : openHorizontalIrradiance(run.scene)) floor.push_back(AccuracySettings::kDarkFloor * E);
@@ -73,10 +78,22 @@ class DirectStage final : public Stage {
           fmt::format("; lit fraction averaged over {} facets a shadow edge cuts", run.litFraction.facetsCut);
       stats.errorEstimate = run.litFraction.largest;
       stats.errorMeaning = "largest E_dir_err (2 standard errors) relative to max(E_dir, 5 % of open E_in)";
+      warnIfShort(run);
       requireFiniteNonNegative(name(), run.E_dir_err, run.facets);
     }
     requireFiniteNonNegative(name(), run.E_dir, run.facets);
     return {stats};
+  }
+
+ private:
+  static void warnIfShort(RunState& run) {
+    const LitFractionSummary& e = run.litFraction;
+    if (e.aboveTolerance == 0) return;
+    run.warnings.push_back(fmt::format(
+        "direct: {} of {} facets a shadow edge cuts stay above the tolerance {:g} at {} x {} points (largest "
+        "estimated error {:.3g}, RMS {:.3g}; E_dir_err in facets.ply); raise accuracy.tolerance or accept the estimate",
+        e.aboveTolerance, e.facetsCut, run.scene.accuracy.componentShare(), kLitFractionMaxPoints,
+        kLitFractionMaxPoints, e.largest, e.rms));
   }
 };
 

@@ -13,7 +13,6 @@ namespace {
 constexpr std::uint32_t kLeafSize = 4;
 constexpr int kStackDepth = 128;
 
-
 float largestMagnitude(const Vec3f& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
 // A box relative to a ray origin, padded by a millionth of the coordinates' magnitude: far
@@ -23,9 +22,9 @@ struct RelativeBox {
   float lo[3], hi[3];
 };
 
-RelativeBox relativeTo(const Vec3f& origin, const Box3f& box) {
-  const float pad =
-      1e-6f * (largestMagnitude(origin) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) + 1e-12f;
+RelativeBox relativeTo(const Vec3f& origin, const Box3f& box, float widen = 0) {
+  const float pad = 1e-6f * (largestMagnitude(origin) + std::max(largestMagnitude(box.lo), largestMagnitude(box.hi))) +
+                    1e-12f + widen;
   RelativeBox r;
   for (int a = 0; a < 3; ++a) {
     r.lo[a] = box.lo[a] - origin[a] - pad;
@@ -275,12 +274,12 @@ bool OccluderBounds::anyAbove(std::size_t f) const {
   return false;
 }
 
-bool OccluderBounds::mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction) const {
+bool OccluderBounds::mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction, float widen_m) const {
   if (!facets_.valid[f] || nodes_.empty()) return false;
   const RaisedPlane plane(facets_, f);
   float inverse[3];
   for (int a = 0; a < 3; ++a) inverse[a] = 1.f / (direction[a] != 0 ? direction[a] : 1e-30f);
-  const auto meetsRay = [&](const Box3f& box) { return meets(relativeTo(origin, box), inverse); };
+  const auto meetsRay = [&](const Box3f& box) { return meets(relativeTo(origin, box, widen_m), inverse); };
   std::uint32_t stack[kStackDepth];
   int depth = 0, visits = 0;
   stack[depth++] = 0;
@@ -299,6 +298,18 @@ bool OccluderBounds::mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& d
     }
   }
   return false;
+}
+
+float OccluderBounds::radiusAboutCentroid(std::size_t f) const {
+  float radius = 0;
+  for (const std::uint32_t v : mesh_.triangles[f]) {
+    radius = std::max(radius, (mesh_.vertices_m[v] - facets_.centroid_m[f]).length());
+  }
+  return radius;
+}
+
+bool OccluderBounds::mayShadowAnyPoint(std::size_t f, const Vec3f& origin, const Vec3f& direction) const {
+  return mayBlock(f, origin, direction, radiusAboutCentroid(f));
 }
 
 }  // namespace plenoscene

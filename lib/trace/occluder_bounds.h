@@ -90,9 +90,19 @@ class OccluderBounds {
   bool anyAbove(std::size_t f) const;
 
   // False only when the ray from `origin` along `direction` (t > 0) meets the box of no
-  // facet above f's plane: the hierarchy is descended along the ray down to each facet's
-  // own box, within kPreciseBudget visits past which the answer is true.
-  bool mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction) const;
+  // facet above f's plane, each box widened by `widen_m` on every side: the hierarchy is
+  // descended along the ray down to each facet's own box, within kPreciseBudget visits past
+  // which the answer is true.
+  bool mayBlock(std::size_t f, const Vec3f& origin, const Vec3f& direction, float widen_m = 0) const;
+
+  // The same for the rays from every point of facet f, `origin` being its raised centroid:
+  // a ray from a point p with |p − c| ≤ r meets a box B only if the ray from c meets B
+  // widened by r (the cube of half-side r holds p − c), r the facet's radius about its
+  // centroid. False proves the whole facet unshadowed along `direction`.
+  bool mayShadowAnyPoint(std::size_t f, const Vec3f& origin, const Vec3f& direction) const;
+
+  // The largest distance from facet f's centroid to its vertices, m.
+  float radiusAboutCentroid(std::size_t f) const;
 
   std::size_t nodes() const { return nodes_.size(); }
   std::size_t bytes() const;
