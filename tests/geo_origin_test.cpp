@@ -1,7 +1,9 @@
 // The local origin (scene/geo_origin.h): geo-referenced coordinates are recentred in
 // double precision, so a scene far from the world origin simulates like the same scene
 // near it.
+#include "core/units.h"
 #include "generate/obj_writer.h"
+#include "io/coordinate_reference.h"
 #include "scene/geo_origin.h"
 #include "scene/obj_loader.h"
 #include "scene_fixtures.h"
@@ -138,9 +140,43 @@ TEST_CASE("OBJ: a vertex coordinate that is not a finite number is an error nami
   CHECK(loadObj(good, 0).triangles.size() == 1);
 }
 
-TEST_CASE("OBJ: a coordinate that tinyobjloader's parser turns into NaN is an error naming the vertex", "[geo_origin]") {
+TEST_CASE("OBJ: a coordinate that tinyobjloader's parser turns into NaN is an error naming the vertex",
+          "[geo_origin]") {
   // "0e530" is 0 by strtod, but tinyobjloader computes 0 * 10^530 = NaN (found by the OBJ fuzz target).
   const TempDirectory dir;
   const std::string file = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0e530\nf 1 2 3\n").string();
   CHECK_THROWS_WITH(loadObj(file, 0), Catch::Contains(file + ": vertex 3 coordinate z"));
+}
+
+TEST_CASE("North: a sun placed by date and place turns from true to grid north by the meridian convergence",
+          "[geo_origin]") {
+  // Reference: on a transverse Mercator projection the convergence is γ = atan(tan Δλ · sin φ)
+  // to the first order in the ellipsoid's eccentricity (Snyder 1987, "Map Projections: A
+  // Working Manual", eq. 8-15 with e' = 0), Δλ from the zone's central meridian (3° E for
+  // UTM 31N): 0 on it, positive east of it in the northern hemisphere.
+  const auto expected = [](double latitude, double longitude) {
+    return degreesFromRadians(
+        std::atan(std::tan(radiansFromDegrees(longitude - 3)) * std::sin(radiansFromDegrees(latitude))));
+  };
+  CHECK(meridianConvergence_deg("EPSG:32631", 45, 3) == Approx(0).margin(1e-6));
+  for (const auto& [latitude, longitude] : {std::pair{45.0, 6.0}, {45.0, 0.5}, {60.0, 5.5}, {10.0, 5.9}}) {
+    CAPTURE(latitude, longitude);
+    CHECK(meridianConvergence_deg("EPSG:32631", latitude, longitude) ==
+          Approx(expected(latitude, longitude)).margin(0.01));
+  }
+  CHECK(meridianConvergence_deg("EPSG:4326", 45, 6) == 0);  // geographic: no grid
+  // The scene's sun: the same date and place with and without the CRS differ by γ in azimuth.
+  json d = baseScene();
+  d["sun"] = {{"date_time_utc", "2024-06-21T10:00Z"}, {"latitude_deg", 45}, {"longitude_deg", 6}};
+  d["geometry"] = json::array({rectangle(10, 10, 2)});
+  const Scene trueNorth = makeScene(d);
+  d["georeference"] = {{"crs", "EPSG:32631"}};
+  const Scene gridNorth = makeScene(d);
+  CHECK(degreesFromRadians(gridNorth.sun.azimuth_rad - trueNorth.sun.azimuth_rad) ==
+        Approx(expected(45, 6)).margin(0.01));
+  CHECK(gridNorth.sun.zenith_rad == trueNorth.sun.zenith_rad);
+  CHECK((*gridNorth.atmosphereModel)["sun"]["meridian_convergence_deg"].get<double>() ==
+        Approx(expected(45, 6)).margin(0.01));
+  d["sun"]["meridian_convergence_deg"] = 1.5;  // stated by the scene: kept
+  CHECK(degreesFromRadians(makeScene(d).sun.azimuth_rad - trueNorth.sun.azimuth_rad) == Approx(1.5));
 }

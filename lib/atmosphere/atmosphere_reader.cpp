@@ -18,12 +18,15 @@ Sun readSun(const JsonReader& s) {
     sun.longitude_deg = s.numberInRange("longitude_deg", -180, 360);
     const Sun position = sunPosition(t, sun.latitude_deg, sun.longitude_deg);
     sun.zenith_rad = position.zenith_rad;
-    sun.azimuth_rad = position.azimuth_rad;
+    // In the world frame, whose +y is the CRS's grid north: a true bearing β is the grid
+    // bearing β − γ, so the azimuth from East counter-clockwise grows by γ.
+    sun.meridianConvergence_deg = s.numberInRange("meridian_convergence_deg", -10, 10, 0);
+    sun.azimuth_rad = position.azimuth_rad + radiansFromDegrees(sun.meridianConvergence_deg);
     sun.dayOfYear = dayOfYear(t);
     sun.hasLocation = true;
   } else {
-    for (const char* key : {"latitude_deg", "longitude_deg"}) {
-      if (s.has(key)) s.fail(key, "latitude_deg and longitude_deg only with date_time_utc");
+    for (const char* key : {"latitude_deg", "longitude_deg", "meridian_convergence_deg"}) {
+      if (s.has(key)) s.fail(key, "latitude_deg, longitude_deg and meridian_convergence_deg only with date_time_utc");
     }
     sun.zenith_rad = radiansFromDegrees(s.numberInRange("zenith_deg", 0, 180));
     sun.azimuth_rad = radiansFromDegrees(s.numberInRange("azimuth_deg", -360, 360, 0));

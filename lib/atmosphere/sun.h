@@ -12,6 +12,8 @@ struct Sun {
   int dayOfYear = 0;
   bool hasLocation = false;
   double latitude_deg = 0, longitude_deg = 0;
+  // Grid north's bearing from true north (georeference.crs), added to the computed azimuth.
+  double meridianConvergence_deg = 0;
   Vec3d towardSun() const { return directionFromAngles(zenith_rad, azimuth_rad); }
 };
 

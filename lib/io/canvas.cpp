@@ -1,5 +1,6 @@
 #include "io/canvas.h"
 
+#include "core/units.h"
 #include "io/png_writer.h"
 
 #include <cairo.h>
@@ -14,7 +15,6 @@ namespace plenoscene {
 namespace {
 
 constexpr const char* kFont = "DejaVu Sans";
-constexpr double kPi = 3.14159265358979323846;
 
 void useFont(cairo_t* cr, double size_px) {
   cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

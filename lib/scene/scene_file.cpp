@@ -7,6 +7,7 @@
 #include "core/quadrature_rules.h"
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
+#include "io/coordinate_reference.h"
 #include "reflectance/material_reader.h"
 #include "scene/background_estimators.h"
 #include "scene/geo_origin.h"
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace plenoscene {
 
@@ -340,6 +342,26 @@ void requireSkyMemory(const SkySampling& sky, std::size_t facets, const std::str
                 fmt::format("{:g} sky directions for {} facets", directions, facets));
 }
 
+// A sun placed from date, time and place in a projected CRS: its azimuth is turned from true
+// to grid north (the world frame's +y) by the meridian convergence at the place, which the
+// sun object then carries (and the store's embedded atmosphere with it). A convergence the
+// scene states itself is kept.
+nlohmann::json sunInGridFrame(const nlohmann::json& sun, const std::string& crs, const std::string& where) {
+  if (crs.empty() || !sun.is_object() || !sun.contains("date_time_utc") || sun.contains("meridian_convergence_deg") ||
+      !sun.contains("latitude_deg") || !sun.contains("longitude_deg") || !sun["latitude_deg"].is_number() ||
+      !sun["longitude_deg"].is_number()) {
+    return sun;
+  }
+  nlohmann::json placed = sun;
+  try {
+    placed["meridian_convergence_deg"] =
+        meridianConvergence_deg(crs, sun["latitude_deg"].get<double>(), sun["longitude_deg"].get<double>());
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
+  return placed;
+}
+
 }  // namespace
 
 Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory) {
@@ -352,11 +374,23 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.description = root.string("description", "");
   scene.grid = readWavelengths(root.object("wavelengths"));
   scene.materials = readMaterials(root.object("materials"), scene.grid, baseDirectory);
-  scene.sun = readSun(root.object("sun"));
+  std::optional<Vec3d> givenOrigin;
+  if (root.has("georeference")) {
+    const JsonReader geo = root.object("georeference");
+    scene.crs = geo.string("crs", "");
+    if (geo.has("origin_m")) {
+      const std::vector<double> o = geo.numbers("origin_m", 3);
+      givenOrigin = Vec3d(o[0], o[1], o[2]);
+    }
+    geo.finish();
+  }
+  root.object("sun");  // an object, or an error naming the key; read through the copy below
+  const nlohmann::json sunObject = sunInGridFrame(document.at("sun"), scene.crs, root.where("georeference"));
+  scene.sun = readSun(JsonReader(sunObject, file, "/sun"));
 
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
   scene.atmosphereModel =
-      std::make_shared<const nlohmann::json>(embedAtmosphere(document.at("sun"), document.at("atmosphere"), file));
+      std::make_shared<const nlohmann::json>(embedAtmosphere(sunObject, document.at("atmosphere"), file));
 
   const nlohmann::json empty = nlohmann::json::object();
   if (root.has("effects")) scene.effects = readEffectsSettings(root.object("effects"));
@@ -392,16 +426,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
     world.append(readGeometryItem(item, materialIds, baseDirectory));
   }
 
-  Vec3d origin = chooseLocalOrigin(world);
-  if (root.has("georeference")) {
-    const JsonReader geo = root.object("georeference");
-    scene.crs = geo.string("crs", "");
-    if (geo.has("origin_m")) {
-      const std::vector<double> o = geo.numbers("origin_m", 3);
-      origin = Vec3d(o[0], o[1], o[2]);
-    }
-    geo.finish();
-  }
+  const Vec3d origin = givenOrigin ? *givenOrigin : chooseLocalOrigin(world);
   requireLocalExtent(world, origin, firstVertexOfItem, items);
   requireSkyMemory(scene.sky, world.triangleCount(), root.where("accuracy") + "/sky");
   scene.mesh = LocalMesh::build(world, origin);

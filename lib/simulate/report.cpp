@@ -131,6 +131,7 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   r["sun"] = {{"zenith_deg", degreesFromRadians(scene.sun.zenith_rad)},
               {"azimuth_deg", degreesFromRadians(scene.sun.azimuth_rad)},
               {"azimuth_convention", "from East (+x), counter-clockwise toward North (+y)"}};
+  if (scene.sun.hasLocation) r["sun"]["meridian_convergence_deg"] = scene.sun.meridianConvergence_deg;
   r["atmosphere"] = scene.atmosphere->description();
   r["settings"] = {{"sky", skySettingsReport(scene)}};
   nlohmann::json stageList = nlohmann::json::array();
