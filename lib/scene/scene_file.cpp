@@ -312,8 +312,8 @@ StudySettings readStudy(const JsonReader& s) {
 // Local coordinates are floats: within 1e6 m of the origin they keep 6 cm, far enough for
 // any scene one machine can simulate; farther out (or a vertex at 1e30 that moved the
 // automatic origin) facets collapse or become infinite.
-void requireLocalExtent(const TriangleMesh& world, const Vec3d& origin, const std::vector<std::size_t>& firstVertexOfItem,
-                        const std::vector<JsonReader>& items) {
+void requireLocalExtent(const TriangleMesh& world, const Vec3d& origin,
+                        const std::vector<std::size_t>& firstVertexOfItem, const std::vector<JsonReader>& items) {
   constexpr double kLargestLocalCoordinate_m = 1e6;
   std::size_t farthest = 0;
   double largest = 0;
@@ -432,9 +432,10 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.mesh = LocalMesh::build(world, origin);
   scene.facets = FacetTable::build(world, origin);
   if (std::none_of(scene.facets.valid.begin(), scene.facets.valid.end(), [](std::uint8_t v) { return v != 0; })) {
-    throw InputError(fmt::format("{}: none of the {} triangles of the geometry has a non-zero area; expected at "
-                                 "least one surface",
-                                 root.where("geometry"), scene.facets.size()));
+    throw InputError(
+        fmt::format("{}: none of the {} triangles of the geometry has a non-zero area; expected at "
+                    "least one surface",
+                    root.where("geometry"), scene.facets.size()));
   }
   root.finish();
   return scene;
