@@ -3,6 +3,7 @@
 // atmosphere's own path terms, the Embree ray tracer on the mesh, and geometry.
 #include "core/error.h"
 #include "core/units.h"
+#include "query/image_query.h"
 #include "query/orthographic_camera.h"
 #include "query/pinhole_camera.h"
 #include "query_fixture.h"
@@ -296,4 +297,20 @@ TEST_CASE("at-sensor radiance: odd sensors give documented results, never NaN", 
       CHECK(out.Lo[c] == 0.f);
     }
   }
+}
+
+TEST_CASE("at-sensor radiance: an image measures its pixels' spacing on the surface and warns below the voxels",
+          "[sensor]") {
+  // Reference: a nadir orthographic view of the flat plate, whose neighbouring pixels meet
+  // the plate's top at the same height, one ground sample distance apart.
+  const QueryFixture& f = sharedQueryFixture();
+  const double h = QueryFixture::kVoxelSize_m;
+  const SpectralImage coarse = renderSensorImage(f.query(), atSurface(0, 0, h), std::nullopt);
+  CHECK(coarse.metadata["surface_pixel_spacing_m"].get<double>() == Approx(h).epsilon(1e-6));
+  CHECK_FALSE(coarse.metadata.contains("warnings"));
+  const SpectralImage fine = renderSensorImage(f.query(), atSurface(0, 0, h / 8), std::nullopt);
+  CHECK(fine.metadata["surface_pixel_spacing_m"].get<double>() == Approx(h / 8).epsilon(1e-6));
+  REQUIRE(fine.metadata.contains("warnings"));
+  CHECK_THAT(fine.metadata["warnings"][0].get<std::string>(),
+             Catch::Contains("8 times finer than the store's 0.25 m voxels"));
 }

@@ -74,23 +74,24 @@ std::array<std::array<double, 3>, 3> srgbFromXyzDerived() {
 
 struct Png {
   int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> rgba;
   std::array<int, 3> at(int column, int row) const {
-    const std::size_t i = 3 * static_cast<std::size_t>(row * width + column);
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+    const std::size_t i = 4 * static_cast<std::size_t>(row * width + column);
+    return {rgba[i], rgba[i + 1], rgba[i + 2]};
   }
+  int alpha(int column, int row) const { return rgba[4 * static_cast<std::size_t>(row * width + column) + 3]; }
 };
 
 Png readPng(const std::string& path) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   REQUIRE(png_image_begin_read_from_file(&image, path.c_str()) != 0);
-  image.format = PNG_FORMAT_RGB;
+  image.format = PNG_FORMAT_RGBA;
   Png png;
   png.width = static_cast<int>(image.width);
   png.height = static_cast<int>(image.height);
-  png.rgb.resize(PNG_IMAGE_SIZE(image));
-  REQUIRE(png_image_finish_read(&image, nullptr, png.rgb.data(), 0, nullptr) != 0);
+  png.rgba.resize(PNG_IMAGE_SIZE(image));
+  REQUIRE(png_image_finish_read(&image, nullptr, png.rgba.data(), 0, nullptr) != 0);
   return png;
 }
 
@@ -181,11 +182,13 @@ TEST_CASE("Preview colouring rule", "[colour]") {
   CHECK(previewColouring(SpectralGrid::fromList({550})) == PreviewColouring::SingleChannel);
 }
 
-TEST_CASE("Preview: an equal-energy scene is illuminant E in sRGB, masked pixels magenta", "[colour]") {
+TEST_CASE("Preview: an equal-energy scene is illuminant E in sRGB; sky drawn, nothing transparent", "[colour]") {
   const TempDirectory folder;
   const std::string path = (folder.path() / "preview.png").string();
   SpectralImage image = uniformImage(SpectralGrid::fromRange(400, 700, 10), 3, 2, 0.02f);
-  image.surfaceSeen[4] = 0;  // column 1, row 1
+  image.surfaceSeen[4] = 0;  // column 1, row 1: the ray met nothing (L = 0, the mask value)
+  std::fill_n(image.radiance.begin() + 4 * static_cast<std::ptrdiff_t>(image.channels()), image.channels(), 0.f);
+  image.surfaceSeen[2] = 0;  // column 2, row 0: the sky, as bright as the surfaces here
   writeImagePreviewPng(path, image);
 
   // Exposure maps Y to 1, so XYZ = (1, 1, 1): linear sRGB of illuminant E from the derived
@@ -196,11 +199,12 @@ TEST_CASE("Preview: an equal-energy scene is illuminant E in sRGB, masked pixels
   REQUIRE(png.height == 2);
   for (int row = 0; row < 2; ++row) {
     for (int column = 0; column < 3; ++column) {
-      const auto rgb = png.at(column, row);
       if (column == 1 && row == 1) {
-        CHECK(rgb == std::array<int, 3>{255, 0, 255});
+        CHECK(png.alpha(column, row) == 0);
         continue;
       }
+      CHECK(png.alpha(column, row) == 255);
+      const auto rgb = png.at(column, row);
       for (int i = 0; i < 3; ++i) CHECK(rgb[i] == Approx(srgbByte(m[i][0] + m[i][1] + m[i][2])).margin(1));
     }
   }

@@ -34,6 +34,7 @@ TEST_CASE("facets.ply: header, per-face properties and body size match the forma
   CHECK(header.find("property float E_dir_450nm") != std::string::npos);
   CHECK(header.find("property float E_sky_650nm") != std::string::npos);
   CHECK(header.find("comment origin_m") != std::string::npos);
+  CHECK(header.find("comment material 0 grey (lambertian)\n") != std::string::npos);  // the fixture's one material
   const std::size_t body = bytes.size() - (end + std::strlen("end_header\n"));
   // vertices: 3 floats; faces: uchar count + 3 uint + uint material + uchar valid + float area + 4 floats
   CHECK(body == scene.mesh.vertices_m.size() * 12 + 32 * (1 + 12 + 4 + 1 + 4 + 4 * 4));

@@ -5,6 +5,7 @@
 #include "commands.h"
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "io/image_writers.h"
 #include "query/camera_reader.h"
 #include "query/image_query.h"
@@ -96,9 +97,19 @@ std::function<void()> addQueryCommand(CLI::App& app) {
       return;
     }
     const CameraFile view = readCameraFile(args->camera, store);
+    if (!args->quiet) {
+      const double rays = static_cast<double>(view.camera->size());
+      fmt::print(stderr, "query: {} × {} image, {:.3g} rays, about {:.0f} MiB to hold (at most {:.0f} MiB available)\n",
+                 view.camera->width(), view.camera->height(), rays,
+                 queryBytesPerRay(query.channels.size(), false) * rays / 1048576.0,
+                 static_cast<double>(availableMemoryBytes()) / 1048576.0);
+    }
     QueryTimes times;
     SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times);
     image.metadata["store"] = args->store;
+    for (const auto& warning : image.metadata.value("warnings", nlohmann::json::array())) {
+      fmt::print(stderr, "warning: query: {}\n", warning.get<std::string>());
+    }
     for (const auto& writer : imageWriters().entries()) {
       const std::string& path = args->images.at(writer.name);
       if (!path.empty()) writer.value(path, image);

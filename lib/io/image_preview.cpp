@@ -106,12 +106,15 @@ void writeImagePreviewPng(const std::string& path, const SpectralImage& image) {
     case PreviewColouring::FalseColour: rgb = falseColour(image); break;
     case PreviewColouring::SingleChannel: rgb = singleChannel(image); break;
   }
-  std::vector<std::uint32_t> words(rgb.size());  // cairo's RGB24 layout, which the PNG writer takes
+  std::vector<std::uint8_t> rgba(4 * rgb.size());
+  const std::size_t C = image.channels();
   for (std::size_t p = 0; p < rgb.size(); ++p) {
-    const Rgb8 c = image.surfaceSeen[p] ? rgb[p] : kPreviewMaskColour;
-    words[p] = static_cast<std::uint32_t>(c[0]) << 16 | static_cast<std::uint32_t>(c[1]) << 8 | c[2];
+    const float* L = &image.radiance[p * C];
+    const bool nothing = !image.surfaceSeen[p] && std::all_of(L, L + C, [](float v) { return v == 0; });
+    std::copy(rgb[p].begin(), rgb[p].end(), &rgba[4 * p]);
+    rgba[4 * p + 3] = nothing ? 0 : 255;
   }
-  writePngRgb24(path, image.width, image.height, reinterpret_cast<const unsigned char*>(words.data()), 4 * image.width);
+  writePngRgba(path, image.width, image.height, rgba.data());
 }
 
 }  // namespace plenoscene

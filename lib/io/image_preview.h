@@ -5,7 +5,9 @@
 // - otherwise false colour: red, green, blue from the last, the middle ((n − 1)/2, rounded
 //   down) and the first channel, each scaled so its 99th percentile maps to 1, sRGB-encoded;
 //   a single channel through viridis (io/colormap.h), its 99th percentile at the top.
-// Pixels that saw no surface are drawn in kPreviewMaskColour and left out of the exposure.
+// Only pixels that saw a surface set the exposure. A pixel that saw the sky is drawn with the
+// sky's radiance at that exposure; one whose ray met nothing (the mask value L = 0) is
+// transparent (alpha 0), so the image's own background shows it.
 #pragma once
 
 #include "core/spectral_grid.h"
@@ -16,8 +18,6 @@
 #include <string>
 
 namespace plenoscene {
-
-constexpr std::array<std::uint8_t, 3> kPreviewMaskColour = {255, 0, 255};  // magenta: no natural scene has it
 
 enum class PreviewColouring { TrueColour, FalseColour, SingleChannel };
 

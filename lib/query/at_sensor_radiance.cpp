@@ -48,14 +48,16 @@ void requireWithinTolerance(const PathTableQuality& q) {
 
 }  // namespace
 
+double queryBytesPerRay(std::size_t channels, bool keepParts) {
+  return 4.0 * static_cast<double>(channels) * (keepParts ? 4 : 2) + 1 + 8 + 12 + 8 + 4;
+}
+
 QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays, bool keepParts, RayRadiance& out) {
   const LightFieldStore& store = *query.store;
   const Atmosphere& atmosphere = *query.atmosphere;
   const std::size_t n = rays.size(), C = query.channels.size();
-  // Per ray: L_sensor (and Lo, τu, L_path) per channel, seen, distance, voxel (12 B) and its
-  // index, and the image a writer builds from L_sensor.
-  const double bytesPerRay = 4.0 * C * (keepParts ? 4 : 2) + 1 + 8 + 12 + 8 + 4;
-  requireMemory(bytesPerRay * static_cast<double>(n), fmt::format("query of {} x {} rays", rays.width(), rays.height()),
+  requireMemory(queryBytesPerRay(C, keepParts) * static_cast<double>(n),
+                fmt::format("query of {} x {} rays", rays.width(), rays.height()),
                 fmt::format("at-sensor radiance at {} wavelengths", C));
   QueryTimes times;
   times.rays = n;

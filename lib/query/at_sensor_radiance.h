@@ -60,4 +60,8 @@ struct QueryTimes {
 // (its spherical Earth is then tangent at the store's origin rather than at world 0).
 QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays, bool keepParts, RayRadiance& out);
 
+// The memory a query holds per ray: L_sensor (and Lo, τu, L_path with keepParts) per
+// channel, what the ray saw, its distance, voxel and voxel index, and the image built from it.
+double queryBytesPerRay(std::size_t channels, bool keepParts);
+
 }  // namespace plenoscene

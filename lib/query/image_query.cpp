@@ -1,6 +1,41 @@
 #include "query/image_query.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <vector>
+
 namespace plenoscene {
+namespace {
+
+constexpr double kFinerThanVoxelsWarning = 4;  // pixels this many times finer than the voxels
+
+bool sawSurface(Seen s) { return s == Seen::Surface || s == Seen::SurfaceFromBehind; }
+
+}  // namespace
+
+double surfacePixelSpacing_m(const RaySet& camera, const RayRadiance& radiance) {
+  const std::size_t width = camera.width(), height = camera.height();
+  const auto pointOf = [&](std::size_t i) {
+    const SensorRay ray = camera.ray(i);
+    return ray.origin_m + ray.direction * radiance.distance_m[i];
+  };
+  // Every row, at most 64 rows spread over the image: a median needs no more.
+  std::vector<double> spacings;
+  const std::size_t rowStep = std::max<std::size_t>(1, height / 64);
+  for (std::size_t row = 0; row < height; row += rowStep) {
+    for (std::size_t column = 0; column + 1 < width; ++column) {
+      const std::size_t i = row * width + column;
+      if (sawSurface(radiance.seen[i]) && sawSurface(radiance.seen[i + 1])) {
+        spacings.push_back((pointOf(i + 1) - pointOf(i)).length());
+      }
+    }
+  }
+  if (spacings.empty()) return 0;
+  const auto middle = spacings.begin() + static_cast<std::ptrdiff_t>(spacings.size() / 2);
+  std::nth_element(spacings.begin(), middle, spacings.end());
+  return *middle;
+}
 
 nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const QueryTimes& t) {
   const StoreDescription& d = query.store->description();
@@ -43,6 +78,14 @@ SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, 
   }
   image.geo = geo;
   image.metadata = queryMetadata(query, camera, t);
+  const double spacing = surfacePixelSpacing_m(camera, result), voxel = query.store->voxelSize_m();
+  image.metadata["surface_pixel_spacing_m"] = spacing;
+  if (spacing > 0 && spacing * kFinerThanVoxelsWarning < voxel) {
+    image.metadata["warnings"].push_back(fmt::format(
+        "the pixels are {:.3g} m apart on the surface, {:.0f} times finer than the store's {:.3g} m voxels: the image "
+        "resolves no more than the voxels (a store of smaller voxels, output.store.voxel_size_m, resolves more)",
+        spacing, voxel / spacing, voxel));
+  }
   return image;
 }
 

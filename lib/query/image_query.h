@@ -11,8 +11,16 @@
 
 namespace plenoscene {
 
+// The image's metadata carries "surface_pixel_spacing_m" (below) and, when the pixels are
+// more than 4 times finer than the store's voxels, a "warnings" entry saying so: the image
+// then resolves no more than the voxels (docs/query.md).
 SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, const std::optional<GeoReference>& geo,
                                 QueryTimes* times = nullptr);
+
+// The median distance between the surface points of horizontally neighbouring pixels that
+// both saw a surface, m: the image's sampling on the scene whatever the camera; 0 when no
+// two neighbours did.
+double surfacePixelSpacing_m(const RaySet& camera, const RayRadiance& radiance);
 
 // The query's provenance for the outputs' metadata: units, conventions, the path-term
 // tabulation and its measured error.

@@ -27,6 +27,11 @@ std::string header(const Scene& scene, const std::vector<const SpectralField*>& 
   h += "comment frame: x East, y North, z Up, metres, relative to origin_m\n";
   h += fmt::format("comment origin_m {:.3f} {:.3f} {:.3f}\n", o.x, o.y, o.z);
   if (!scene.crs.empty()) h += "comment crs " + scene.crs + "\n";
+  // The face property `material` is an index into these names.
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    h += fmt::format("comment material {} {} ({})\n", m, scene.materials[m].name,
+                     scene.materials[m].reflectance->name());
+  }
   for (const SpectralField* f : fields) h += fmt::format("comment unit {}{} {}\n", f->name, f->qualifier, f->unit);
   h += fmt::format("element vertex {}\n", scene.mesh.vertices_m.size());
   h += "property float x\nproperty float y\nproperty float z\n";
