@@ -241,3 +241,30 @@ TEST_CASE("Plot: a raster figure's title fits a narrow picture, its colour bar h
   }
   CHECK(colourBarWidth(figure.bar, 300) < 200);
 }
+
+TEST_CASE("Plot: a scale bar of 1, 2 or 5 × 10^k m and a north arrow stay inside the picture", "[plot]") {
+  // Reference: the nice lengths by hand; the panels and texts inside the picture's box.
+  CHECK(scaleBarLength_m(0.93) == Approx(0.5));
+  CHECK(scaleBarLength_m(2.5) == Approx(2));
+  CHECK(scaleBarLength_m(10) == Approx(10));
+  CHECK(scaleBarLength_m(0.07) == Approx(0.05));
+  CHECK(scaleBarLength_m(1999) == Approx(1000));
+  for (const double metresPerPixel : {0.0004, 0.017, 2.5, 40.0}) {
+    Canvas canvas(400, 300);
+    const Box picture{20, 30, 380, 290};
+    const Box bar = drawScaleBar(canvas, picture, metresPerPixel);
+    const Box north = drawNorthArrow(canvas, picture);
+    CAPTURE(metresPerPixel);
+    for (const Box& b : {bar, north}) {
+      CHECK(b.x0 >= picture.x0);
+      CHECK(b.x1 <= picture.x1);
+      CHECK(b.y0 >= picture.y0);
+      CHECK(b.y1 <= picture.y1);
+    }
+    CHECK(bar.x1 <= north.x0);  // apart: bottom-left and top-right
+    for (const Box& text : canvas.textBoxes()) {
+      CHECK(text.x0 >= bar.x0 - 1e-9);
+      CHECK(text.x1 <= std::max(bar.x1, north.x1) + 1e-9);
+    }
+  }
+}

@@ -650,4 +650,44 @@ void drawRasterFrame(Canvas& canvas, const RasterFigure& figure, const RasterLay
   drawColourBar(canvas, figure.bar, layout.bar);
 }
 
+double scaleBarLength_m(double most_m) {
+  const double decade = std::pow(10.0, std::floor(std::log10(most_m)));
+  for (const double mantissa : {5.0, 2.0, 1.0}) {
+    if (mantissa * decade <= most_m * (1 + 1e-12)) return mantissa * decade;
+  }
+  return decade;
+}
+
+Box drawScaleBar(Canvas& canvas, const Box& picture, double metresPerPixel) {
+  const double length_m = scaleBarLength_m(0.25 * (picture.x1 - picture.x0) * metresPerPixel);
+  const double length_px = length_m / metresPerPixel;
+  const TextLayout label = fitText(length_m >= 1000 ? fmt::format("{:g} km", length_m / 1000)
+                                   : length_m >= 1  ? fmt::format("{:g} m", length_m)
+                                                    : fmt::format("{:g} cm", length_m * 100),
+                                   kSmallestText_px, 200);
+  const double x = picture.x0 + kPad, bottom = picture.y1 - kPad;
+  const Box panel{x - 4, bottom - label.height - kTick - 10, x + std::max(length_px, label.width) + 4, bottom};
+  canvas.fill(panel, {255, 255, 255});
+  const double y = bottom - 5;
+  canvas.line(x, y, x + length_px, y, {}, 3);
+  canvas.line(x, y - kTick, x, y, {}, 1.5);
+  canvas.line(x + length_px, y - kTick, x + length_px, y, {}, 1.5);
+  canvas.text(label, x + 0.5 * length_px, panel.y0 + 2, Align::Centre);
+  return panel;
+}
+
+Box drawNorthArrow(Canvas& canvas, const Box& picture) {
+  const TextLayout label = fitText("N", kSmallestText_px + 2, 40);
+  constexpr double arrow = 24;
+  const double cx = picture.x1 - kPad - 10, top = picture.y0 + kPad;
+  const Box panel{cx - 10, top, cx + 10, top + label.height + arrow + 6};
+  canvas.fill(panel, {255, 255, 255});
+  canvas.text(label, cx, top + 1, Align::Centre);
+  const double tip = top + label.height + 3, tail = tip + arrow;
+  canvas.line(cx, tail, cx, tip, {}, 2);
+  canvas.line(cx - 5, tip + 8, cx, tip, {}, 2);
+  canvas.line(cx + 5, tip + 8, cx, tip, {}, 2);
+  return panel;
+}
+
 }  // namespace plenoscene

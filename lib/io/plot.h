@@ -154,4 +154,13 @@ RasterLayout layoutRasterFigure(const RasterFigure& figure);
 // The title, subtitles and colour bar; the caller draws the picture into layout.image.
 void drawRasterFrame(Canvas& canvas, const RasterFigure& figure, const RasterLayout& layout);
 
+// The longest of 1, 2 or 5 × 10^k m that is at most `most_m`.
+double scaleBarLength_m(double most_m);
+// A scale bar in the bottom-left corner of `picture`, whose pixels are `metresPerPixel`
+// apart (an orthographic picture: true lengths in its plane): scaleBarLength_m of a quarter of
+// the picture's width, on a white panel, labelled with its length. Returns the panel.
+Box drawScaleBar(Canvas& canvas, const Box& picture, double metresPerPixel);
+// An upward arrow marked "N" in the top-right corner of a North-up `picture`. Returns its panel.
+Box drawNorthArrow(Canvas& canvas, const Box& picture);
+
 }  // namespace plenoscene

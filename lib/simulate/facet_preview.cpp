@@ -64,6 +64,7 @@ FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const Pre
   const double pixel = std::max(uMax - uMin, vMax - vMin) / longSide_px;
   image.width = std::max(1, static_cast<int>(std::ceil((uMax - uMin) / pixel)));
   image.height = std::max(1, static_cast<int>(std::ceil((vMax - vMin) / pixel)));
+  image.metresPerPixel = pixel;
   image.facetOfPixel.assign(std::size_t(image.width) * image.height, -1);
   const Vec3d centre = (lo + hi) * 0.5;
   const double back = (hi - lo).length() + 1.0;
@@ -97,6 +98,24 @@ ColourScale colourScaleOf(const SpectralField& field, const std::vector<std::siz
   return {lo, hi};
 }
 
+namespace {
+
+// The box of the pixels that show a facet, placed where the picture is drawn.
+Box drawnBox(const FacetImage& image, const Box& picture) {
+  int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+  for (int row = 0; row < image.height; ++row) {
+    for (int column = 0; column < image.width; ++column) {
+      if (image.facetOfPixel[std::size_t(row) * image.width + column] < 0) continue;
+      x0 = std::min(x0, column), x1 = std::max(x1, column);
+      y0 = std::min(y0, row), y1 = std::max(y1, row);
+    }
+  }
+  if (x1 < 0) return {picture.x0, picture.y0, picture.x0, picture.y0};
+  return {picture.x0 + x0, picture.y0 + y0, picture.x0 + x1 + 1, picture.y0 + y1 + 1};
+}
+
+}  // namespace
+
 void writeFacetPreview(const std::string& path, const FacetImage& image, const SpectralField& field,
                        std::size_t channel, const ColourScale& scale, const std::string& title) {
   const std::string unit = unitText(field.unit);
@@ -117,6 +136,9 @@ void writeFacetPreview(const std::string& path, const FacetImage& image, const S
   Canvas canvas(layout.width, layout.height);
   canvas.pixels(int(layout.image.x0), int(layout.image.y0), image.width, image.height, pixels.data(), kBackground);
   drawRasterFrame(canvas, figure, layout);
+  const Box drawn = drawnBox(image, layout.image);
+  if (image.metresPerPixel > 0 && drawn.x1 > drawn.x0) drawScaleBar(canvas, drawn, image.metresPerPixel);
+  if (image.camera.name == PreviewCamera::top().name && drawn.x1 > drawn.x0) drawNorthArrow(canvas, drawn);
   canvas.writePng(path);
 }
 

@@ -1,7 +1,7 @@
 // False-colour pictures of a per-facet quantity (the paper's Figs 3–4): an orthographic
 // view of the scene, cast with Embree, coloured with viridis, under its title and value
-// range, with a colour bar labelled with the quantity and its unit (io/plot.h, a raster
-// figure).
+// range, with a colour bar labelled with the quantity and its unit, a scale bar, and a
+// north arrow on the top view (io/plot.h, a raster figure).
 #pragma once
 
 #include "core/spectral_field.h"
@@ -31,6 +31,7 @@ struct FacetImage {
   int width = 0;
   int height = 0;
   std::vector<std::int64_t> facetOfPixel;  // row-major from the top-left; -1: background
+  double metresPerPixel = 0;               // the pixel pitch in the image plane (orthographic)
 };
 
 FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const PreviewCamera& camera, int longSide_px);
