@@ -25,6 +25,9 @@ set_tests_properties(cli_unknown_command PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_version COMMAND sh -c "$<TARGET_FILE:plenoscene_cli> --version; echo exit=$?")
 set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
                      "^plenoscene [0-9]+\\.[0-9]+\\.[0-9]+ \\(git [^)]+\\)\n  CLI11 .*GDAL .*OpenEXR .*OpenVDB .*cairo .*embree [0-9.]+.*tbb .*exit=0")
+# The documents name what exists: paths, commands and their options (scripts/check_docs.py).
+add_test(NAME docs COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_docs.py ${PROJECT_SOURCE_DIR}
+                           $<TARGET_FILE:plenoscene_cli>)
 # The bad-input corpus: each case's exit code and message, and no non-finite number in any
 # file a case writes (docs/reliability.md).
 add_test(NAME corpus COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/run_corpus.py $<TARGET_FILE:plenoscene_cli>
