@@ -298,9 +298,13 @@ EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, 
 nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
                                             const BackgroundResult& background) const {
   const EffectMode mode = scene_.effects.shadows;
+  const bool byArea = scene_.accuracy.areaAveragedShadowEdges;
   std::string reason =
-      "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
-      "without a ray (bit-identical to tracing it)";
+      byArea ? "no point of the facet has a sun ray that meets a box of the geometry above its plane (the boxes "
+               "widened by the facet's radius): F = 1 without a ray; each facet listed gets its lit fraction "
+               "(8 x 8 to 64 x 64 rays, counted by the direct stage)"
+             : "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
+               "without a ray (bit-identical to tracing it)";
   EffectBound cost;
   if (scene_.sun.zenith_rad >= kPi / 2) {
     reason = "sun at or below the horizon: E_dir = 0, no ray";
@@ -312,9 +316,12 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
     }
     cost = costThroughBounces(scene_, atRisk, true, E_in, background);
   } else if (mode == EffectMode::On) {
-    reason = "forced on: a shadow ray from every facet facing the sun";
+    reason = byArea ? "forced on: the lit fraction of every facet facing the sun"
+                    : "forced on: a shadow ray from every facet facing the sun";
   }
-  FilterCounts counts;  // one ray per facet facing the sun that computeDirectIrradiance traces
+  // A ray per facet listed with centroid edges; with area-averaged edges, the facets listed
+  // (the direct stage's `rays` counts the 64 and more of each).
+  FilterCounts counts;
   const std::vector<std::uint32_t>* traced = shadowRayFacets();
   counts.facetsTraced = counts.raysTraced = traced ? traced->size() : sunFacingCount_;
   counts.facetsSkipped = counts.raysSkipped = sunFacingCount_ - counts.facetsTraced;
