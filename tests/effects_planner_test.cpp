@@ -20,7 +20,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-
 struct Run {
   Scene scene;
   IrradianceResult result;
@@ -340,4 +339,8 @@ TEST_CASE("Planner: with area-averaged shadow edges it proves whole facets lit, 
   CHECK(cut > 0);
   CHECK(missedByCentroid > 0);
   CHECK(automatic.effect("shadows")["facets_traced"].get<std::uint64_t>() < 288);
+  // The report counts the lit fraction's rays, which are all the direct stage traces.
+  CHECK(automatic.effect("shadows")["rays_traced"] == automatic.rays("direct"));
+  CHECK(automatic.effect("shadows")["rays_traced"].get<std::uint64_t>() >=
+        64 * automatic.effect("shadows")["facets_traced"].get<std::uint64_t>());
 }

@@ -143,6 +143,7 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
   summary.aboveTolerance = all.above;
   summary.largest = all.largest;
   summary.rms = all.cut ? std::sqrt(all.squares / all.cut) : 0;
+  summary.rays = all.rays;
   stats.rays += all.rays;
   stats.seconds += secondsSince(start);
   return summary;

@@ -29,6 +29,7 @@ struct LitFractionSummary {
   std::size_t facetsCut = 0;       // facets whose corners and centroid disagree
   std::size_t aboveTolerance = 0;  // of them, still above the tolerance at 64 × 64 points
   double largest = 0, rms = 0;     // estimated error relative to the reference, over the facets cut
+  std::uint64_t rays = 0;          // traced, over every candidate facet
 };
 
 // Replaces E_dir on the facets of `candidates` (within `facets`) that a shadow edge cuts

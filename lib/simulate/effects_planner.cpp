@@ -296,13 +296,14 @@ EffectBound costThroughBounces(const Scene& scene, const SpectralField& atRisk, 
 }  // namespace
 
 nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
-                                            const BackgroundResult& background) const {
+                                            const BackgroundResult& background,
+                                            const LitFractionSummary& litFraction) const {
   const EffectMode mode = scene_.effects.shadows;
   const bool byArea = scene_.accuracy.areaAveragedShadowEdges;
   std::string reason =
       byArea ? "no point of the facet has a sun ray that meets a box of the geometry above its plane (the boxes "
                "widened by the facet's radius): F = 1 without a ray; each facet listed gets its lit fraction "
-               "(8 x 8 to 64 x 64 rays, counted by the direct stage)"
+               "(8 x 8 to 64 x 64 rays)"
              : "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
                "without a ray (bit-identical to tracing it)";
   EffectBound cost;
@@ -319,12 +320,16 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
     reason = byArea ? "forced on: the lit fraction of every facet facing the sun"
                     : "forced on: a shadow ray from every facet facing the sun";
   }
-  // A ray per facet listed with centroid edges; with area-averaged edges, the facets listed
-  // (the direct stage's `rays` counts the 64 and more of each).
+  // A ray per facet listed with centroid edges. With area-averaged edges, the rays the lit
+  // fraction traced, and for each facet skipped the 8 × 8 it would have traced at least.
   FilterCounts counts;
   const std::vector<std::uint32_t>* traced = shadowRayFacets();
   counts.facetsTraced = counts.raysTraced = traced ? traced->size() : sunFacingCount_;
   counts.facetsSkipped = counts.raysSkipped = sunFacingCount_ - counts.facetsTraced;
+  if (byArea) {
+    counts.raysTraced = litFraction.rays;
+    counts.raysSkipped = counts.facetsSkipped * kLitFractionStartPoints * kLitFractionStartPoints;
+  }
   return withCounts(entry("shadows", "F in E_dir (2)", nameOf(mode), decisionOf(counts), reason, cost), counts);
 }
 
@@ -398,9 +403,10 @@ nlohmann::json EffectsPlanner::furtherBouncesEntry(const BackgroundResult& backg
 }
 
 nlohmann::json EffectsPlanner::report(const SpectralField& E_dir, const SpectralField& E_in,
-                                      const BackgroundDecision& decision, const BackgroundResult& background) const {
+                                      const BackgroundDecision& decision, const BackgroundResult& background,
+                                      const LitFractionSummary& litFraction) const {
   nlohmann::json list = nlohmann::json::array();
-  list.push_back(shadowsEntry(E_dir, E_in, background));
+  list.push_back(shadowsEntry(E_dir, E_in, background, litFraction));
   list.push_back(skyViewEntry(E_in, background));
   list.push_back(backgroundEntry(decision));
   if (decision.compute) {  // decided in the background stage

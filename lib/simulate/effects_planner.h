@@ -17,6 +17,7 @@
 #include "core/effect_bound.h"
 #include "core/spectral_field.h"
 #include "irradiance/background_irradiance.h"
+#include "irradiance/lit_fraction.h"
 #include "scene/scene.h"
 #include "trace/occluder_bounds.h"
 #include "trace/ray_filter.h"
@@ -58,8 +59,9 @@ class EffectsPlanner {
   BackgroundDecision planBackground(const SpectralField& E_dir, const SpectralField& E_sky) const;
 
   // The "effects" list of report.json, once E_in is known.
+  // `litFraction`: what the direct stage traced with area-averaged shadow edges.
   nlohmann::json report(const SpectralField& E_dir, const SpectralField& E_in, const BackgroundDecision& decision,
-                        const BackgroundResult& background) const;
+                        const BackgroundResult& background, const LitFractionSummary& litFraction) const;
 
   std::size_t openFacets() const { return openCount_; }  // facets whose upper hemisphere holds no geometry
   std::size_t bytes() const;                             // the bounds and the per-facet flags
@@ -71,8 +73,8 @@ class EffectsPlanner {
   // Σ w·Ls over the sky nodes whose ray may be blocked, per facet (for sky_view = off).
   SpectralField skyAtRisk() const;
   // The report's entries.
-  nlohmann::json shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in,
-                              const BackgroundResult& background) const;
+  nlohmann::json shadowsEntry(const SpectralField& E_dir, const SpectralField& E_in, const BackgroundResult& background,
+                              const LitFractionSummary& litFraction) const;
   nlohmann::json skyViewEntry(const SpectralField& E_in, const BackgroundResult& background) const;
   nlohmann::json backgroundEntry(const BackgroundDecision& decision) const;
   nlohmann::json skyViaBackgroundEntry(const BackgroundResult& background) const;

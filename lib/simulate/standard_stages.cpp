@@ -195,7 +195,7 @@ class IncidentStage final : public Stage {
       run.E_in.values[i] = run.E_dir.values[i] + run.E_sky.values[i] + E_bkg.values[i];
     }
     requireFiniteNonNegative(name(), run.E_in, run.facets);
-    run.effects = run.planner->report(run.E_dir, run.E_in, run.backgroundDecision, run.background);
+    run.effects = run.planner->report(run.E_dir, run.E_in, run.backgroundDecision, run.background, run.litFraction);
     StageStats stats = stageRecord(name());
     stats.method = "(1): E_in = E_dir + E_sky + E_bkg";
     return {stats};
