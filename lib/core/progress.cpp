@@ -9,10 +9,12 @@ namespace plenoscene {
 namespace {
 constexpr std::int64_t kQuiet_ns = 2'000'000'000;
 constexpr std::int64_t kInterval_ns = 500'000'000;
+constexpr std::int64_t kRunInterval_ns = 100'000'000;  // the run's line has its own quiet time
 }  // namespace
 
 Progress::Progress(std::string stage, std::uint64_t total, bool enabled)
-    : stage_(std::move(stage)), total_(total), enabled_(enabled), start_(Clock::now()), nextPrint_ns_(kQuiet_ns) {}
+    : stage_(std::move(stage)), total_(total), enabled_(enabled), run_(RunProgress::current()), start_(Clock::now()),
+      nextPrint_ns_(run_ ? 0 : kQuiet_ns) {}
 
 Progress::~Progress() {
   if (printed_) {
@@ -26,10 +28,12 @@ void Progress::add(std::uint64_t done) {
   if (!enabled_) return;
   const std::int64_t elapsed = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start_).count();
   std::int64_t next = nextPrint_ns_.load();
-  if (elapsed < next || !nextPrint_ns_.compare_exchange_strong(next, elapsed + kInterval_ns)) return;
+  const std::int64_t interval = run_ ? kRunInterval_ns : kInterval_ns;
+  if (elapsed < next || !nextPrint_ns_.compare_exchange_strong(next, elapsed + interval)) return;
+  const double fraction = total_ ? static_cast<double>(now_done) / static_cast<double>(total_) : 1.0;
+  if (run_) return run_->stepFraction(fraction);
   std::lock_guard<std::mutex> lock(printing_);
   printed_ = true;
-  const double fraction = total_ ? static_cast<double>(now_done) / static_cast<double>(total_) : 1.0;
   fmt::print(stderr, "\r[{}] {:3.0f}%", stage_, 100 * fraction);
   std::fflush(stderr);
 }

@@ -1,5 +1,6 @@
 // Progress of a long stage on stderr: silent for the first two seconds, then a line at
-// most every half second. add() may be called from many threads.
+// most every half second. Made while a step of a RunProgress runs, it forwards its share to
+// that run's one line instead (core/run_progress.h). add() may be called from many threads.
 #pragma once
 
 #include <atomic>
@@ -7,6 +8,8 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+
+#include "core/run_progress.h"
 
 namespace plenoscene {
 
@@ -21,6 +24,7 @@ class Progress {
   std::string stage_;
   std::uint64_t total_;
   bool enabled_;
+  RunProgress* run_;  // the run this stage is a step of, or nullptr
   std::atomic<std::uint64_t> done_{0};
   Clock::time_point start_;
   std::atomic<std::int64_t> nextPrint_ns_;

@@ -12,6 +12,12 @@ bool holds(const std::vector<Product>& products, Product p) {
   return std::find(products.begin(), products.end(), p) != products.end();
 }
 
+double tracedRays(const std::vector<StageStats>& parts) {
+  double rays = 0;
+  for (const StageStats& s : parts) rays += double(s.rays);
+  return rays;
+}
+
 }  // namespace
 
 const char* nameOf(Product product) {
@@ -74,6 +80,12 @@ std::vector<const Stage*> Pipeline::stagesFor(const std::vector<Product>& wanted
   return order;
 }
 
+std::vector<RunProgress::Step> Pipeline::plannedSteps(const std::vector<Product>& wanted, const RunState& run) const {
+  std::vector<RunProgress::Step> steps;
+  for (const Stage* stage : stagesFor(wanted, run)) steps.push_back({stage->name(), stage->expectedWork(run)});
+  return steps;
+}
+
 void Pipeline::run(RunState& run, const std::vector<Product>& wanted) const {
   for (const Stage* stage : stagesFor(wanted, run)) {
     for (Product input : stage->inputs()) {
@@ -82,7 +94,9 @@ void Pipeline::run(RunState& run, const std::vector<Product>& wanted) const {
       }
     }
     std::vector<StageStats> parts;
+    if (run.runProgress) run.runProgress->begin(stage->name(), stage->expectedWork(run));
     const StageStats measured = measuredStep(stage->name(), [&] { parts = stage->run(run); });
+    if (run.runProgress) run.runProgress->end(std::max(stage->expectedWork(run), tracedRays(parts)));
     if (parts.size() == 1) {  // a stage's own time of its loops is kept
       StageStats& s = parts.front();
       if (s.name.empty()) s.name = measured.name;

@@ -6,6 +6,7 @@
 // (simulate/invariants.h), raising NumericalError naming the stage, facet and value.
 #pragma once
 
+#include "core/run_progress.h"
 #include "simulate/run_state.h"
 #include "simulate/stage.h"
 
@@ -26,7 +27,11 @@ class Pipeline {
   // The stages that make `wanted` from what `run` already holds, in order.
   std::vector<const Stage*> stagesFor(const std::vector<Product>& wanted, const RunState& run) const;
 
-  // Runs those stages; products already in `run` are not made again.
+  // Those stages' names and expected work, for the run's progress line.
+  std::vector<RunProgress::Step> plannedSteps(const std::vector<Product>& wanted, const RunState& run) const;
+
+  // Runs those stages; products already in `run` are not made again. Each is a step of
+  // run.runProgress when the caller gave one.
   void run(RunState& run, const std::vector<Product>& wanted) const;
 
  private:

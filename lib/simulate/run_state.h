@@ -3,6 +3,7 @@
 // `simulate` command, a benchmark, a study) reads the products it asked for.
 #pragma once
 
+#include "core/run_progress.h"
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "core/work_range.h"
@@ -36,6 +37,7 @@ struct RunState {
   const Scene& scene;
   WorkRange facets;  // the facets whose rows the stages compute (every facet by default)
   bool showProgress;
+  RunProgress* runProgress = nullptr;  // the whole run's line, when the caller keeps one
 
   const RayTracer* tracer = nullptr;  // the run's own (ownedTracer) or a caller's (useTracer)
   std::unique_ptr<RayTracer> ownedTracer;

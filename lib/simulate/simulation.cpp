@@ -123,6 +123,24 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
             {"voxels_checked", run.lobeError.voxelsChecked}}}};
 }
 
+// The steps of `simulate` after reading the scene, for the run's progress line: the
+// pipeline's stages and the files written, in ray equivalents (Stage::expectedWork).
+std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const RunState& run,
+                                             const SimulateOptions& options) {
+  const Scene& scene = run.scene;
+  std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
+  if (scene.store.enabled) wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError});
+  std::vector<RunProgress::Step> steps = pipeline.plannedSteps(wanted, run);
+  const double facets = double(scene.facets.size()), channels = double(scene.grid.size());
+  steps.push_back({"write facets.ply", facets * channels});
+  if (options.writePreviews && scene.previews.enabled) {
+    const double pictures = double((2 + scene.viewDirections_rad.size()) * 5 * scene.previews.channels.size());
+    steps.push_back({"write previews", pictures * 0.6 * scene.previews.size_px * scene.previews.size_px});
+  }
+  if (scene.store.enabled) steps.push_back({"write lightfield.vdb", facets * 8 * channels});
+  return steps;
+}
+
 }  // namespace
 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
@@ -151,9 +169,16 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   RunOutputFolder output(outputDirectory, {"facets.ply", "previews/", "lightfield.vdb", "report.json"}, "report.json");
   RunState run(scene, options.showProgress);
   run.stages.push_back(reading);
-  const auto timed = [&](const std::string& name, auto&& work) { run.stages.push_back(measuredStep(name, work)); };
   const Pipeline pipeline = Pipeline::standard();
+  RunProgress progress(simulateSteps(pipeline, run, options), options.showProgress);
+  run.runProgress = &progress;
+  const auto timed = [&](const std::string& name, auto&& work) {
+    progress.begin(name);
+    run.stages.push_back(measuredStep(name, work));
+    progress.end();
+  };
   pipeline.run(run, {Product::IncidentIrradiance, Product::ViewRadiance});
+  progress.clearLine();
   for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
 
   const BackgroundResult& bkg = run.background;

@@ -45,6 +45,12 @@ class Stage {
   // that the report lists apart; the pipeline adds the time, processor time and memory of
   // a stage that returns one entry.
   virtual std::vector<StageStats> run(RunState& run) const = 0;
+  // The work the stage expects, in ray equivalents, for the whole run's progress line
+  // (core/run_progress.h): the rays it may trace, and its other work counted at the cost of
+  // a traced ray (about 0.2 µs of processor time; the stages' rules are ratios measured on
+  // the default scene and a generated town). Asked before the run and again when the stage
+  // starts, when what it depends on (the planner's lists) is known. By default, one per facet.
+  virtual double expectedWork(const RunState& run) const { return double(run.scene.facets.size()); }
 };
 
 }  // namespace plenoscene

@@ -23,6 +23,7 @@ class TracerStage final : public Stage {
   std::string name() const override { return "build Embree scene"; }
   std::vector<Product> inputs() const override { return {}; }
   std::vector<Product> outputs() const override { return {Product::Tracer}; }
+  double expectedWork(const RunState& run) const override { return 3 * double(run.scene.facets.size()); }
   std::vector<StageStats> run(RunState& run) const override {
     run.ownedTracer = std::make_unique<RayTracer>(run.scene.mesh, run.scene.facets);
     run.tracer = run.ownedTracer.get();
@@ -35,6 +36,7 @@ class PlanningStage final : public Stage {
   std::string name() const override { return "effects planner"; }
   std::vector<Product> inputs() const override { return {}; }
   std::vector<Product> outputs() const override { return {Product::Plan}; }
+  double expectedWork(const RunState& run) const override { return 15 * double(run.scene.facets.size()); }
   std::vector<StageStats> run(RunState& run) const override {
     run.planner = std::make_unique<const EffectsPlanner>(run.scene);
     StageStats stats = stageRecord(name());
@@ -58,6 +60,13 @@ class DirectStage final : public Stage {
   std::string name() const override { return "direct"; }
   std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan}; }
   std::vector<Product> outputs() const override { return {Product::DirectIrradiance}; }
+  // One ray per facet, and the lit fraction's 64 to 4 096 per facet a shadow may reach
+  double expectedWork(const RunState& run) const override {
+    const double facets = double(run.scene.facets.size());
+    if (!run.scene.accuracy.areaAveragedShadowEdges) return facets;
+    const double listed = run.planner ? double(shadowRayList(run).size()) : facets;
+    return facets + 64 * listed;
+  }
   std::vector<StageStats> run(RunState& run) const override {
     StageStats stats;
     run.E_dir = emptyField(run, "E_dir");
@@ -102,6 +111,13 @@ class SkyStage final : public Stage {
   std::string name() const override { return "sky"; }
   std::vector<Product> inputs() const override { return {Product::Tracer, Product::Plan, Product::DirectIrradiance}; }
   std::vector<Product> outputs() const override { return {Product::SkyIrradiance}; }
+  // Every facet's directions; error control adds the two points of each starting stratum.
+  double expectedWork(const RunState& run) const override {
+    const double facets = double(run.scene.facets.size());
+    const double nodes = double(SkyQuadrature::make(run.scene.sky).size());
+    const double strata = 4.0 * run.scene.sky.zenithStrata * run.scene.sky.zenithStrata;
+    return facets * (nodes + (run.scene.sky.method == SkyMethod::ErrorControlled ? 2 * strata : 0));
+  }
   std::vector<StageStats> run(RunState& run) const override {
     StageStats stats;
     run.quadrature = SkyQuadrature::make(run.scene.sky);
@@ -157,6 +173,16 @@ class BackgroundStage final : public Stage {
     return {Product::Tracer, Product::Plan, Product::DirectIrradiance, Product::SkyIrradiance};
   }
   std::vector<Product> outputs() const override { return {Product::Background}; }
+  // Gathering: K rays per facet; the exact pair sum: a visibility test per pair of facets.
+  double expectedWork(const RunState& run) const override {
+    const double facets = double(run.scene.facets.size());
+    switch (run.scene.background.estimator) {
+      case BackgroundSettings::Estimator::None: return 1;
+      case BackgroundSettings::Estimator::Gathering: return facets * run.scene.background.raysPerFacet;
+      case BackgroundSettings::Estimator::Exact: return facets * facets;
+    }
+    return facets;
+  }
   std::vector<StageStats> run(RunState& run) const override {
     run.backgroundDecision = run.planner->planBackground(run.E_dir, run.E_sky);
     if (!run.backgroundDecision.compute) {
@@ -187,6 +213,7 @@ class IncidentStage final : public Stage {
     return {Product::Plan, Product::DirectIrradiance, Product::SkyIrradiance, Product::Background};
   }
   std::vector<Product> outputs() const override { return {Product::IncidentIrradiance}; }
+  double expectedWork(const RunState& run) const override { return 0.1 * double(run.scene.facets.size()); }
   std::vector<StageStats> run(RunState& run) const override {
     run.E_in = emptyField(run, "E_in");
     const SpectralField& E_bkg = run.background.E_bkg;
@@ -209,6 +236,7 @@ class OutgoingRadianceStage final : public Stage {
     return {Product::DirectIrradiance, Product::SkyIrradiance, Product::Background};
   }
   std::vector<Product> outputs() const override { return {Product::OutgoingRadiance}; }
+  double expectedWork(const RunState& run) const override { return 0.1 * double(run.scene.facets.size()); }
   std::vector<StageStats> run(RunState& run) const override {
     run.radiance = std::make_unique<const OutgoingRadiance>(run.scene, run.quadrature, run.skyVisibility, run.E_dir,
                                                             run.E_sky, run.background);
@@ -224,6 +252,9 @@ class ViewRadianceStage final : public Stage {
   std::string name() const override { return "outgoing radiance"; }
   std::vector<Product> inputs() const override { return {Product::OutgoingRadiance}; }
   std::vector<Product> outputs() const override { return {Product::ViewRadiance}; }
+  double expectedWork(const RunState& run) const override {
+    return 1.5 * double(run.scene.facets.size() * run.scene.viewDirections_rad.size() * run.scene.grid.size());
+  }
   std::vector<StageStats> run(RunState& run) const override {
     run.L_o = outgoingRadianceFieldsFor(run.scene, run.scene.viewDirections_rad);
     computeOutgoingRadiance(*run.radiance, run.scene.viewDirections_rad, run.facets, run.L_o);
@@ -237,6 +268,9 @@ class LobesStage final : public Stage {
   std::string name() const override { return "store lobes"; }
   std::vector<Product> inputs() const override { return {Product::OutgoingRadiance}; }
   std::vector<Product> outputs() const override { return {Product::Lobes}; }
+  double expectedWork(const RunState& run) const override {
+    return 15 * double(run.scene.facets.size() * run.scene.grid.size());
+  }
   std::vector<StageStats> run(RunState& run) const override {
     const StoreSettings& store = run.scene.store;
     run.basis = makeLobeBasis(store.basis, store.order);
@@ -254,6 +288,9 @@ class LobeErrorStage final : public Stage {
   std::string name() const override { return "store lobe error"; }
   std::vector<Product> inputs() const override { return {Product::OutgoingRadiance, Product::Lobes}; }
   std::vector<Product> outputs() const override { return {Product::LobeError}; }
+  double expectedWork(const RunState& run) const override {
+    return 1.5 * double(run.scene.facets.size() * run.scene.grid.size());
+  }
   std::vector<StageStats> run(RunState& run) const override {
     const std::size_t stride = std::max<std::size_t>(1, run.lobes.voxels.size() / 500);
     run.lobeError = measureLobeError(run.scene, *run.radiance, *run.basis, run.lobes, stride, 64);
