@@ -182,58 +182,97 @@ TEST_CASE("Preview colouring rule", "[colour]") {
   CHECK(previewColouring(SpectralGrid::fromList({550})) == PreviewColouring::SingleChannel);
 }
 
-TEST_CASE("Preview: an equal-energy scene is illuminant E in sRGB; sky drawn, nothing transparent", "[colour]") {
-  const TempDirectory folder;
-  const std::string path = (folder.path() / "preview.png").string();
+std::array<int, 3> rgbOf(std::uint32_t packed) {
+  return {int(packed >> 16 & 0xFF), int(packed >> 8 & 0xFF), int(packed & 0xFF)};
+}
+
+TEST_CASE("Preview: an equal-energy scene is illuminant E in sRGB; sky drawn, nothing met grey", "[colour]") {
   SpectralImage image = uniformImage(SpectralGrid::fromRange(400, 700, 10), 3, 2, 0.02f);
   image.surfaceSeen[4] = 0;  // column 1, row 1: the ray met nothing (L = 0, the mask value)
   std::fill_n(image.radiance.begin() + 4 * static_cast<std::ptrdiff_t>(image.channels()), image.channels(), 0.f);
   image.surfaceSeen[2] = 0;  // column 2, row 0: the sky, as bright as the surfaces here
-  writeImagePreviewPng(path, image);
+  const PreviewPicture picture = previewPicture(image);
 
   // Exposure maps Y to 1, so XYZ = (1, 1, 1): linear sRGB of illuminant E from the derived
   // matrix, (1.2048, 0.9483, 0.9088): red clips to 1.
   const auto m = srgbFromXyzDerived();
-  const Png png = readPng(path);
-  REQUIRE(png.width == 3);
-  REQUIRE(png.height == 2);
-  for (int row = 0; row < 2; ++row) {
-    for (int column = 0; column < 3; ++column) {
-      if (column == 1 && row == 1) {
-        CHECK(png.alpha(column, row) == 0);
-        continue;
-      }
-      CHECK(png.alpha(column, row) == 255);
-      const auto rgb = png.at(column, row);
-      for (int i = 0; i < 3; ++i) CHECK(rgb[i] == Approx(srgbByte(m[i][0] + m[i][1] + m[i][2])).margin(1));
+  REQUIRE(picture.pixels.size() == 6);
+  for (std::size_t p = 0; p < 6; ++p) {
+    if (p == 4) {
+      CHECK(picture.pixels[p] == kNothingMetColour);
+      continue;
     }
+    const auto rgb = rgbOf(picture.pixels[p]);
+    for (int i = 0; i < 3; ++i) CHECK(rgb[i] == Approx(srgbByte(m[i][0] + m[i][1] + m[i][2])).margin(1));
   }
-  CHECK(png.at(0, 0)[0] == 255);
-  CHECK(png.at(0, 0)[1] > png.at(0, 0)[2]);  // E is pinker than D65: G above B
+  CHECK(rgbOf(picture.pixels[0])[0] == 255);
+  CHECK(rgbOf(picture.pixels[0])[1] > rgbOf(picture.pixels[0])[2]);  // E is pinker than D65: G above B
+  // One grey bar whose top is the ȳ-weighted mean of a flat 0.02 spectrum: 0.02 itself.
+  REQUIRE(picture.bars.size() == 1);
+  CHECK(picture.bars[0].palette == BarPalette::Grey);
+  CHECK(picture.bars[0].hi == Approx(0.02).epsilon(1e-6));
 }
 
 TEST_CASE("Preview: false colour from the last, middle and first channels", "[colour]") {
-  const TempDirectory folder;
-  const std::string path = (folder.path() / "preview.png").string();
   SpectralImage image = uniformImage(SpectralGrid::fromList({450, 550, 650}), 2, 1, 0);
   image.radiance = {1, 2, 4, 0.5f, 1, 1};  // pixel 0, pixel 1 at 450, 550, 650 nm
-  writeImagePreviewPng(path, image);
+  const PreviewPicture picture = previewPicture(image);
   // Each channel scaled by its 99th percentile (nearest rank of two values: the larger).
-  const Png png = readPng(path);
-  CHECK(png.at(0, 0) == std::array<int, 3>{255, 255, 255});
-  CHECK(png.at(1, 0) == std::array<int, 3>{srgbByte(0.25), srgbByte(0.5), srgbByte(0.5)});
+  CHECK(rgbOf(picture.pixels[0]) == std::array<int, 3>{255, 255, 255});
+  CHECK(rgbOf(picture.pixels[1]) == std::array<int, 3>{srgbByte(0.25), srgbByte(0.5), srgbByte(0.5)});
+  // A bar per primary, each up to its channel's top: 650 nm 4, 550 nm 2, 450 nm 1.
+  REQUIRE(picture.bars.size() == 3);
+  CHECK(picture.bars[0].palette == BarPalette::Red);
+  CHECK(picture.bars[0].hi == 4);
+  CHECK(picture.bars[1].hi == 2);
+  CHECK(picture.bars[2].hi == 1);
+  CHECK_THAT(picture.bars[0].label, Catch::Contains("650"));
 }
 
 TEST_CASE("Preview: a single channel through viridis", "[colour]") {
-  const TempDirectory folder;
-  const std::string path = (folder.path() / "preview.png").string();
   SpectralImage image = uniformImage(SpectralGrid::fromList({865}), 2, 1, 0);
   image.radiance = {3, 1.5f};
-  writeImagePreviewPng(path, image);
+  const PreviewPicture picture = previewPicture(image);
   // viridis (matplotlib) published stops: t = 1 is #fde725, t = 0.5 is #21918c.
+  CHECK(rgbOf(picture.pixels[0]) == std::array<int, 3>{0xfd, 0xe7, 0x25});
+  CHECK(rgbOf(picture.pixels[1]) == std::array<int, 3>{0x21, 0x91, 0x8c});
+  REQUIRE(picture.bars.size() == 1);
+  CHECK(picture.bars[0].hi == 3);
+}
+
+TEST_CASE("Preview: the PNG is a figure with the picture magnified, its bars and its text inside", "[colour]") {
+  const TempDirectory folder;
+  const std::string path = (folder.path() / "preview.png").string();
+  SpectralImage image = uniformImage(SpectralGrid::fromList({450, 550, 650}), 40, 20, 0);
+  for (int row = 0; row < 20; ++row) {
+    for (int column = 0; column < 40; ++column) {
+      for (std::size_t c = 0; c < 3; ++c) image.at(column, row, c) = float(1 + column + 40 * row) * (c + 1);
+    }
+  }
+  image.geo = GeoReference{500000, 4000000, 0.5, 0.5, "EPSG:32631"};
+  image.metadata = {{"rays", {{"model", "orthographic"}, {"view_zenith_deg", 0}, {"view_azimuth_deg", 0}}}};
+  writeImagePreviewPng(path, image);
+  const ImagePreviewLayout layout = imagePreviewLayout(image);
+  const PreviewPicture picture = previewPicture(image);
   const Png png = readPng(path);
-  CHECK(png.at(0, 0) == std::array<int, 3>{0xfd, 0xe7, 0x25});
-  CHECK(png.at(1, 0) == std::array<int, 3>{0x21, 0x91, 0x8c});
+  REQUIRE(png.width == layout.figure.width);
+  REQUIRE(png.height == layout.figure.height);
+  CHECK(layout.magnification == 8);  // 40 px drawn at least 320 px wide
+  CHECK(layout.figure.image.width() == 320);
+  CHECK(layout.figure.bars.size() == 3);
+  const Box all{0, 0, double(png.width), double(png.height)};
+  for (const Box& bar : layout.figure.bars) CHECK(all.contains(bar));
+  // Every image pixel lands on its own magnified cell: its centre has the picture's colour.
+  // (Rows near the bottom-left and top-right corners hold the scale bar and the north arrow.)
+  const int m = layout.magnification;
+  for (int row = 5; row < 15; ++row) {
+    for (int column = 5; column < 35; ++column) {
+      const int x = int(layout.figure.image.x0) + column * m + m / 2, y = int(layout.figure.image.y0) + row * m + m / 2;
+      CAPTURE(column, row);
+      CHECK(png.at(x, y) == rgbOf(picture.pixels[std::size_t(row) * 40 + column]));
+      CHECK(png.alpha(x, y) == 255);
+    }
+  }
 }
 
 TEST_CASE("Preview: an unwritable path gives a clear error and leaves no file", "[colour]") {

@@ -222,7 +222,8 @@ TEST_CASE("Plot: a raster figure's title fits a narrow picture, its colour bar h
                             {"range 0 to 1.505" + std::string(kNoBreakSpace) + unitText("W m-2 nm-1")},
                             80,
                             60,
-                            {0, 1.505, "E_dir (" + unitText("W m-2 nm-1") + ")"}};
+                            {{0, 1.505, "E_dir (" + unitText("W m-2 nm-1") + ")"},
+                             {0, 2, "a second bar", BarPalette::Red}}};
   const RasterLayout layout = layoutRasterFigure(figure);
   CHECK(layout.title.width <= layout.width - 20);
   for (const std::string& l : layout.title.lines) CHECK(textWidth(l, layout.title.size_px) <= layout.width - 20);
@@ -232,14 +233,18 @@ TEST_CASE("Plot: a raster figure's title fits a narrow picture, its colour bar h
   drawRasterFrame(canvas, figure, layout);
   const Box all{0, 0, double(layout.width), double(layout.height)};
   CHECK(all.contains(layout.image));
-  CHECK(all.contains(layout.bar));
-  CHECK_FALSE(layout.image.intersects(layout.bar));
+  REQUIRE(layout.bars.size() == 2);
+  for (const Box& bar : layout.bars) {
+    CHECK(all.contains(bar));
+    CHECK_FALSE(layout.image.intersects(bar));
+  }
+  CHECK_FALSE(layout.bars[0].intersects(layout.bars[1]));
   for (const Box& b : canvas.textBoxes()) {
     CAPTURE(b.x0, b.y0, b.x1, b.y1);
     CHECK(all.contains(b));
     CHECK_FALSE(b.intersects(layout.image));
   }
-  CHECK(colourBarWidth(figure.bar, 300) < 200);
+  CHECK(colourBarWidth(figure.bars[0], 300) < 200);
 }
 
 TEST_CASE("Plot: a scale bar of 1, 2 or 5 × 10^k m and a north arrow stay inside the picture", "[plot]") {

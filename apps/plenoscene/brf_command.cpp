@@ -107,7 +107,7 @@ void writePolar(const std::string& path, const ReflectanceModel& m, std::size_t 
                              "0° (backscatter) to the right; red circle: the hot spot"},
                             side,
                             side,
-                            {lo, hi, "BRF (dimensionless)"}};
+                            {{lo, hi, "BRF (dimensionless)"}}};
   const RasterLayout layout = layoutRasterFigure(figure);
   Canvas canvas(layout.width, layout.height);
   const double cx = layout.image.x0 + centre, cy = layout.image.y0 + centre;

@@ -178,7 +178,7 @@ std::vector<std::string> writeAtmosphereSummary(const Atmosphere& atmosphere, co
                                fmt::format("largest value {:.4g}{}{}", Lmax, kNoBreakSpace, unit)},
                               size,
                               size,
-                              {0, Lmax > 0 ? Lmax : 1, "Ls (" + unit + ")"}};
+                              {{0, Lmax > 0 ? Lmax : 1, "Ls (" + unit + ")"}}};
     const RasterLayout layout = layoutRasterFigure(figure);
     Canvas canvas(layout.width, layout.height);
     const double x0 = layout.image.x0, y0 = layout.image.y0, cx = x0 + centre, cy = y0 + centre;

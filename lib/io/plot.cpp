@@ -1,6 +1,7 @@
 #include "io/plot.h"
 
 #include "io/colormap.h"
+#include "io/srgb.h"
 
 #include <fmt/format.h>
 
@@ -512,6 +513,18 @@ Rgb viridisColour(double t) {
   return {rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0};
 }
 
+Rgb paletteColour(BarPalette palette, double t) {
+  const double v = srgbByte(std::clamp(t, 0.0, 1.0)) / 255.0;
+  switch (palette) {
+    case BarPalette::Viridis: return viridisColour(t);
+    case BarPalette::Red: return {v, 0, 0};
+    case BarPalette::Green: return {0, v, 0};
+    case BarPalette::Blue: return {0, 0, v};
+    case BarPalette::Grey: return {v, v, v};
+  }
+  return viridisColour(t);
+}
+
 std::string unitText(const std::string& unit) {
   std::string out;
   std::size_t i = 0;
@@ -608,7 +621,8 @@ void drawColourBar(Canvas& canvas, const ColourBar& bar, const Box& area) {
   const int rows = std::max(2, static_cast<int>(std::round(strip.height())));
   for (int i = 0; i < rows; ++i) {
     const double y = strip.y0 + strip.height() * i / rows;
-    canvas.fill({strip.x0, y, strip.x1, y + strip.height() / rows + 0.5}, viridisColour(1.0 - (i + 0.5) / rows));
+    canvas.fill({strip.x0, y, strip.x1, y + strip.height() / rows + 0.5},
+                paletteColour(bar.palette, 1.0 - (i + 0.5) / rows));
   }
   canvas.frame(strip, kBlack, 1);
   const double range = bar.hi > bar.lo ? bar.hi - bar.lo : 1;
@@ -623,8 +637,13 @@ RasterLayout layoutRasterFigure(const RasterFigure& figure) {
   constexpr double pad = 10;
   RasterLayout l;
   const double barHeight = std::max<double>(figure.imageHeight, kSmallestBar);
-  const double barWidth = colourBarWidth(figure.bar, barHeight);
-  l.width = static_cast<int>(std::ceil(pad + figure.imageWidth + 2 * pad + barWidth + pad));
+  std::vector<double> barWidths;
+  double barsWidth = 0;
+  for (const ColourBar& bar : figure.bars) {
+    barWidths.push_back(colourBarWidth(bar, barHeight));
+    barsWidth += 2 * pad + barWidths.back();
+  }
+  l.width = static_cast<int>(std::ceil(pad + figure.imageWidth + barsWidth + pad));
   const double textWidth = l.width - 2 * pad;
   l.title = fitText(figure.title, kLabelText_px, textWidth, 3);
   double y = pad + l.title.height;
@@ -634,7 +653,11 @@ RasterLayout layoutRasterFigure(const RasterFigure& figure) {
   }
   y = std::ceil(y + pad);
   l.image = {pad, y, pad + figure.imageWidth, y + figure.imageHeight};
-  l.bar = {l.image.x1 + 2 * pad, y, l.image.x1 + 2 * pad + barWidth, y + barHeight};
+  double x = l.image.x1;
+  for (double w : barWidths) {
+    l.bars.push_back({x + 2 * pad, y, x + 2 * pad + w, y + barHeight});
+    x += 2 * pad + w;
+  }
   l.height = static_cast<int>(std::ceil(y + barHeight + pad));
   return l;
 }
@@ -647,7 +670,7 @@ void drawRasterFrame(Canvas& canvas, const RasterFigure& figure, const RasterLay
     canvas.text(s, pad, y + 4, Align::Start);
     y += 4 + s.height;
   }
-  drawColourBar(canvas, figure.bar, layout.bar);
+  for (std::size_t b = 0; b < figure.bars.size(); ++b) drawColourBar(canvas, figure.bars[b], layout.bars[b]);
 }
 
 double scaleBarLength_m(double most_m) {

@@ -122,31 +122,38 @@ FigureLayout drawFigure(Canvas& canvas, const Figure& figure);
 // Draws and writes it as PNG, atomically; throws std::runtime_error when it cannot.
 FigureLayout writeFigure(const std::string& path, const Figure& figure);
 
-// A vertical viridis bar from lo (bottom) to hi (top), ticks at nice numbers inside the
-// range, and its label (quantity and unit) above it.
+// The colours of a bar from its bottom (t = 0) to its top (t = 1): viridis, or black to
+// one sRGB primary or to white with t sRGB-encoded (IEC 61966-2-1), as a pixel of linear
+// value t is drawn.
+enum class BarPalette { Viridis, Red, Green, Blue, Grey };
+Rgb paletteColour(BarPalette palette, double t);  // t clamped to [0, 1]
+
+// A vertical bar from lo (bottom) to hi (top), ticks at nice numbers inside the range, and
+// its label (quantity and unit) above it.
 struct ColourBar {
   double lo = 0;
   double hi = 1;
   std::string label = {};
+  BarPalette palette = BarPalette::Viridis;
 };
 // The width the bar, its tick labels and its label need when drawn `height` pixels tall.
 double colourBarWidth(const ColourBar& bar, double height);
 void drawColourBar(Canvas& canvas, const ColourBar& bar, const Box& area);
 
 // A picture of imageWidth × imageHeight pixels under a title and subtitle lines, with its
-// colour bar at the right.
+// colour bars side by side at the right.
 struct RasterFigure {
   std::string title = {};
   std::vector<std::string> subtitles = {};
   int imageWidth = 0;
   int imageHeight = 0;
-  ColourBar bar = {};
+  std::vector<ColourBar> bars = {};
 };
 struct RasterLayout {
   int width = 0;
   int height = 0;
-  Box image;  // where the picture's pixels go
-  Box bar;
+  Box image;              // where the picture's pixels go
+  std::vector<Box> bars;  // one per colour bar
   TextLayout title;
   std::vector<TextLayout> subtitles;
 };

@@ -123,7 +123,7 @@ void writeFacetPreview(const std::string& path, const FacetImage& image, const S
                             {fmt::format("range {:.4g} to {:.4g}{}{}", scale.lo, scale.hi, kNoBreakSpace, unit)},
                             image.width,
                             image.height,
-                            {scale.lo, scale.hi, fmt::format("{} ({})", field.name, unit)}};
+                            {{scale.lo, scale.hi, fmt::format("{} ({})", field.name, unit)}}};
   const RasterLayout layout = layoutRasterFigure(figure);
   constexpr std::uint32_t kBackground = 0xFF000000u;  // left white
   std::vector<std::uint32_t> pixels(image.facetOfPixel.size(), kBackground);
