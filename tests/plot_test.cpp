@@ -223,7 +223,8 @@ TEST_CASE("Plot: a raster figure's title fits a narrow picture, its colour bar h
                             80,
                             60,
                             {{0, 1.505, "E_dir (" + unitText("W m-2 nm-1") + ")"},
-                             {0, 2, "a second bar", BarPalette::Red}}};
+                             {0, 2, "a second bar", BarPalette::Red},
+                             {1.5e-4, 0.0177, "a log bar", BarPalette::Viridis, AxisScale::Log}}};
   const RasterLayout layout = layoutRasterFigure(figure);
   CHECK(layout.title.width <= layout.width - 20);
   for (const std::string& l : layout.title.lines) CHECK(textWidth(l, layout.title.size_px) <= layout.width - 20);
@@ -233,12 +234,13 @@ TEST_CASE("Plot: a raster figure's title fits a narrow picture, its colour bar h
   drawRasterFrame(canvas, figure, layout);
   const Box all{0, 0, double(layout.width), double(layout.height)};
   CHECK(all.contains(layout.image));
-  REQUIRE(layout.bars.size() == 2);
+  REQUIRE(layout.bars.size() == 3);
   for (const Box& bar : layout.bars) {
     CHECK(all.contains(bar));
     CHECK_FALSE(layout.image.intersects(bar));
   }
   CHECK_FALSE(layout.bars[0].intersects(layout.bars[1]));
+  CHECK_FALSE(layout.bars[1].intersects(layout.bars[2]));
   for (const Box& b : canvas.textBoxes()) {
     CAPTURE(b.x0, b.y0, b.x1, b.y1);
     CHECK(all.contains(b));

@@ -482,8 +482,29 @@ void drawPanel(Canvas& canvas, const PlotPanel& panel, const Box& cell, std::siz
   }
 }
 
+// Ticks at the powers of ten of a logarithmic bar, minor ticks at their multiples.
+AxisTicks logBarTicks(const ColourBar& bar, double length) {
+  AxisTicks a;
+  a.scale = AxisScale::Log;
+  a.lo = std::log10(bar.lo), a.hi = std::log10(bar.hi);
+  for (int k = static_cast<int>(std::floor(a.lo)); k <= static_cast<int>(std::ceil(a.hi)); ++k) {
+    const double decade = std::pow(10.0, k);
+    if (k >= a.lo - 1e-9 && k <= a.hi + 1e-9) a.major.push_back(decade), a.exponents.push_back(k);
+    for (int m = 2; m <= 9; ++m) {
+      if (m * decade > bar.lo && m * decade < bar.hi) a.minor.push_back(m * decade);
+    }
+  }
+  const double needed = 1.5 * Canvas::powerOfTenHeight(kTickText_px);
+  const double span = std::max(1.0, a.hi - a.lo);
+  int stride = 1;
+  while (length * stride / span < needed && stride < span) ++stride;
+  for (int k : a.exponents) a.labelled.push_back((k - a.exponents.front()) % stride == 0);
+  return a;
+}
+
 // Colour-bar ticks for a bar `length` pixels long.
 AxisTicks barTicks(const ColourBar& bar, double length) {
+  if (bar.scale == AxisScale::Log && bar.lo > 0 && bar.hi > bar.lo) return logBarTicks(bar, length);
   AxisTicks a;
   const int maxTicks = std::clamp(static_cast<int>(length / 45), 2, 8);
   const LinearTicks t = niceTicksWithin(bar.lo, bar.hi, maxTicks);
@@ -513,7 +534,7 @@ Rgb viridisColour(double t) {
   return {rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0};
 }
 
-Rgb paletteColour(BarPalette palette, double t) {
+Rgb barColour(BarPalette palette, double t) {
   const double v = srgbByte(std::clamp(t, 0.0, 1.0)) / 255.0;
   switch (palette) {
     case BarPalette::Viridis: return viridisColour(t);
@@ -622,15 +643,32 @@ void drawColourBar(Canvas& canvas, const ColourBar& bar, const Box& area) {
   for (int i = 0; i < rows; ++i) {
     const double y = strip.y0 + strip.height() * i / rows;
     canvas.fill({strip.x0, y, strip.x1, y + strip.height() / rows + 0.5},
-                paletteColour(bar.palette, 1.0 - (i + 0.5) / rows));
+                barColour(bar.palette, 1.0 - (i + 0.5) / rows));
   }
   canvas.frame(strip, kBlack, 1);
-  const double range = bar.hi > bar.lo ? bar.hi - bar.lo : 1;
-  for (std::size_t i = 0; i < ticks.major.size(); ++i) {
-    const double y = strip.y1 - (ticks.major[i] - bar.lo) / range * strip.height();
-    canvas.line(strip.x1, y, strip.x1 + kTick, y, kBlack, 1);
-    canvas.text(fitText(ticks.labels[i], kTickText_px, 1e9), strip.x1 + kTick + 3, y - 0.5 * lineHeight, Align::Start);
+  for (double v : ticks.minor) {
+    const double y = strip.y1 - bar.position(v) * strip.height();
+    canvas.line(strip.x1, y, strip.x1 + kMinorTick, y, kBlack, 1);
   }
+  for (std::size_t i = 0; i < ticks.major.size(); ++i) {
+    const double y = strip.y1 - bar.position(ticks.major[i]) * strip.height();
+    canvas.line(strip.x1, y, strip.x1 + kTick, y, kBlack, 1);
+    if (!ticks.labelled[i]) continue;
+    if (ticks.scale == AxisScale::Log) {
+      const double h = Canvas::powerOfTenHeight(kTickText_px);
+      canvas.powerOfTen(ticks.exponents[i], kTickText_px, strip.x1 + kTick + 3, y - 0.5 * h, Align::Start);
+    } else {
+      canvas.text(fitText(ticks.labels[i], kTickText_px, 1e9), strip.x1 + kTick + 3, y - 0.5 * lineHeight,
+                  Align::Start);
+    }
+  }
+}
+
+double ColourBar::position(double value) const {
+  if (scale == AxisScale::Log && lo > 0 && hi > lo) {
+    return value > 0 ? std::clamp(std::log10(value / lo) / std::log10(hi / lo), 0.0, 1.0) : 0.0;
+  }
+  return hi > lo ? std::clamp((value - lo) / (hi - lo), 0.0, 1.0) : 0.0;
 }
 
 RasterLayout layoutRasterFigure(const RasterFigure& figure) {

@@ -126,15 +126,20 @@ FigureLayout writeFigure(const std::string& path, const Figure& figure);
 // one sRGB primary or to white with t sRGB-encoded (IEC 61966-2-1), as a pixel of linear
 // value t is drawn.
 enum class BarPalette { Viridis, Red, Green, Blue, Grey };
-Rgb paletteColour(BarPalette palette, double t);  // t clamped to [0, 1]
+Rgb barColour(BarPalette palette, double t);  // t clamped to [0, 1]
 
-// A vertical bar from lo (bottom) to hi (top), ticks at nice numbers inside the range, and
-// its label (quantity and unit) above it.
+// A vertical bar from lo (bottom) to hi (top), linear with ticks at nice numbers inside the
+// range, or logarithmic (0 < lo < hi) with ticks at the powers of ten inside it; its label
+// (quantity and unit) above it.
 struct ColourBar {
   double lo = 0;
   double hi = 1;
   std::string label = {};
   BarPalette palette = BarPalette::Viridis;
+  AxisScale scale = AxisScale::Linear;
+
+  // Where `value` sits on the bar, 0 at the bottom to 1 at the top, clamped: the t of its colour.
+  double position(double value) const;
 };
 // The width the bar, its tick labels and its label need when drawn `height` pixels tall.
 double colourBarWidth(const ColourBar& bar, double height);

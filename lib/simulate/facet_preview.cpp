@@ -82,20 +82,52 @@ FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const Pre
   return image;
 }
 
-ColourScale colourScaleOf(const SpectralField& field, const std::vector<std::size_t>& channels,
+namespace {
+
+constexpr double kSkewedMedian = 0.1;  // median of the positive values below this share of the largest: log
+constexpr double kLogFloorPercentile = 0.01;
+constexpr double kLogFloorShare = 1e-4;  // of the largest: the log scale's lowest bottom
+
+// The value of rank ⌈q·n⌉ (nearest rank) of `values`, reordered.
+double percentileOf(std::vector<double>& values, double q) {
+  const auto rank = static_cast<std::ptrdiff_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
+  const auto at = values.begin() + std::clamp<std::ptrdiff_t>(rank, 0, std::ptrdiff_t(values.size()) - 1);
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
+}  // namespace
+
+ColourScale colourScaleOf(const std::vector<const SpectralField*>& fields, const std::vector<std::size_t>& channels,
                           const FacetTable& facets) {
   double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t f = 0; f < field.facetCount; ++f) {
-    if (!facets.valid[f]) continue;
-    for (std::size_t c : channels) {
-      lo = std::min(lo, double(field.at(f, c)));
-      hi = std::max(hi, double(field.at(f, c)));
+  std::vector<double> positive;
+  for (const SpectralField* field : fields) {
+    for (std::size_t f = 0; f < field->facetCount; ++f) {
+      if (!facets.valid[f]) continue;
+      for (std::size_t c : channels) {
+        const double v = field->at(f, c);
+        lo = std::min(lo, v), hi = std::max(hi, v);
+        if (v > 0) positive.push_back(v);
+      }
     }
   }
   if (!(lo <= hi)) return {0, 1};
   if (lo >= 0) lo = 0;
-  if (hi <= lo) hi = lo + 1;
-  return {lo, hi};
+  if (hi <= lo) return {lo, lo + 1};
+  if (lo < 0 || positive.empty() || percentileOf(positive, 0.5) >= kSkewedMedian * hi) return {lo, hi};
+  const double floor = std::max(percentileOf(positive, kLogFloorPercentile), kLogFloorShare * hi);
+  return {floor, hi, AxisScale::Log};
+}
+
+PictureRange pictureRangeOf(const SpectralField& field, std::size_t channel, const FacetTable& facets) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t f = 0; f < field.facetCount; ++f) {
+    if (!facets.valid[f]) continue;
+    lo = std::min(lo, double(field.at(f, channel)));
+    hi = std::max(hi, double(field.at(f, channel)));
+  }
+  return lo <= hi ? PictureRange{lo, hi} : PictureRange{};
 }
 
 namespace {
@@ -117,20 +149,27 @@ Box drawnBox(const FacetImage& image, const Box& picture) {
 }  // namespace
 
 void writeFacetPreview(const std::string& path, const FacetImage& image, const SpectralField& field,
-                       std::size_t channel, const ColourScale& scale, const std::string& title) {
+                       std::size_t channel, const PictureScale& picture, const std::string& title) {
   const std::string unit = unitText(field.unit);
+  const ColourScale& scale = picture.shared;
+  const PictureRange& own = picture.own;
+  const ColourBar bar{scale.lo, scale.hi, fmt::format("{} ({})", field.name, unit), BarPalette::Viridis, scale.scale};
   const RasterFigure figure{title,
-                            {fmt::format("range {:.4g} to {:.4g}{}{}", scale.lo, scale.hi, kNoBreakSpace, unit)},
+                            {fmt::format("colour scale {} {:.4g} to {:.4g}{}{}, shared by {}",
+                                         scale.scale == AxisScale::Log ? "logarithmic" : "linear", scale.lo, scale.hi,
+                                         kNoBreakSpace, unit, picture.sharedBy),
+                             fmt::format("this picture's facets: {:.4g} to {:.4g}{}{}", own.lo, own.hi, kNoBreakSpace,
+                                         unit)},
                             image.width,
                             image.height,
-                            {{scale.lo, scale.hi, fmt::format("{} ({})", field.name, unit)}}};
+                            {bar}};
   const RasterLayout layout = layoutRasterFigure(figure);
   constexpr std::uint32_t kBackground = 0xFF000000u;  // left white
   std::vector<std::uint32_t> pixels(image.facetOfPixel.size(), kBackground);
   for (std::size_t p = 0; p < pixels.size(); ++p) {
     const std::int64_t f = image.facetOfPixel[p];
     if (f < 0) continue;
-    const auto rgb = viridis((field.at(std::size_t(f), channel) - scale.lo) / (scale.hi - scale.lo));
+    const auto rgb = viridis(bar.position(field.at(std::size_t(f), channel)));
     pixels[p] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
   }
   Canvas canvas(layout.width, layout.height);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/spectral_field.h"
+#include "io/plot.h"
 #include "scene/scene.h"
 #include "trace/ray_tracer.h"
 
@@ -36,17 +37,37 @@ struct FacetImage {
 
 FacetImage castFacetImage(const Scene& scene, const RayTracer& tracer, const PreviewCamera& camera, int longSide_px);
 
+// The colour scale of one quantity's pictures, shared by every wavelength and view shown.
+// Linear from min to max over the valid facets (from 0 when no value is negative), unless
+// the values are non-negative and so skewed that a linear scale would draw most facets in its
+// darkest tenth: when the median of the positive values is below a tenth of the largest,
+// the scale is logarithmic, from the 1st percentile of the positive values (at least
+// 10⁻⁴ of the largest) to the largest; smaller values take the bottom colour.
 struct ColourScale {
   double lo = 0;
   double hi = 1;
+  AxisScale scale = AxisScale::Linear;
 };
 
-// The range of `field` over the given channels and valid facets, with lo = 0 when all
-// values are non-negative (irradiance), so that pictures of one component compare.
-ColourScale colourScaleOf(const SpectralField& field, const std::vector<std::size_t>& channels,
+ColourScale colourScaleOf(const std::vector<const SpectralField*>& fields, const std::vector<std::size_t>& channels,
                           const FacetTable& facets);
 
+// What one picture shows: its field's own range at its channel, against the shared scale.
+struct PictureRange {
+  double lo = 0;
+  double hi = 0;
+};
+PictureRange pictureRangeOf(const SpectralField& field, std::size_t channel, const FacetTable& facets);
+
+// A picture's scale as its subtitle states it: the shared one, what shares it (e.g.
+// "450nm, 550nm, 650nm"), and the picture's own range.
+struct PictureScale {
+  ColourScale shared;
+  std::string sharedBy;
+  PictureRange own;
+};
+
 void writeFacetPreview(const std::string& path, const FacetImage& image, const SpectralField& field,
-                       std::size_t channel, const ColourScale& scale, const std::string& title);
+                       std::size_t channel, const PictureScale& scale, const std::string& title);
 
 }  // namespace plenoscene

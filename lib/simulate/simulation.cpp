@@ -44,13 +44,19 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
                                        const std::string& folder) {
   std::filesystem::create_directories(folder);
   // Fields of one name (e.g. L_o toward every view direction) share one colour scale.
-  std::map<std::string, ColourScale> scales;
+  std::map<std::string, std::vector<const SpectralField*>> byName;
   for (const PreviewSet& set : sets) {
     for (const SpectralField* field : set.fields) {
-      const ColourScale s = colourScaleOf(*field, scene.previews.channels, scene.facets);
-      auto [it, inserted] = scales.emplace(field->name, s);
-      if (!inserted) it->second = {std::min(it->second.lo, s.lo), std::max(it->second.hi, s.hi)};
+      auto& named = byName[field->name];
+      if (std::find(named.begin(), named.end(), field) == named.end()) named.push_back(field);
     }
+  }
+  std::string wavelengths;
+  for (std::size_t c : scene.previews.channels) wavelengths += (wavelengths.empty() ? "" : ", ") + scene.grid.label(c);
+  std::map<std::string, PictureScale> scales;
+  for (const auto& [name, fields] : byName) {
+    const std::string views = fields.size() > 1 ? fmt::format(" and {} view directions", fields.size()) : "";
+    scales[name] = {colourScaleOf(fields, scene.previews.channels, scene.facets), wavelengths + views, {}};
   }
   struct Picture {
     std::size_t image;
@@ -76,7 +82,9 @@ std::vector<std::string> writePreviews(const Scene& scene, const RayTracer& trac
     const FacetImage& image = images[p.image];
     const std::string title = fmt::format("{}{} at {} — {} — {}", p.field->name, p.field->qualifier,
                                           scene.grid.label(p.channel), image.camera.title, scene.name);
-    writeFacetPreview(folder + "/" + p.name, image, *p.field, p.channel, scales.at(p.field->name), title);
+    PictureScale scale = scales.at(p.field->name);
+    scale.own = pictureRangeOf(*p.field, p.channel, scene.facets);
+    writeFacetPreview(folder + "/" + p.name, image, *p.field, p.channel, scale, title);
   });
   std::vector<std::string> written;
   for (const Picture& p : pictures) written.push_back("previews/" + p.name);
