@@ -19,7 +19,7 @@ Progress::Progress(std::string stage, std::uint64_t total, bool enabled)
 Progress::~Progress() {
   if (printed_) {
     const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-    fmt::print(stderr, "\r[{}] 100% ({:.1f} s)   \n", stage_, seconds);
+    fmt::print(stderr, "\r{:<79}\n", fmt::format("[{}] 100% ({:.1f} s)", stage_, seconds));
   }
 }
 
@@ -34,7 +34,10 @@ void Progress::add(std::uint64_t done) {
   if (run_) return run_->stepFraction(fraction);
   std::lock_guard<std::mutex> lock(printing_);
   printed_ = true;
-  fmt::print(stderr, "\r[{}] {:3.0f}%", stage_, 100 * fraction);
+  const double secondsLeft = fraction > 0 ? elapsed * 1e-9 * (1 - fraction) / fraction : -1;
+  const std::string line =
+      fmt::format("[{}] {:3.0f}%{}", stage_, 100 * fraction, RunProgress::timeLeft(fraction, secondsLeft));
+  fmt::print(stderr, "\r{:<79}", line);  // padded over the longer line before it
   std::fflush(stderr);
 }
 

@@ -1,6 +1,6 @@
 // Progress of a long stage on stderr: silent for the first two seconds, then a line at
-// most every half second. Made while a step of a RunProgress runs, it forwards its share to
-// that run's one line instead (core/run_progress.h). add() may be called from many threads.
+// most every half second with the time left at its pace so far. Made while a step of a RunProgress runs, it forwards
+// its share to that run's one line instead (core/run_progress.h). add() may be called from many threads.
 #pragma once
 
 #include <atomic>

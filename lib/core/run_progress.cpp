@@ -91,11 +91,15 @@ void RunProgress::stepFraction(double fraction) {
   print();
 }
 
+std::string RunProgress::timeLeft(double fraction, double secondsLeft) {
+  if (!(fraction > 0.01) || !(secondsLeft >= 0)) return "";
+  if (secondsLeft < 90) return fmt::format(", about {:.0f} s left", secondsLeft);
+  if (secondsLeft < 5400) return fmt::format(", about {:.0f} min left", secondsLeft / 60);
+  return fmt::format(", about {:.1f} h left", secondsLeft / 3600);
+}
+
 std::string RunProgress::summary(double runFraction, double secondsLeft) {
-  if (!(runFraction > 0.01) || !(secondsLeft >= 0)) return fmt::format("run {:.0f}%", 100 * std::max(0.0, runFraction));
-  if (secondsLeft < 90) return fmt::format("run {:.0f}%, about {:.0f} s left", 100 * runFraction, secondsLeft);
-  if (secondsLeft < 5400) return fmt::format("run {:.0f}%, about {:.0f} min left", 100 * runFraction, secondsLeft / 60);
-  return fmt::format("run {:.0f}%, about {:.1f} h left", 100 * runFraction, secondsLeft / 3600);
+  return fmt::format("run {:.0f}%", 100 * std::clamp(runFraction, 0.0, 1.0)) + timeLeft(runFraction, secondsLeft);
 }
 
 void RunProgress::print() {

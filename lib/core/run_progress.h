@@ -52,6 +52,8 @@ class RunProgress {
 
   // "run 42%, about 12 s left".
   static std::string summary(double runFraction, double secondsLeft);
+  // ", about 12 s left" (or min, h); empty when `fraction` done is too small for a pace.
+  static std::string timeLeft(double fraction, double secondsLeft);
 
  private:
   using Clock = std::chrono::steady_clock;
