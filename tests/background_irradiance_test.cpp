@@ -174,7 +174,7 @@ TEST_CASE("the exact pair sum is reciprocal: s_i F_ij = s_j F_ji", "[background]
   std::map<std::pair<std::uint32_t, std::uint32_t>, float> weight;
   for (std::size_t t = 0; t < matrix.rows(); ++t) {
     for (auto e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e)
-      weight[{std::uint32_t(t), matrix.source[e]}] = matrix.weightOf(e);
+      weight[{std::uint32_t(t), matrix.source[e]}] = matrix.weightOf(t, e);
   }
   std::size_t far = 0;
   double near_ts = 0, near_st = 0;

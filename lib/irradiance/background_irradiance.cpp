@@ -5,7 +5,10 @@
 #include "core/units.h"
 #include "irradiance/bounce_bounds.h"
 #include "irradiance/exact_transport.h"
+#include "irradiance/gathering_refinement.h"
 #include "irradiance/gathering_transport.h"
+
+#include <fmt/format.h>
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -17,14 +20,21 @@
 namespace plenoscene {
 namespace {
 
-
-TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, StageStats& stats, bool showProgress,
-                               const RayFilter* gatheringRays) {
+TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
+                               const SpectralField& E_sky, StageStats& stats, bool showProgress,
+                               const RayFilter* gatheringRays, GatheringErrorSummary& summary) {
   const BackgroundSettings& b = scene.background;
   if (b.estimator == BackgroundSettings::Estimator::Exact) {
     return buildExactTransport(scene, tracer, b.nearFieldRatio, stats, showProgress);
   }
-  return buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, gatheringRays);
+  TransportMatrix matrix =
+      buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, gatheringRays);
+  if (!b.errorControlledRays) return matrix;
+  stats.method = fmt::format(
+      "{} to {} cosine-weighted Fibonacci-lattice rays per facet, more where the "
+      "estimated error exceeds {:.3g}",
+      b.raysPerFacet, b.maxRaysPerFacet, scene.accuracy.componentShare());
+  return refineGathering(scene, tracer, std::move(matrix), E_dir, E_sky, gatheringRays, stats, summary);
 }
 
 // Largest share of a bounce (sun + sky parts) in any facet's total irradiance, over
@@ -116,7 +126,7 @@ class SourceRadiance {
 void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
                   SpectralField* stderr_out, WorkRange targets) {
   const std::size_t channels = scene.grid.size();
-  const bool withError = stderr_out && matrix.samplesPerRow > 1;
+  const bool withError = stderr_out && !matrix.raysOfRow.empty();
   const SourceRadiance radiance(scene, terms);
   const WorkRange rows = targets.clippedTo(matrix.rows());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(rows.begin, rows.end, 64), [&](const auto& range) {
@@ -126,9 +136,10 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
       for (const BounceTerm& term : terms) std::fill_n(term.E_out->row(t), channels, 0.f);
       std::fill(sum.begin(), sum.end(), 0.0);
       std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0);
+      const double K = withError ? matrix.raysOfRow[t] : 0;
       for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
         const std::uint32_t s = matrix.source[e];
-        const float w = matrix.weightOf(e);
+        const float w = matrix.weightOf(t, e);
         std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
           const float* L = radiance(k, s, t, scratch.data());
@@ -140,20 +151,18 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
         }
         if (withError) {
           for (std::size_t c = 0; c < channels; ++c) {
-            const double x = double(w) * matrix.samplesPerRow * sampleSum[c];  // one sample of the estimator
+            const double x = double(w) * K * sampleSum[c];  // one sample of the estimator
             sum[c] += x;
             sumOfSquares[c] += x * x;
           }
         }
       }
-      if (withError) {
-        const double K = matrix.samplesPerRow;  // rays that missed are samples of value 0
-        float* out = stderr_out->row(t);
-        for (std::size_t c = 0; c < channels; ++c) {
-          const double mean = sum[c] / K;
-          const double variance = std::max(0.0, sumOfSquares[c] / K - mean * mean) * K / (K - 1);
-          out[c] = static_cast<float>(std::sqrt(variance / K));
-        }
+      if (!withError || K < 2) continue;
+      float* out = stderr_out->row(t);  // rays that hit nothing are samples of value 0
+      for (std::size_t c = 0; c < channels; ++c) {
+        const double mean = sum[c] / K;
+        const double variance = std::max(0.0, sumOfSquares[c] / K - mean * mean) * K / (K - 1);
+        out[c] = static_cast<float>(std::sqrt(variance / K));
       }
     }
   });
@@ -181,7 +190,8 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
 
   r.stages.emplace_back();
   const double transportCpu0 = processCpuSeconds();
-  TransportMatrix matrix = buildTransport(scene, tracer, r.stages.back(), showProgress, gatheringRays);
+  TransportMatrix matrix =
+      buildTransport(scene, tracer, E_dir, E_sky, r.stages.back(), showProgress, gatheringRays, r.gatheringError);
   r.stages.back().cpuSeconds = processCpuSeconds() - transportCpu0;
   r.stages.back().residentMiB = residentMemory_MiB();
   r.matrixEntries = matrix.entries();
@@ -230,6 +240,10 @@ BackgroundResult computeBackgroundIrradiance(const Scene& scene, const RayTracer
   r.E_bkg = r.E_bkg_sun;
   r.E_bkg.name = "E_bkg";
   addInto(r.E_bkg, r.E_bkg_sky);
+  if (settings.estimator == BackgroundSettings::Estimator::Gathering) {
+    summariseGatheringError(scene, matrix, relativeGatheringError(scene, r.E_bkg_stderr, E_dir, E_sky, r.E_bkg),
+                            r.gatheringError);
+  }
   StageStats bounces;
   bounces.name = "background bounces";
   bounces.method = settings.bounces > 0

@@ -9,6 +9,7 @@
 #include "core/spectral_field.h"
 #include "core/stage_stats.h"
 #include "core/work_range.h"
+#include "irradiance/gathering_refinement.h"
 #include "irradiance/transport_matrix.h"
 #include "scene/scene.h"
 #include "trace/ray_filter.h"
@@ -20,7 +21,8 @@ struct BackgroundResult {
   SpectralField E_bkg_sun;     // sun via background, all bounces
   SpectralField E_bkg_sky;     // sky via background, all bounces
   SpectralField E_bkg;         // (12): their sum
-  SpectralField E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant); zero for exact
+  SpectralField E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant), from its replicates; zero for exact
+  GatheringErrorSummary gatheringError;  // gathering: the estimate (2 E_bkg_stderr) against the tolerance
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in
   double residualBound = 0;    // the most further bounces could add to any facet, W m-2 nm-1

@@ -77,7 +77,7 @@ void BounceBounds::rowSums(const std::vector<double>& F, const SpectralField* X,
       for (std::uint64_t e = matrix_.rowStart[t]; e < matrix_.rowStart[t + 1]; ++e) {
         const std::uint32_t s = matrix_.source[e];
         const double* a = F.data() + scene_.facets.material[s] * channels_;
-        for (std::size_t c = 0; c < channels_; ++c) sum[c] += matrix_.weightOf(e) * a[c] * (X ? X->at(s, c) : 1.f);
+        for (std::size_t c = 0; c < channels_; ++c) sum[c] += matrix_.weightOf(t, e) * a[c] * (X ? X->at(s, c) : 1.f);
       }
       // Rounded up, so that float storage never lowers a bound.
       for (std::size_t c = 0; c < channels_; ++c) {

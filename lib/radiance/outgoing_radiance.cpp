@@ -14,7 +14,6 @@
 namespace plenoscene {
 namespace {
 
-
 std::atomic<std::uint64_t> instances{0};
 
 }  // namespace
@@ -191,7 +190,7 @@ void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFr
                                         arriving.data());
     sourceModel.radianceFromDiffuse(diffuse_.row(s), toTarget_s, part.data());
     double* c_k = terms.touch(quadrature_.nearestNode(in), channels);
-    const double w = weight * m.weightOf(e);
+    const double w = weight * m.weightOf(t, e);
     for (std::size_t c = 0; c < channels; ++c) c_k[c] += w * (arriving[c] + part[c]);
   }
 }

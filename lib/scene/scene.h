@@ -60,11 +60,13 @@ struct AccuracySettings {
 struct BackgroundSettings {
   enum class Estimator { None, Gathering, Exact };
   Estimator estimator = Estimator::Gathering;
-  int raysPerFacet = 256;      // gathering K
-  double nearFieldRatio = 30;  // exact: contour form factor for r < ratio · √s (point form error ~ 0.1/ratio²)
-  int bounces = 0;             // 0: as effects.further_bounces decides (auto: until the bound on the rest < tolerance)
-  int maxBounces = 50;         // auto mode stops here at the latest
-  double tolerance = 1e-3;     // of the bounce decision, relative to each facet's E_in; default: effects tolerance
+  int raysPerFacet = 64;            // gathering K: fixed, or the start of error control
+  bool errorControlledRays = true;  // gathering: more rays where the error exceeds the share (no "rays" key)
+  int maxRaysPerFacet = 1024;       // error control's limit
+  double nearFieldRatio = 30;       // exact: contour form factor for r < ratio · √s (point form error ~ 0.1/ratio²)
+  int bounces = 0;          // 0: as effects.further_bounces decides (auto: until the bound on the rest < tolerance)
+  int maxBounces = 50;      // auto mode stops here at the latest
+  double tolerance = 1e-3;  // of the bounce decision, relative to each facet's E_in; default: effects tolerance
   bool skyViaBackground = true;  // false: never propagate the sky part of (6) (= effects sky_via_background off)
   std::uint64_t seed = 1;
 };

@@ -157,7 +157,14 @@ BackgroundSettings readBackgroundSettings(const JsonReader& b, double defaultTol
   BackgroundSettings settings;
   settings.tolerance = defaultTolerance;
   settings.estimator = backgroundEstimators().get(b, "estimator", "gathering");
+  // "rays" fixes K; without it, error control starts at 64 and stops at "max_rays".
+  if (b.has("rays") && b.has("max_rays")) {
+    b.fail("max_rays", "no \"max_rays\" beside \"rays\" (\"rays\" fixes K; \"max_rays\" bounds error control)");
+  }
+  settings.errorControlledRays = !b.has("rays");
   settings.raysPerFacet = static_cast<int>(b.integer("rays", 1, 1'000'000, settings.raysPerFacet));
+  settings.maxRaysPerFacet =
+      static_cast<int>(b.integer("max_rays", settings.raysPerFacet, 1'000'000, settings.maxRaysPerFacet));
   settings.nearFieldRatio = b.numberInRange("near_field_ratio", 0, 1e6, settings.nearFieldRatio);
   if (b.has("bounces")) {
     const bool isAuto = b.isString("bounces") && b.string("bounces") == "auto";

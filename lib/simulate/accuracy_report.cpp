@@ -45,6 +45,30 @@ nlohmann::json directAccuracy(const RunState& run) {
           {"facets_above_tolerance", e.aboveTolerance}};
 }
 
+nlohmann::json backgroundAccuracy(const RunState& run) {
+  const BackgroundSettings& b = run.scene.background;
+  if (b.estimator != BackgroundSettings::Estimator::Gathering || run.background.transport.rows() == 0) {
+    return {{"error_control", false},
+            {"reason", b.estimator == BackgroundSettings::Estimator::Exact ? "the exact pair sum has no sampling error"
+                                                                           : "no background gathered"}};
+  }
+  const GatheringErrorSummary& e = run.background.gatheringError;
+  const StageStats* stage = stageNamed(run, "background transport (gathering)");
+  return {{"error_control", b.errorControlledRays},
+          {"reason", b.errorControlledRays ? "rays per facet from the estimate" : "accuracy.background.rays fixes K"},
+          {"tolerance", e.share},
+          {"estimate", "2 E_bkg_stderr: two standard errors of the first bounce, rays taken as independent samples"},
+          {"largest_estimated_error", e.largest},
+          {"rms_estimated_error", e.rms},
+          {"share_of_facets_above_tolerance", e.facets ? double(e.aboveTolerance) / e.facets : 0.0},
+          {"facets_above_tolerance", e.shortFacets},
+          {"mean_rays_per_facet", e.meanRays},
+          {"most_rays_per_facet", e.mostRays},
+          {"rounds_of_tracing_again", e.rounds},
+          {"rays", stage ? stage->rays : 0},
+          {"seconds", stage ? stage->seconds : 0.0}};
+}
+
 }  // namespace
 
 nlohmann::json accuracyReport(const RunState& run) {
@@ -53,7 +77,8 @@ nlohmann::json accuracyReport(const RunState& run) {
            "each facet's error relative to max(E_in, 5 % of an open horizontal facet's E_in), "
            "components in quadrature, each effect a share tolerance/sqrt(3)"},
           {"direct", directAccuracy(run)},
-          {"sky", skyAccuracy(run)}};
+          {"sky", skyAccuracy(run)},
+          {"background", backgroundAccuracy(run)}};
 }
 
 }  // namespace plenoscene

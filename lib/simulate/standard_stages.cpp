@@ -197,12 +197,30 @@ class BackgroundStage final : public Stage {
     // Gathering estimates E_bkg from K rays: it may exceed the bound by its noise.
     requireWithinBound(name(), run.background.E_bkg, run.background.E_bkg_stderr, run.backgroundDecision.bound, 6,
                        run.facets);
+    warnIfShort(run);
     std::vector<StageStats> parts = run.background.stages;
+    if (!parts.empty() && run.scene.background.estimator == BackgroundSettings::Estimator::Gathering) {
+      parts.front().errorEstimate = run.background.gatheringError.largest;
+      parts.front().errorMeaning = "largest 2 E_bkg_stderr relative to max(E_in, 5 % of open E_in)";
+    }
     if (!parts.empty() && run.background.bounces > 0) {
       parts.back().errorEstimate = run.background.furtherBouncesBound.relative;
       parts.back().errorMeaning = "bound on the bounces not computed, relative to E_in";
     }
     return parts;
+  }
+
+ private:
+  static void warnIfShort(RunState& run) {
+    const GatheringErrorSummary& e = run.background.gatheringError;
+    if (!run.scene.background.errorControlledRays || e.aboveTolerance == 0) return;
+    std::string facets;
+    for (std::uint32_t f : e.shortFacets) facets += (facets.empty() ? "" : ", ") + std::to_string(f);
+    run.warnings.push_back(fmt::format(
+        "background: {} of {} facets stay above the tolerance {:g} at {} rays (largest estimated error {:.3g}); "
+        "facets {}{}; raise accuracy.background.max_rays or the tolerance",
+        e.aboveTolerance, e.facets, e.share, run.scene.background.maxRaysPerFacet, e.largest, facets,
+        e.aboveTolerance > e.shortFacets.size() ? ", ..." : ""));
   }
 };
 

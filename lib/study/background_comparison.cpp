@@ -2,6 +2,7 @@
 
 #include "core/wall_clock.h"
 #include "irradiance/exact_transport.h"
+#include "irradiance/gathering_refinement.h"
 #include "irradiance/gathering_transport.h"
 
 #include <fmt/format.h>
@@ -43,9 +44,16 @@ BackgroundReference buildBackgroundReference(const StudyContext& context) {
 
 BackgroundReference buildSceneGathering(const StudyContext& context) {
   const Scene& scene = context.scene;
-  const int K = scene.background.raysPerFacet;
-  return timedBuild(fmt::format("gathering, K = {} (the scene's)", K), [&](StageStats& stats) {
-    return buildGatheringTransport(scene, context.tracer, K, scene.background.seed, stats, false);
+  const BackgroundSettings& b = scene.background;
+  const std::string method = b.errorControlledRays ? fmt::format("gathering, K = {} to {} (the scene's error control)",
+                                                                 b.raysPerFacet, b.maxRaysPerFacet)
+                                                   : fmt::format("gathering, K = {} (the scene's)", b.raysPerFacet);
+  return timedBuild(method, [&](StageStats& stats) {
+    TransportMatrix m = buildGatheringTransport(scene, context.tracer, b.raysPerFacet, b.seed, stats, false);
+    if (!b.errorControlledRays) return m;
+    GatheringErrorSummary summary;
+    return refineGathering(scene, context.tracer, std::move(m), context.baseline.E_dir, context.baseline.E_sky, nullptr,
+                           stats, summary);
   });
 }
 
