@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   const std::string folder = std::filesystem::temp_directory_path() / "plenoscene-bench-background";
   nlohmann::json report;
   const double run_s = secondsOf([&] { report = runSimulate(scenePath, folder, quiet); });
-  row("whole simulate run, default settings (K = 256, auto bounces)", run_s, "s", "lower", "target < 1 s");
+  row("whole simulate run, the scene's own settings", run_s, "s", "lower", "target < 1 s");
   row("bounces done by auto mode", report["background"]["bounces_done"].get<double>(), "", "-",
       fmt::format("last bounce's largest share {:.2e}",
                   report["background"]["last_bounce_largest_share"].get<double>()));
