@@ -16,7 +16,6 @@ using namespace plenoscene::test;
 
 namespace {
 
-
 IrradianceResult irradianceOf(const Scene& scene) {
   const RayTracer tracer(scene.mesh, scene.facets);
   return computeIrradiance(scene, tracer, false);
@@ -47,8 +46,9 @@ TEST_CASE("Hard cases: a grazing sun over centimetre facets far from the origin 
   const IrradianceResult r = irradianceOf(scene);
   REQUIRE(allFinite(r.E_in));
   for (const StageStats& stage : r.stages) {
-    // The lit fraction's 8 × 8 points per facet, none of which finds a shadow edge.
-    if (stage.name == "direct") CHECK(stage.rays == 20000u * 64u);
+    // The lit fraction's start, 8 × 8 strata of two points per facet, none of which finds a
+    // shadow edge.
+    if (stage.name == "direct") CHECK(stage.rays == 20000u * 128u);
     if (stage.name == "sky") CHECK(stage.rays == 20000u * 180u);
   }
   for (std::size_t c = 0; c < 2; ++c) {

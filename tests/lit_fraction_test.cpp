@@ -60,9 +60,9 @@ TEST_CASE("Lit fraction: ground triangles cut by a straight shadow edge get thei
   for (std::uint32_t f = 0; f < 800; ++f) ground[f] = f;
   std::vector<double> floor;
   for (double E : openHorizontalIrradiance(scene)) floor.push_back(0.05 * E);
-  const LitFractionSummary summary = averageOverShadowEdges(scene, tracer, WorkRange::all(scene.facets.size()), ground,
-                                                            scene.accuracy.componentShare(), floor, E_dir, E_dir_err,
-                                                            stats);
+  const LitFractionSummary summary =
+      averageOverShadowEdges(scene, tracer, WorkRange::all(scene.facets.size()), ground,
+                             scene.accuracy.componentShare(), floor, E_dir, E_dir_err, stats);
   const double full = linear(1.2, 1.8, 450) * linear(0.5, 0.8, 450);  // τd E0 at 450 nm, cos θs' = 1
   std::size_t cut = 0, detected = 0, covered = 0;
   double worst = 0, errorSquares = 0, estimateSquares = 0;
@@ -85,8 +85,11 @@ TEST_CASE("Lit fraction: ground triangles cut by a straight shadow edge get thei
   CHECK(cut > 20);
   CHECK(summary.facetsCut >= detected);  // a facet whose pairs all agree has a zero estimate
   // Against the centroid ray's error of up to 1 on a cut facet. A sliver of a few percent
-  // of a facet can fall between its 64 points: it is the largest error left.
+  // of a facet can fall between the 128 points of its start: it is the largest error left.
   CHECK(worst < 0.05);
+  // Refinement on the edge meets the direct stage's share of the tolerance, in RMS over the
+  // facets it found cut.
+  CHECK(std::sqrt(errorSquares / detected) <= scene.accuracy.componentShare());
   CHECK(covered >= 0.9 * detected);
   CHECK(std::sqrt(estimateSquares) <= 3 * std::sqrt(errorSquares));
 }

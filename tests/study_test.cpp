@@ -156,10 +156,9 @@ TEST_CASE("Study: the open facet's error falls with samples at each rule's known
 TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep", "[study]") {
   const Study& s = quickStudy();
   const std::filesystem::path out = s.folder.path() / "out";
-  for (const char* csv :
-       {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv", "background_estimator.csv",
-        "bounces.csv", "sky_via_background.csv", "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv",
-        "tolerance.csv"}) {
+  for (const char* csv : {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv",
+                          "background_estimator.csv", "bounces.csv", "sky_via_background.csv",
+                          "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv", "tolerance.csv"}) {
     CAPTURE(csv);
     const CsvText table = readCsvText((out / csv).string());  // quoted text cells read back whole
     CHECK(table.rows.size() >= 2);
@@ -171,10 +170,10 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
     }
   }
   const std::string md = read(out / "study.md");
-  for (const std::string& title : {s.result.sky.section().title, s.result.tolerance.section().title,
-                                   s.result.background.section().title,
-                                   s.result.bounces.section().title, s.result.skyViaBackground.section().title,
-                                   s.result.lobes.section().title, s.result.voxelSize.section().title}) {
+  for (const std::string& title :
+       {s.result.sky.section().title, s.result.tolerance.section().title, s.result.background.section().title,
+        s.result.bounces.section().title, s.result.skyViaBackground.section().title, s.result.lobes.section().title,
+        s.result.voxelSize.section().title}) {
     CHECK(md.find("## " + title) != std::string::npos);
   }
   std::size_t plots = 0;
@@ -191,6 +190,28 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
   CHECK(s.result.background.referenceMethod == "exact pair sum");
   CHECK(s.result.background.rows.size() == 4);
   CHECK(s.result.bounces.rows.size() >= 2);
+}
+
+TEST_CASE("Study: --sweeps runs only the sweeps it names", "[study]") {
+  // Reference: the names themselves — the voxel-size sweep alone writes its CSV and its
+  // section, and no file or section of the other sweeps.
+  TempDirectory folder;
+  const auto path = folder.write("scene.json", studyScene().dump());
+  StudyOptions options;
+  options.quick = true;
+  options.showProgress = false;
+  options.sweeps = {"voxel_size"};
+  const StudyResult result = runStudy(path.string(), (folder.path() / "out").string(), options);
+  const std::filesystem::path out = folder.path() / "out";
+  CHECK(std::filesystem::exists(out / "voxel_size.csv"));
+  for (const char* csv : {"sky_quadrature.csv", "tolerance.csv", "background_estimator.csv", "lobes.csv"}) {
+    CAPTURE(csv);
+    CHECK_FALSE(std::filesystem::exists(out / csv));
+  }
+  const std::string md = read(out / "study.md");
+  CHECK(md.find("## " + result.voxelSize.section().title) != std::string::npos);
+  CHECK(md.find("## Sky quadrature") == std::string::npos);
+  CHECK(md.find("--sweeps voxel_size") != std::string::npos);
 }
 
 TEST_CASE("Study: error control's estimates hold against a finer run, and beat Gauss 180", "[study]") {

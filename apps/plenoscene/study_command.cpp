@@ -14,6 +14,7 @@ std::function<void()> addStudyCommand(CLI::App& app) {
     std::string output = "study";
     bool quick = false;
     bool quiet = false;
+    std::vector<std::string> sweeps;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* command =
@@ -23,12 +24,16 @@ std::function<void()> addStudyCommand(CLI::App& app) {
   command->add_option("scene", args->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   command->add_option("-o,--output", args->output, "Output folder")->capture_default_str();
   command->add_flag("--quick", args->quick, "Fewer and smaller settings (seconds, for tests)");
+  command->add_option("--sweeps", args->sweeps, "Only these sweeps, comma-separated (default: every one)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(kStudySweeps));
   addQuietFlag(command, args->quiet);
   return [command, args] {
     if (!command->parsed()) return;
     StudyOptions options;
     options.quick = args->quick;
     options.showProgress = !args->quiet;
+    options.sweeps = args->sweeps;
     const StudyResult result = runStudy(args->scene, args->output, options);
     if (args->quiet) return;
     fmt::print(stderr, "study: {} files in {}/ ({:.1f} s); report {}/study.md\n", result.files.size(), args->output,

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 
 namespace plenoscene {
 namespace {
@@ -52,30 +54,163 @@ struct Estimate {
   std::uint64_t rays = 0;
 };
 
-// F from n × n stratified points; collapsed pairs of strata along r2 give the variance.
-Estimate stratifiedFraction(const RayTracer& tracer, const Triangle& t, const Vec3f& towardSun, int n,
-                            std::uint64_t stream) {
-  std::vector<Vec3f> origins;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const double u = (splitMix64Hash(stream++) >> 11) * 0x1.0p-53, v = (splitMix64Hash(stream++) >> 11) * 0x1.0p-53;
-      origins.push_back(pointAt(t, (i + u) / n, (j + v) / n));
+// A stratum of the unit square (the triangle's area-preserving map): row i, column j of
+// (kLitFractionStartPoints << level)².
+struct Stratum {
+  std::uint32_t i, j;
+  std::uint8_t level;
+  std::uint8_t lit;  // of its two points (0, 1, 2)
+  bool leaf;
+};
+
+// F by strata refined where the sun's visibility changes (the method of the sky's error
+// control, irradiance/stratified_sky_irradiance.h, on the facet): n × n strata of two points
+// each at the start; while two standard errors exceed what the tolerance allows, the strata whose
+// points disagree, or next to a stratum lit differently, are split in 2 × 2, down to
+// kLitFractionMaxPoints per side and kLitFractionMaxStrata in all. The decisions bias the points they were made from,
+// so every leaf is then sampled afresh, and refinement resumes if the fresh points show more variance (three rounds at
+// most). Per leaf of area a: a (y1 + y2)/2, variance a² (y1 − y2)²/4.
+class AdaptiveLitFraction {
+ public:
+  AdaptiveLitFraction(const RayTracer& tracer, const Triangle& t, const Vec3f& towardSun, std::uint64_t stream)
+      : tracer_(tracer), triangle_(t), towardSun_(towardSun), stream_(stream) {}
+
+  // `allowedError(F)`: the largest two standard errors the tolerance allows at F.
+  template <class AllowedError>
+  Estimate estimate(const AllowedError& allowedError) {
+    for (std::uint32_t i = 0; i < kStart; ++i) {
+      for (std::uint32_t j = 0; j < kStart; ++j) add(0, i, j);
     }
+    sample();
+    Estimate e = totals();
+    if (e.fraction == 0 || e.fraction == 1) return e;  // the start's points agree: no edge taken to cross
+    for (int round = 0; round < kRounds; ++round) {
+      while (e.standardError * AccuracySettings::kCoverage > allowedError(e.fraction) && refine()) e = totals();
+      if (!resampleLeaves()) break;
+      e = totals();
+      if (e.standardError * AccuracySettings::kCoverage <= allowedError(e.fraction)) break;
+    }
+    return e;
   }
-  std::vector<std::uint8_t> lit;
-  litAt(tracer, towardSun, origins, lit);
-  Estimate e;
-  e.rays = origins.size();
-  const double w = 1.0 / (double(n) * n);
-  double variance = 0;
-  for (std::size_t k = 0; k < lit.size(); k += 2) {
-    e.fraction += w * (lit[k] + lit[k + 1]);
-    const double d = w * (double(lit[k]) - lit[k + 1]);
-    variance += d * d;  // a pair of strata of weight 2w as one: (2w)²·(y1 − y2)²/4
+
+ private:
+  static constexpr std::uint32_t kStart = kLitFractionStartPoints;
+  static constexpr int kRounds = 3;
+  static constexpr int kMaxLevel = 6;  // kStart << kMaxLevel == kLitFractionMaxPoints
+  static_assert((kLitFractionStartPoints << kMaxLevel) == kLitFractionMaxPoints);
+
+  static std::uint64_t key(int level, std::uint32_t i, std::uint32_t j) {
+    return (std::uint64_t(level) << 48) | (std::uint64_t(i) << 24) | j;
   }
-  e.standardError = std::sqrt(variance);
-  return e;
-}
+  double area(const Stratum& st) const {
+    const double n = double(kStart << st.level);
+    return 1 / (n * n);
+  }
+
+  void add(int level, std::uint32_t i, std::uint32_t j) {
+    fresh_.push_back(static_cast<std::uint32_t>(strata_.size()));
+    if (level > 0) indexOf_[key(level, i, j)] = static_cast<std::uint32_t>(strata_.size());
+    strata_.push_back({i, j, static_cast<std::uint8_t>(level), 0, true});
+  }
+
+  double random() { return (splitMix64Hash(stream_++) >> 11) * 0x1.0p-53; }
+
+  // Two uniform points in each fresh stratum, one in each half along r2.
+  void sample() {
+    origins_.clear();
+    for (std::uint32_t k : fresh_) {
+      const Stratum& st = strata_[k];
+      const double n = double(kStart << st.level);
+      for (int p = 0; p < 2; ++p) {
+        const double r1 = (st.i + random()) / n, r2 = (st.j + 0.5 * (p + random())) / n;
+        origins_.push_back(pointAt(triangle_, r1, r2));
+      }
+    }
+    litAt(tracer_, towardSun_, origins_, lit_);
+    rays_ += origins_.size();
+    for (std::size_t q = 0; q < fresh_.size(); ++q) strata_[fresh_[q]].lit = lit_[2 * q] + lit_[2 * q + 1];
+  }
+
+  Estimate totals() const {
+    Estimate e;
+    double variance = 0;
+    for (const Stratum& st : strata_) {
+      if (!st.leaf) continue;
+      const double a = area(st);
+      e.fraction += a * 0.5 * st.lit;
+      if (st.lit == 1) variance += 0.25 * a * a;  // a² (y1 − y2)²/4
+    }
+    e.fraction = std::clamp(e.fraction, 0.0, 1.0);
+    e.standardError = std::sqrt(variance);
+    e.rays = rays_;
+    return e;
+  }
+
+  // The stratum at (level, i, j) or its nearest ancestor; kNone outside the square.
+  std::uint32_t sampledNear(int level, long i, long j) const {
+    const long n = long(kStart) << level;
+    if (i < 0 || j < 0 || i >= n || j >= n) return kNone;
+    for (int l = level; l > 0; --l, i >>= 1, j >>= 1) {
+      if (const auto found = indexOf_.find(key(l, std::uint32_t(i), std::uint32_t(j))); found != indexOf_.end())
+        return found->second;
+    }
+    return static_cast<std::uint32_t>(i * kStart + j);  // the start's strata come first, row by row
+  }
+
+  void mark(std::uint32_t k) {
+    Stratum& st = strata_[k];
+    if (!st.leaf || st.level >= kMaxLevel || strata_.size() + 4 * split_.size() >= kLitFractionMaxStrata) return;
+    st.leaf = false;
+    split_.push_back(k);
+  }
+
+  // Splits the leaves that are mixed or next to a leaf lit differently; false when none.
+  bool refine() {
+    split_.clear();
+    for (std::uint32_t k = 0; k < strata_.size(); ++k) {
+      const Stratum st = strata_[k];
+      if (!st.leaf) continue;
+      if (st.lit == 1) mark(k);
+      for (const auto& [di, dj] : {std::pair{-1L, 0L}, {1L, 0L}, {0L, -1L}, {0L, 1L}}) {
+        const std::uint32_t other = sampledNear(st.level, long(st.i) + di, long(st.j) + dj);
+        if (other == kNone || strata_[other].lit == st.lit) continue;
+        mark(k);
+        if (strata_[other].leaf) mark(other);
+      }
+    }
+    if (split_.empty()) return false;
+    fresh_.clear();
+    for (std::uint32_t k : split_) {
+      const Stratum parent = strata_[k];
+      for (std::uint32_t di = 0; di < 2; ++di) {
+        for (std::uint32_t dj = 0; dj < 2; ++dj) add(parent.level + 1, 2 * parent.i + di, 2 * parent.j + dj);
+      }
+    }
+    sample();
+    return true;
+  }
+
+  bool resampleLeaves() {
+    fresh_.clear();
+    for (std::uint32_t k = 0; k < strata_.size(); ++k) {
+      if (strata_[k].leaf) fresh_.push_back(k);
+    }
+    sample();
+    return !fresh_.empty();
+  }
+
+  static constexpr std::uint32_t kNone = ~0u;
+  const RayTracer& tracer_;
+  const Triangle& triangle_;
+  Vec3f towardSun_;
+  std::uint64_t stream_;
+  std::uint64_t rays_ = 0;
+  std::vector<Stratum> strata_;
+  std::unordered_map<std::uint64_t, std::uint32_t> indexOf_;  // strata below the start's level
+  std::vector<std::uint32_t> fresh_, split_;
+  std::vector<Vec3f> origins_;
+  std::vector<std::uint8_t> lit_;
+};
 
 }  // namespace
 
@@ -105,20 +240,24 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
       const double cosine = scene.facets.normal[f] ^ towardSun;
       if (!work.contains(f) || !scene.facets.valid[f] || cosine <= 0) continue;
       const Triangle t = triangleOf(scene, f);
-      Estimate e;
-      double relative = 0;
-      for (int n = kLitFractionStartPoints; n <= kLitFractionMaxPoints; n *= 2) {
-        e = stratifiedFraction(tracer, t, towardSun, n, splitMix64Hash(f * 0x9e3779b97f4a7c15ull + n));
-        total.rays += e.rays;
-        if (n == kLitFractionStartPoints && (e.fraction == 0 || e.fraction == 1)) break;  // no shadow edge found
-        relative = 0;
+      // The error F may have at a given F: the tolerance of each channel's reference, as F.
+      const auto allowed = [&](double F) {
+        double error = std::numeric_limits<double>::infinity();
         for (std::size_t c = 0; c < channels; ++c) {
           const double full = tau_d[c] * E0[c] * cosine;  // (2) with F = 1
-          const double reference = std::max(full * e.fraction, darkFloor[c]);
-          if (reference > 0)
-            relative = std::max(relative, AccuracySettings::kCoverage * e.standardError * full / reference);
+          if (full > 0) error = std::min(error, tolerance * std::max(full * F, darkFloor[c]) / full);
         }
-        if (relative <= tolerance) break;
+        return error;
+      };
+      AdaptiveLitFraction fraction(tracer, t, towardSun, splitMix64Hash(f * 0x9e3779b97f4a7c15ull));
+      const Estimate e = fraction.estimate(allowed);
+      total.rays += e.rays;
+      double relative = 0;
+      for (std::size_t c = 0; c < channels; ++c) {
+        const double full = tau_d[c] * E0[c] * cosine;
+        const double reference = std::max(full * e.fraction, darkFloor[c]);
+        if (reference > 0)
+          relative = std::max(relative, AccuracySettings::kCoverage * e.standardError * full / reference);
       }
       if (e.fraction > 0 && e.fraction < 1) ++total.cut;
       for (std::size_t c = 0; c < channels; ++c) {

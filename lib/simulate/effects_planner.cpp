@@ -303,7 +303,7 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
   std::string reason =
       byArea ? "no point of the facet has a sun ray that meets a box of the geometry above its plane (the boxes "
                "widened by the facet's radius): F = 1 without a ray; each facet listed gets its lit fraction "
-               "(8 x 8 to 64 x 64 rays)"
+               "(from 8 x 8 strata of two rays, refined on the shadow edge)"
              : "a sun ray that meets no box of the geometry above the facet's plane cannot be blocked: F = 1 "
                "without a ray (bit-identical to tracing it)";
   EffectBound cost;
@@ -328,7 +328,7 @@ nlohmann::json EffectsPlanner::shadowsEntry(const SpectralField& E_dir, const Sp
   counts.facetsSkipped = counts.raysSkipped = sunFacingCount_ - counts.facetsTraced;
   if (byArea) {
     counts.raysTraced = litFraction.rays;
-    counts.raysSkipped = counts.facetsSkipped * kLitFractionStartPoints * kLitFractionStartPoints;
+    counts.raysSkipped = counts.facetsSkipped * kLitFractionStartRays;
   }
   return withCounts(entry("shadows", "F in E_dir (2)", nameOf(mode), decisionOf(counts), reason, cost), counts);
 }

@@ -99,10 +99,11 @@ class DirectStage final : public Stage {
     const LitFractionSummary& e = run.litFraction;
     if (e.aboveTolerance == 0) return;
     run.warnings.push_back(fmt::format(
-        "direct: {} of {} facets a shadow edge cuts stay above the tolerance {:g} at {} x {} points (largest "
+        "direct: {} of {} facets a shadow edge cuts stay above the tolerance {:g} at strata of 1/{} of the facet's "
+        "side or {} strata (largest "
         "estimated error {:.3g}, RMS {:.3g}; E_dir_err in facets.ply); raise accuracy.tolerance or accept the estimate",
         e.aboveTolerance, e.facetsCut, run.scene.accuracy.componentShare(), kLitFractionMaxPoints,
-        kLitFractionMaxPoints, e.largest, e.rms));
+        kLitFractionMaxStrata, e.largest, e.rms));
   }
 };
 

@@ -4,6 +4,7 @@
 #include "io/plot.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <filesystem>
@@ -91,45 +92,66 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
   StudyResult result;
   result.probes = context.probes;
 
-  say(options, "sky quadrature sweep");
-  result.sky = runSkyQuadratureSweep(context);
-  say(options, "tolerance sweep");
-  result.tolerance = runToleranceSweep(context);
-  {
+  std::vector<StudySection> sections;
+  if (options.runs("sky")) {
+    say(options, "sky quadrature sweep");
+    result.sky = runSkyQuadratureSweep(context);
+    sections.push_back(result.sky.section());
+  }
+  if (options.runs("tolerance")) {
+    say(options, "tolerance sweep");
+    result.tolerance = runToleranceSweep(context);
+    sections.push_back(result.tolerance.section());
+  }
+  if (options.runs("background") || options.runs("bounces") || options.runs("sky_via_background")) {
     say(options, "background reference");
     const BackgroundReference reference = buildBackgroundReference(context);
     const OneBounce referenceBounce = bounceOnce(scene, reference.matrix, baseline.E_dir, &baseline.E_sky);
-    say(options, "background estimator sweep");
-    result.background = runBackgroundEstimatorSweep(context, reference, referenceBounce);
+    if (options.runs("background")) {
+      say(options, "background estimator sweep");
+      result.background = runBackgroundEstimatorSweep(context, reference, referenceBounce);
+      sections.push_back(result.background.section());
+    }
     const BackgroundReference sceneGathering = buildSceneGathering(context);
-    say(options, "bounce sweep");
-    result.bounces = runBounceSweep(context, sceneGathering);
-    say(options, "sky-via-background sweep");
-    result.skyViaBackground = runSkyViaBackgroundSweep(context, reference, referenceBounce, sceneGathering);
+    if (options.runs("bounces")) {
+      say(options, "bounce sweep");
+      result.bounces = runBounceSweep(context, sceneGathering);
+      sections.push_back(result.bounces.section());
+    }
+    if (options.runs("sky_via_background")) {
+      say(options, "sky-via-background sweep");
+      result.skyViaBackground = runSkyViaBackgroundSweep(context, reference, referenceBounce, sceneGathering);
+      sections.push_back(result.skyViaBackground.section());
+    }
   }
-  const QuerySamples queries = sampleQueries(context, options.quick ? 300 : 3000, 2);
-  say(options, "lobe sweep");
-  result.lobes = runLobeSweep(context, queries);
-  say(options, "voxel-size sweep");
-  result.voxelSize = runVoxelSizeSweep(context, queries);
+  if (options.runs("lobes") || options.runs("voxel_size")) {
+    const QuerySamples queries = sampleQueries(context, options.quick ? 300 : 3000, 2);
+    if (options.runs("lobes")) {
+      say(options, "lobe sweep");
+      result.lobes = runLobeSweep(context, queries);
+      sections.push_back(result.lobes.section());
+    }
+    if (options.runs("voxel_size")) {
+      say(options, "voxel-size sweep");
+      result.voxelSize = runVoxelSizeSweep(context, queries);
+      sections.push_back(result.voxelSize.section());
+    }
+  }
 
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string md = fmt::format(
       "# Accuracy study: {}\n\n"
-      "`plenoscene study {}`{}: {} facets, {} channels; values and errors at {} (irradiance E in W m-2 nm-1, "
+      "`plenoscene study {}`{}{}: {} facets, {} channels; values and errors at {} (irradiance E in W m-2 nm-1, "
       "radiance L in W m-2 sr-1 nm-1, errors relative). Every error is against a reference computed in the same run "
       "(each section names it). Whole study: {:.1f} s.\n\n"
       "Timings are wall times on a machine with {} hardware threads that was shared with other jobs: compare "
       "times within one run, and read them as ratios, not as absolute speeds.\n\n"
       "## Probe facets\n\n{}\n",
-      scene.name, scenePath, options.quick ? " --quick" : "", scene.facets.size(), scene.grid.size(),
-      scene.grid.label(context.channel), result.seconds, std::thread::hardware_concurrency(),
+      scene.name, scenePath, options.quick ? " --quick" : "",
+      options.sweeps.empty() ? "" : fmt::format(" --sweeps {}", fmt::join(options.sweeps, ",")), scene.facets.size(),
+      scene.grid.size(), scene.grid.label(context.channel), result.seconds, std::thread::hardware_concurrency(),
       probeTable(scene, result.probes).markdown());
-  for (const StudySection& section :
-       {result.sky.section(), result.tolerance.section(), result.background.section(), result.bounces.section(), result.skyViaBackground.section(),
-        result.lobes.section(), result.voxelSize.section()}) {
-    md += writeSection(section, folder, result.files);
-  }
+  for (const StudySection& section : sections) md += writeSection(section, folder, result.files);
   writeTextFileAtomically((folder / "study.md").string(), md);
   result.files.push_back("study.md");
   return result;

@@ -1,7 +1,7 @@
 // `plenoscene study`: what each accuracy setting costs in time and buys in error, on one
 // scene. Runs the sweeps of lib/study (sky quadrature, tolerance, background estimator, bounces,
-// sky via background, lobe basis, voxel size), each against a converged reference
-// computed in the same run, and writes into the output folder one CSV per table, PNG
+// sky via background, lobe basis, voxel size), or those StudyOptions::sweeps names, each
+// against a converged reference computed in the same run, and writes into the output folder one CSV per table, PNG
 // plots (error against cost, log–log) and study.md, a markdown report that shows them all.
 #pragma once
 

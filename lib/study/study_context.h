@@ -10,14 +10,24 @@
 #include "study/probes.h"
 #include "trace/ray_tracer.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 namespace plenoscene {
 
+// The sweeps of a study, by the names `plenoscene study --sweeps` takes.
+inline const std::vector<std::string> kStudySweeps{"sky",   "tolerance", "background", "bounces", "sky_via_background",
+                                                   "lobes", "voxel_size"};
+
 struct StudyOptions {
   bool quick = false;  // fewer and smaller settings: for tests
   bool showProgress = true;
+  std::vector<std::string> sweeps;  // names from kStudySweeps; empty: every sweep
+
+  bool runs(const std::string& sweep) const {
+    return sweeps.empty() || std::find(sweeps.begin(), sweeps.end(), sweep) != sweeps.end();
+  }
 };
 
 struct StudyContext {
