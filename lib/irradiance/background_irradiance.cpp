@@ -8,8 +8,6 @@
 #include "irradiance/gathering_refinement.h"
 #include "irradiance/gathering_transport.h"
 
-#include <fmt/format.h>
-
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
@@ -27,14 +25,7 @@ TransportMatrix buildTransport(const Scene& scene, const RayTracer& tracer, cons
   if (b.estimator == BackgroundSettings::Estimator::Exact) {
     return buildExactTransport(scene, tracer, b.nearFieldRatio, stats, showProgress);
   }
-  TransportMatrix matrix =
-      buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, gatheringRays);
-  if (!b.errorControlledRays) return matrix;
-  stats.method = fmt::format(
-      "{} to {} cosine-weighted Fibonacci-lattice rays per facet, more where the "
-      "estimated error exceeds {:.3g}",
-      b.raysPerFacet, b.maxRaysPerFacet, scene.accuracy.componentShare());
-  return refineGathering(scene, tracer, std::move(matrix), E_dir, E_sky, gatheringRays, stats, summary);
+  return buildSceneGatheringTransport(scene, tracer, E_dir, E_sky, gatheringRays, stats, showProgress, summary);
 }
 
 // Largest share of a bounce (sun + sky parts) in any facet's total irradiance, over

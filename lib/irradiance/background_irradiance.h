@@ -18,10 +18,11 @@
 namespace plenoscene {
 
 struct BackgroundResult {
-  SpectralField E_bkg_sun;     // sun via background, all bounces
-  SpectralField E_bkg_sky;     // sky via background, all bounces
-  SpectralField E_bkg;         // (12): their sum
-  SpectralField E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant), from its replicates; zero for exact
+  SpectralField E_bkg_sun;  // sun via background, all bounces
+  SpectralField E_bkg_sky;  // sky via background, all bounces
+  SpectralField E_bkg;      // (12): their sum
+  SpectralField
+      E_bkg_stderr;  // gathering: standard error of bounce 1 (dominant), rays as independent samples; zero for exact
   GatheringErrorSummary gatheringError;  // gathering: the estimate (2 E_bkg_stderr) against the tolerance
   int bounces = 0;
   double lastBounceShare = 0;  // largest over facets and channels of (last bounce) / E_in

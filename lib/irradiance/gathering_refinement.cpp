@@ -4,6 +4,8 @@
 #include "irradiance/gathering_transport.h"
 #include "irradiance/open_irradiance.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +21,37 @@ std::uint32_t growthFor(double x) {
   std::uint32_t g = kSmallestGrowth;
   while (g < kLargestGrowth && g < x) g *= 2;
   return g;
+}
+
+// Traces again the rows of `matrix` above the share, as the header says.
+TransportMatrix refineGathering(const Scene& scene, const RayTracer& tracer, TransportMatrix matrix,
+                                const SpectralField& E_dir, const SpectralField& E_sky, const RayFilter* filter,
+                                StageStats& stats, GatheringErrorSummary& summary) {
+  const std::size_t n = scene.facets.size();
+  const double share = scene.accuracy.componentShare();
+  const auto most = static_cast<std::uint32_t>(scene.background.maxRaysPerFacet);
+  const std::string unit = "W m-2 nm-1";
+  SpectralField sun("sun", unit, scene.grid, n), sky("sky", unit, scene.grid, n), stderrOf("se", unit, scene.grid, n);
+  for (int round = 0; round < kMostRounds; ++round) {
+    gatherBounce(scene, matrix, {{&E_dir, true, &sun}, {&E_sky, false, &sky}}, &stderrOf);
+    SpectralField first = sun;  // the first bounce, formula (6): its sun and sky parts
+    for (std::size_t i = 0; i < first.values.size(); ++i) first.values[i] += sky.values[i];
+    const std::vector<double> relative = relativeGatheringError(scene, stderrOf, E_dir, E_sky, first);
+    std::vector<std::uint32_t> more(n, 0);
+    bool any = false;
+    for (std::size_t t = 0; t < n; ++t) {
+      if (relative[t] <= share || matrix.raysOfRow[t] == 0 || matrix.raysOfRow[t] >= most) continue;
+      const double needed = relative[t] / share;  // the error falls as 1/√K
+      more[t] = std::min<std::uint32_t>(most, matrix.raysOfRow[t] * growthFor(needed * needed));
+      any = true;
+    }
+    if (!any) break;
+    const TransportMatrix again =
+        buildGatheringTransport(scene, tracer, more, scene.background.seed, stats, false, filter);
+    matrix = replaceRows(matrix, again);
+    summary.rounds = round + 1;
+  }
+  return matrix;
 }
 
 }  // namespace
@@ -40,34 +73,16 @@ std::vector<double> relativeGatheringError(const Scene& scene, const SpectralFie
   return relative;
 }
 
-TransportMatrix refineGathering(const Scene& scene, const RayTracer& tracer, TransportMatrix matrix,
-                                const SpectralField& E_dir, const SpectralField& E_sky, const RayFilter* filter,
-                                StageStats& stats, GatheringErrorSummary& summary) {
-  const std::size_t n = scene.facets.size();
-  const double share = scene.accuracy.componentShare();
-  const auto most = static_cast<std::uint32_t>(scene.background.maxRaysPerFacet);
-  const std::string unit = "W m-2 nm-1";
-  SpectralField sun("sun", unit, scene.grid, n), sky("sky", unit, scene.grid, n), stderrOf("se", unit, scene.grid, n);
-  for (int round = 0; round < kMostRounds; ++round) {
-    gatherBounce(scene, matrix, {{&E_dir, true, &sun}, {&E_sky, false, &sky}}, &stderrOf);
-    SpectralField first = sun;
-    for (std::size_t i = 0; i < first.values.size(); ++i) first.values[i] += sky.values[i];
-    const std::vector<double> relative = relativeGatheringError(scene, stderrOf, E_dir, E_sky, first);
-    std::vector<std::uint32_t> more(n, 0);
-    bool any = false;
-    for (std::size_t t = 0; t < n; ++t) {
-      if (relative[t] <= share || matrix.raysOfRow[t] == 0 || matrix.raysOfRow[t] >= most) continue;
-      const double needed = relative[t] / share;  // the error falls as 1/√K
-      more[t] = std::min<std::uint32_t>(most, matrix.raysOfRow[t] * growthFor(needed * needed));
-      any = true;
-    }
-    if (!any) break;
-    const TransportMatrix again =
-        buildGatheringTransport(scene, tracer, more, scene.background.seed, stats, false, filter);
-    matrix = replaceRows(matrix, again);
-    summary.rounds = round + 1;
-  }
-  return matrix;
+TransportMatrix buildSceneGatheringTransport(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
+                                             const SpectralField& E_sky, const RayFilter* filter, StageStats& stats,
+                                             bool showProgress, GatheringErrorSummary& summary) {
+  const BackgroundSettings& b = scene.background;
+  TransportMatrix matrix = buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, filter);
+  if (!b.errorControlledRays) return matrix;
+  stats.method = fmt::format(
+      "{} to {} cosine-weighted Fibonacci-lattice rays per facet, more where the estimated error exceeds {:.3g}",
+      b.raysPerFacet, b.maxRaysPerFacet, scene.accuracy.componentShare());
+  return refineGathering(scene, tracer, std::move(matrix), E_dir, E_sky, filter, stats, summary);
 }
 
 void summariseGatheringError(const Scene& scene, const TransportMatrix& matrix, const std::vector<double>& relative,

@@ -40,10 +40,12 @@ std::vector<double> relativeGatheringError(const Scene& scene, const SpectralFie
                                            const SpectralField& E_dir, const SpectralField& E_sky,
                                            const SpectralField& E_bkg);
 
-// Traces again the rows of `matrix` above the share, as above; the rays go into `stats`.
-TransportMatrix refineGathering(const Scene& scene, const RayTracer& tracer, TransportMatrix matrix,
-                                const SpectralField& E_dir, const SpectralField& E_sky, const RayFilter* filter,
-                                StageStats& stats, GatheringErrorSummary& summary);
+// Gathering as the scene asks: accuracy.background.rays per facet, then, unless "rays" fixes
+// K, the rows above the share traced again as above. The rays go into `stats`; `summary`
+// gets the rounds of tracing again.
+TransportMatrix buildSceneGatheringTransport(const Scene& scene, const RayTracer& tracer, const SpectralField& E_dir,
+                                             const SpectralField& E_sky, const RayFilter* filter, StageStats& stats,
+                                             bool showProgress, GatheringErrorSummary& summary);
 
 // The summary of the final estimate.
 void summariseGatheringError(const Scene& scene, const TransportMatrix& matrix, const std::vector<double>& relative,

@@ -1,18 +1,19 @@
 #include "irradiance/lit_fraction.h"
 
 #include "core/split_mix.h"
+#include "core/stamped_hash_map.h"
 #include "core/units.h"
 #include "core/wall_clock.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <utility>
 
 namespace plenoscene {
@@ -38,17 +39,6 @@ Vec3f pointAt(const Triangle& t, double r1, double r2) {
   return p + t.normal * t.offset;
 }
 
-// Lit (1) or not (0) at each origin toward the sun.
-void litAt(const RayTracer& tracer, const Vec3f& towardSun, const std::vector<Vec3f>& origins,
-           std::vector<std::uint8_t>& lit) {
-  const std::vector<Vec3f> directions(origins.size(), towardSun);
-  std::vector<std::uint8_t> occluded(origins.size());
-  tracer.occluded(origins.data(), directions.data(), origins.size(), std::numeric_limits<float>::infinity(),
-                  occluded.data());
-  lit.resize(origins.size());
-  for (std::size_t k = 0; k < origins.size(); ++k) lit[k] = !occluded[k];
-}
-
 struct Estimate {
   double fraction = 0, standardError = 0;
   std::uint64_t rays = 0;
@@ -63,17 +53,33 @@ struct Stratum {
   bool leaf;
 };
 
+// Per-thread scratch of one facet's strata, reused from facet to facet.
+struct StrataScratch {
+  std::vector<Stratum> strata;              // the start's strata first, row by row
+  StampedHashMap<> indexOf;                 // strata below the start's level, by key(level, i, j)
+  std::vector<std::uint32_t> fresh, split;  // strata to sample; leaves to split
+  std::vector<Vec3f> origins, directions;
+  std::vector<std::uint8_t> occluded;
+};
+
 // F by strata refined where the sun's visibility changes (the method of the sky's error
-// control, irradiance/stratified_sky_irradiance.h, on the facet): n × n strata of two points
-// each at the start; while two standard errors exceed what the tolerance allows, the strata whose
-// points disagree, or next to a stratum lit differently, are split in 2 × 2, down to
-// kLitFractionMaxPoints per side and kLitFractionMaxStrata in all. The decisions bias the points they were made from,
-// so every leaf is then sampled afresh, and refinement resumes if the fresh points show more variance (three rounds at
-// most). Per leaf of area a: a (y1 + y2)/2, variance a² (y1 − y2)²/4.
+// control, irradiance/stratified_sky_irradiance.h, on the facet): n × n strata of two
+// points each at the start; while two standard errors exceed what the tolerance allows,
+// the strata whose points disagree, or next to a stratum lit differently, are split in
+// 2 × 2, down to kLitFractionMaxPoints per side and kLitFractionMaxStrata in all. The
+// decisions bias the points they were made from, so every leaf is then sampled afresh, and
+// refinement resumes if the fresh points show more variance (five rounds at most: a
+// resampling may find a sliver of sun that the earlier points missed). Per leaf of area a:
+// a (y1 + y2)/2, variance a² (y1 − y2)²/4.
 class AdaptiveLitFraction {
  public:
-  AdaptiveLitFraction(const RayTracer& tracer, const Triangle& t, const Vec3f& towardSun, std::uint64_t stream)
-      : tracer_(tracer), triangle_(t), towardSun_(towardSun), stream_(stream) {}
+  AdaptiveLitFraction(const RayTracer& tracer, const Triangle& t, const Vec3f& towardSun, std::uint64_t stream,
+                      StrataScratch& scratch)
+      : tracer_(tracer), triangle_(t), towardSun_(towardSun), stream_(stream), s_(scratch) {
+    s_.strata.clear();
+    s_.indexOf.clear();
+    s_.fresh.clear();
+  }
 
   // `allowedError(F)`: the largest two standard errors the tolerance allows at F.
   template <class AllowedError>
@@ -95,7 +101,7 @@ class AdaptiveLitFraction {
 
  private:
   static constexpr std::uint32_t kStart = kLitFractionStartPoints;
-  static constexpr int kRounds = 3;
+  static constexpr int kRounds = 5;
   static constexpr int kMaxLevel = 6;  // kStart << kMaxLevel == kLitFractionMaxPoints
   static_assert((kLitFractionStartPoints << kMaxLevel) == kLitFractionMaxPoints);
 
@@ -108,33 +114,41 @@ class AdaptiveLitFraction {
   }
 
   void add(int level, std::uint32_t i, std::uint32_t j) {
-    fresh_.push_back(static_cast<std::uint32_t>(strata_.size()));
-    if (level > 0) indexOf_[key(level, i, j)] = static_cast<std::uint32_t>(strata_.size());
-    strata_.push_back({i, j, static_cast<std::uint8_t>(level), 0, true});
+    const auto k = static_cast<std::uint32_t>(s_.strata.size());
+    s_.fresh.push_back(k);
+    if (level > 0) s_.indexOf.set(key(level, i, j), k);
+    s_.strata.push_back({i, j, static_cast<std::uint8_t>(level), 0, true});
   }
 
   double random() { return (splitMix64Hash(stream_++) >> 11) * 0x1.0p-53; }
 
-  // Two uniform points in each fresh stratum, one in each half along r2.
+  // Two uniform points in each fresh stratum, one in each half along r2, and how many of
+  // them the sun reaches.
   void sample() {
-    origins_.clear();
-    for (std::uint32_t k : fresh_) {
-      const Stratum& st = strata_[k];
+    s_.origins.clear();
+    for (std::uint32_t k : s_.fresh) {
+      const Stratum& st = s_.strata[k];
       const double n = double(kStart << st.level);
       for (int p = 0; p < 2; ++p) {
         const double r1 = (st.i + random()) / n, r2 = (st.j + 0.5 * (p + random())) / n;
-        origins_.push_back(pointAt(triangle_, r1, r2));
+        s_.origins.push_back(pointAt(triangle_, r1, r2));
       }
     }
-    litAt(tracer_, towardSun_, origins_, lit_);
-    rays_ += origins_.size();
-    for (std::size_t q = 0; q < fresh_.size(); ++q) strata_[fresh_[q]].lit = lit_[2 * q] + lit_[2 * q + 1];
+    const std::size_t n = s_.origins.size();
+    s_.directions.assign(n, towardSun_);
+    s_.occluded.resize(n);
+    tracer_.occluded(s_.origins.data(), s_.directions.data(), n, std::numeric_limits<float>::infinity(),
+                     s_.occluded.data());
+    rays_ += n;
+    for (std::size_t q = 0; q < s_.fresh.size(); ++q) {
+      s_.strata[s_.fresh[q]].lit = static_cast<std::uint8_t>(2 - s_.occluded[2 * q] - s_.occluded[2 * q + 1]);
+    }
   }
 
   Estimate totals() const {
     Estimate e;
     double variance = 0;
-    for (const Stratum& st : strata_) {
+    for (const Stratum& st : s_.strata) {
       if (!st.leaf) continue;
       const double a = area(st);
       e.fraction += a * 0.5 * st.lit;
@@ -151,37 +165,38 @@ class AdaptiveLitFraction {
     const long n = long(kStart) << level;
     if (i < 0 || j < 0 || i >= n || j >= n) return kNone;
     for (int l = level; l > 0; --l, i >>= 1, j >>= 1) {
-      if (const auto found = indexOf_.find(key(l, std::uint32_t(i), std::uint32_t(j))); found != indexOf_.end())
-        return found->second;
+      if (const std::uint32_t* k = s_.indexOf.find(key(l, std::uint32_t(i), std::uint32_t(j)))) return *k;
     }
     return static_cast<std::uint32_t>(i * kStart + j);  // the start's strata come first, row by row
   }
 
   void mark(std::uint32_t k) {
-    Stratum& st = strata_[k];
-    if (!st.leaf || st.level >= kMaxLevel || strata_.size() + 4 * split_.size() >= kLitFractionMaxStrata) return;
+    Stratum& st = s_.strata[k];
+    if (!st.leaf || st.level >= kMaxLevel || s_.strata.size() + 4 * s_.split.size() >= kLitFractionMaxStrata) return;
     st.leaf = false;
-    split_.push_back(k);
+    s_.split.push_back(k);
   }
 
   // Splits the leaves that are mixed or next to a leaf lit differently; false when none.
+  // Only the strata sampled last can have changed: a leaf left unsplit before is still
+  // within the limits or at them.
   bool refine() {
-    split_.clear();
-    for (std::uint32_t k = 0; k < strata_.size(); ++k) {
-      const Stratum st = strata_[k];
+    s_.split.clear();
+    for (std::uint32_t k : s_.fresh) {
+      const Stratum st = s_.strata[k];
       if (!st.leaf) continue;
       if (st.lit == 1) mark(k);
       for (const auto& [di, dj] : {std::pair{-1L, 0L}, {1L, 0L}, {0L, -1L}, {0L, 1L}}) {
         const std::uint32_t other = sampledNear(st.level, long(st.i) + di, long(st.j) + dj);
-        if (other == kNone || strata_[other].lit == st.lit) continue;
+        if (other == kNone || s_.strata[other].lit == st.lit) continue;
         mark(k);
-        if (strata_[other].leaf) mark(other);
+        if (s_.strata[other].leaf) mark(other);
       }
     }
-    if (split_.empty()) return false;
-    fresh_.clear();
-    for (std::uint32_t k : split_) {
-      const Stratum parent = strata_[k];
+    if (s_.split.empty()) return false;
+    s_.fresh.clear();
+    for (std::uint32_t k : s_.split) {
+      const Stratum parent = s_.strata[k];
       for (std::uint32_t di = 0; di < 2; ++di) {
         for (std::uint32_t dj = 0; dj < 2; ++dj) add(parent.level + 1, 2 * parent.i + di, 2 * parent.j + dj);
       }
@@ -191,12 +206,12 @@ class AdaptiveLitFraction {
   }
 
   bool resampleLeaves() {
-    fresh_.clear();
-    for (std::uint32_t k = 0; k < strata_.size(); ++k) {
-      if (strata_[k].leaf) fresh_.push_back(k);
+    s_.fresh.clear();
+    for (std::uint32_t k = 0; k < s_.strata.size(); ++k) {
+      if (s_.strata[k].leaf) s_.fresh.push_back(k);
     }
     sample();
-    return !fresh_.empty();
+    return !s_.fresh.empty();
   }
 
   static constexpr std::uint32_t kNone = ~0u;
@@ -205,11 +220,7 @@ class AdaptiveLitFraction {
   Vec3f towardSun_;
   std::uint64_t stream_;
   std::uint64_t rays_ = 0;
-  std::vector<Stratum> strata_;
-  std::unordered_map<std::uint64_t, std::uint32_t> indexOf_;  // strata below the start's level
-  std::vector<std::uint32_t> fresh_, split_;
-  std::vector<Vec3f> origins_;
-  std::vector<std::uint8_t> lit_;
+  StrataScratch& s_;
 };
 
 }  // namespace
@@ -232,6 +243,7 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
     double largest = 0, squares = 0;
   };
   tbb::combinable<Totals> totals;
+  tbb::enumerable_thread_specific<StrataScratch> scratch;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 16), [&](const auto& range) {
     enableFlushToZeroForThisThread();
     Totals& total = totals.local();
@@ -249,7 +261,7 @@ LitFractionSummary averageOverShadowEdges(const Scene& scene, const RayTracer& t
         }
         return error;
       };
-      AdaptiveLitFraction fraction(tracer, t, towardSun, splitMix64Hash(f * 0x9e3779b97f4a7c15ull));
+      AdaptiveLitFraction fraction(tracer, t, towardSun, splitMix64Hash(f * 0x9e3779b97f4a7c15ull), scratch.local());
       const Estimate e = fraction.estimate(allowed);
       total.rays += e.rays;
       double relative = 0;

@@ -49,11 +49,9 @@ BackgroundReference buildSceneGathering(const StudyContext& context) {
                                                                  b.raysPerFacet, b.maxRaysPerFacet)
                                                    : fmt::format("gathering, K = {} (the scene's)", b.raysPerFacet);
   return timedBuild(method, [&](StageStats& stats) {
-    TransportMatrix m = buildGatheringTransport(scene, context.tracer, b.raysPerFacet, b.seed, stats, false);
-    if (!b.errorControlledRays) return m;
     GatheringErrorSummary summary;
-    return refineGathering(scene, context.tracer, std::move(m), context.baseline.E_dir, context.baseline.E_sky, nullptr,
-                           stats, summary);
+    return buildSceneGatheringTransport(scene, context.tracer, context.baseline.E_dir, context.baseline.E_sky, nullptr,
+                                        stats, false, summary);
   });
 }
 

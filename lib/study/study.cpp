@@ -93,49 +93,32 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
   result.probes = context.probes;
 
   std::vector<StudySection> sections;
-  if (options.runs("sky")) {
-    say(options, "sky quadrature sweep");
-    result.sky = runSkyQuadratureSweep(context);
-    sections.push_back(result.sky.section());
-  }
-  if (options.runs("tolerance")) {
-    say(options, "tolerance sweep");
-    result.tolerance = runToleranceSweep(context);
-    sections.push_back(result.tolerance.section());
-  }
+  // Runs one sweep when the options name it, into `slot`, and keeps its section.
+  const auto run = [&](const char* name, const char* label, auto& slot, const auto& sweep) {
+    if (!options.runs(name)) return;
+    say(options, label);
+    slot = sweep();
+    sections.push_back(slot.section());
+  };
+  run("sky", "sky quadrature sweep", result.sky, [&] { return runSkyQuadratureSweep(context); });
+  run("tolerance", "tolerance sweep", result.tolerance, [&] { return runToleranceSweep(context); });
   if (options.runs("background") || options.runs("bounces") || options.runs("sky_via_background")) {
     say(options, "background reference");
     const BackgroundReference reference = buildBackgroundReference(context);
     const OneBounce referenceBounce = bounceOnce(scene, reference.matrix, baseline.E_dir, &baseline.E_sky);
-    if (options.runs("background")) {
-      say(options, "background estimator sweep");
-      result.background = runBackgroundEstimatorSweep(context, reference, referenceBounce);
-      sections.push_back(result.background.section());
-    }
-    const BackgroundReference sceneGathering = buildSceneGathering(context);
-    if (options.runs("bounces")) {
-      say(options, "bounce sweep");
-      result.bounces = runBounceSweep(context, sceneGathering);
-      sections.push_back(result.bounces.section());
-    }
-    if (options.runs("sky_via_background")) {
-      say(options, "sky-via-background sweep");
-      result.skyViaBackground = runSkyViaBackgroundSweep(context, reference, referenceBounce, sceneGathering);
-      sections.push_back(result.skyViaBackground.section());
+    run("background", "background estimator sweep", result.background,
+        [&] { return runBackgroundEstimatorSweep(context, reference, referenceBounce); });
+    if (options.runs("bounces") || options.runs("sky_via_background")) {
+      const BackgroundReference sceneGathering = buildSceneGathering(context);
+      run("bounces", "bounce sweep", result.bounces, [&] { return runBounceSweep(context, sceneGathering); });
+      run("sky_via_background", "sky-via-background sweep", result.skyViaBackground,
+          [&] { return runSkyViaBackgroundSweep(context, reference, referenceBounce, sceneGathering); });
     }
   }
   if (options.runs("lobes") || options.runs("voxel_size")) {
     const QuerySamples queries = sampleQueries(context, options.quick ? 300 : 3000, 2);
-    if (options.runs("lobes")) {
-      say(options, "lobe sweep");
-      result.lobes = runLobeSweep(context, queries);
-      sections.push_back(result.lobes.section());
-    }
-    if (options.runs("voxel_size")) {
-      say(options, "voxel-size sweep");
-      result.voxelSize = runVoxelSizeSweep(context, queries);
-      sections.push_back(result.voxelSize.section());
-    }
+    run("lobes", "lobe sweep", result.lobes, [&] { return runLobeSweep(context, queries); });
+    run("voxel_size", "voxel-size sweep", result.voxelSize, [&] { return runVoxelSizeSweep(context, queries); });
   }
 
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
