@@ -36,12 +36,13 @@ plenoscene_layer(reflectance LAYERS core io)
 plenoscene_layer(atmosphere LAYERS core io)
 # The store format: lightfield.vdb written and read with OpenVDB alone.
 plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::HEALPIX)
-# Sensor queries (14) from a store: no mesh, no ray tracer, no irradiance stage.
-plenoscene_layer(query LAYERS core io atmosphere reflectance lightfield)
 # The scene: file reader, meshes, facets, effects settings.
 plenoscene_layer(scene LAYERS core io atmosphere reflectance PRIVATE tinyobjloader::tinyobjloader_double)
 # Rays (Embree) and the occluder bounds.
 plenoscene_layer(trace LAYERS core scene PRIVATE embree)
+# Sensor queries (14) from a store: the store's own triangles (ray tracer) and sheets, or its
+# voxel lobes; no scene file, no irradiance stage.
+plenoscene_layer(query LAYERS core io atmosphere reflectance lightfield scene trace)
 # Formulas (2)-(12): direct, sky and background irradiance.
 plenoscene_layer(irradiance LAYERS core atmosphere reflectance scene trace)
 # Formula (13): outgoing radiance toward any direction.

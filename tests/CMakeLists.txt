@@ -12,11 +12,11 @@ add_test(NAME layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.
 add_test(NAME layers_rejects_upward_include
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/layers/lib)
 set_tests_properties(layers_rejects_upward_include PROPERTIES PASS_REGULAR_EXPRESSION "layer 'low' includes a header of layer 'high'")
-# The query side links neither Embree nor a stage of the simulation.
+# The query side links no stage of the simulation: it traces the store's own triangles
+# (the trace layer) and evaluates formula (13) from what the store keeps.
 add_test(NAME query_link_closure
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_link_closure.py ${PROJECT_SOURCE_DIR} plenoscene_query
-                 embree plenoscene_trace plenoscene_irradiance plenoscene_radiance plenoscene_scene
-                 plenoscene_store plenoscene_simulate)
+                 plenoscene_irradiance plenoscene_radiance plenoscene_store plenoscene_simulate)
 # The command line: an unknown command is named, the commands listed, exit 2 (a usage
 # error); --version gives the version and the libraries'.
 add_test(NAME cli_unknown_command COMMAND sh -c "$<TARGET_FILE:plenoscene_cli> frobnicate 2>&1; echo exit=$?")

@@ -20,7 +20,8 @@ namespace {
 
 std::vector<Material> read(const json& materials, const std::vector<double>& wavelengths = {450, 650},
                            const std::string& base = ".") {
-  return readMaterials(JsonReader(materials, "scene.json", "/materials"), SpectralGrid::fromList(wavelengths), base);
+  return readMaterials(JsonReader(materials, "scene.json", "/materials"), SpectralGrid::fromList(wavelengths),
+                       DiskFiles::inFolder(base));
 }
 
 }  // namespace

@@ -1,15 +1,21 @@
 // A small scene simulated in-process and written as a light-field store with its
-// atmosphere embedded, opened again as `plenoscene query` opens it, for the sensor tests:
-// a 6 m × 6 m RPV grass plate with a grey sphere above it, the built-in clear sky, sun at
-// zenith 30°, azimuth 45°. Not a test file itself (the glob picks up *_test.cpp only).
+// atmosphere and materials embedded and its surface sheets, opened again as `plenoscene
+// query` opens it, for the sensor tests: a 6 m × 6 m RPV grass plate with a grey sphere
+// above it, the built-in clear sky, sun at zenith 30°, azimuth 45°. query() answers from
+// the voxel lobes, surfaceQuery() from the store's triangles and sheets. Not a test file
+// itself (the glob picks up *_test.cpp only).
 #pragma once
 
 #include "atmosphere/embedded_atmosphere.h"
+#include "irradiance/direct_irradiance.h"
 #include "lightfield/lightfield_file.h"
 #include "query/at_sensor_radiance.h"
 #include "query/store_atmosphere.h"
+#include "query/stored_surface.h"
+#include "reflectance/embedded_materials.h"
 #include "simulated_scene.h"
 #include "store/lobe_error.h"
+#include "store/sheet_builder.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <memory>
@@ -35,15 +41,20 @@ struct QueryFixture {
   TempDirectory folder;
   std::string path;
   VoxelLobes written;
+  SurfaceSheets writtenSheets;
   LobeError lobeError;
   std::unique_ptr<LightFieldStore> store;
+  std::unique_ptr<StoredSurface> surface;
   RebuiltAtmosphere atmosphere;
 
-  explicit QueryFixture(json d = queryScene(), const std::string& basis = "sh", int order = 4)
+  explicit QueryFixture(json d = queryScene(), const std::string& basis = "sh", int order = 4,
+                        double voxelSize_m = kVoxelSize_m)
       : document(std::move(d)), simulated(simulate(document)) {
     const Scene& scene = simulated->scene;
     const auto lobeBasis = makeLobeBasis(basis, order);
-    written = buildVoxelLobes(scene, *simulated->radiance, *lobeBasis, kVoxelSize_m);
+    written = buildVoxelLobes(scene, *simulated->radiance, *lobeBasis, voxelSize_m);
+    writtenSheets = buildSurfaceSheets(scene, *simulated->radiance, SphericalHarmonicsBasis(4), voxelSize_m,
+                                       scene.accuracy.tolerance);
     lobeError = measureLobeError(scene, *simulated->radiance, *lobeBasis, written, 1, 64);
     StoreDescription description;
     description.grid = scene.grid;
@@ -53,9 +64,14 @@ struct QueryFixture {
     description.atmosphere = scene.atmosphere->description();
     description.atmosphereModel = embedAtmosphere(document["sun"], document["atmosphere"], "test.json");
     description.settings = {{"scene", "test.json"}};
+    description.materialsModel = embedMaterials(document["materials"], "test.json");
+    description.sunBeam = sunBeamIrradiance(scene);
+    description.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
+    description.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
     path = (folder.path() / "lightfield.vdb").string();
-    writeLightField(path, written, description);
+    writeLightField(path, written, description, &writtenSheets);
     store = std::make_unique<LightFieldStore>(LightFieldStore::open(path));
+    surface = std::make_unique<StoredSurface>(*store, path);
     atmosphere = atmosphereOfStore(*store, path);
   }
 
@@ -64,6 +80,12 @@ struct QueryFixture {
     q.store = store.get();
     q.atmosphere = atmosphere.atmosphere.get();
     for (std::size_t c = 0; c < store->description().grid.size(); ++c) q.channels.push_back(c);
+    return q;
+  }
+
+  SensorQuery surfaceQuery() const {
+    SensorQuery q = query();
+    q.surface = surface.get();
     return q;
   }
 };

@@ -203,7 +203,7 @@ std::function<void()> addBrfCommand(CLI::App& app) {
       for (const std::string& p : args->params) addParameter(material, p);
       grid = SpectralGrid::fromList(args->wavelengths_nm);
       const JsonReader reader(material, "command line", "/material");
-      model = readReflectanceModel(reader, grid, std::filesystem::current_path().string());
+      model = readReflectanceModel(reader, grid, DiskFiles::inFolder(std::filesystem::current_path().string()));
       label = args->model;
     }
     if (args->channel >= grid.size()) {

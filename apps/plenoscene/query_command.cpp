@@ -11,6 +11,7 @@
 #include "query/image_query.h"
 #include "query/point_query.h"
 #include "query/store_atmosphere.h"
+#include "query/stored_surface.h"
 
 #include <fmt/format.h>
 
@@ -78,9 +79,12 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     }
     const LightFieldStore store = LightFieldStore::open(args->store);
     const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, args->store);
+    std::unique_ptr<const StoredSurface> surface;
+    if (store.sheets()) surface = std::make_unique<const StoredSurface>(store, args->store);
     SensorQuery query;
     query.store = &store;
     query.atmosphere = rebuilt.atmosphere.get();
+    query.surface = surface.get();
     query.showProgress = !args->quiet;
     query.pathTolerance = args->pathTolerance;
     if (args->wavelengths.empty()) {

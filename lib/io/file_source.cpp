@@ -15,6 +15,10 @@ namespace plenoscene {
 
 std::string DiskFiles::resolve(const std::string& name) const { return resolveScenePath(inputFile_, name); }
 
+DiskFiles DiskFiles::inFolder(const std::string& folder) {
+  return DiskFiles((std::filesystem::path(folder) / "input").string());  // a name in the folder; never read
+}
+
 std::string DiskFiles::text(const std::string& path, const std::string& kind) const { return readTextFile(path, kind); }
 
 std::string MemoryFiles::text(const std::string& name, const std::string& kind) const {

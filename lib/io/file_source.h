@@ -23,6 +23,8 @@ class FileSource {
 class DiskFiles final : public FileSource {
  public:
   explicit DiskFiles(std::string inputFile) : inputFile_(std::move(inputFile)) {}
+  // Relative names resolve against `folder` itself.
+  static DiskFiles inFolder(const std::string& folder);
   std::string resolve(const std::string& name) const override;
   std::string text(const std::string& path, const std::string& kind) const override;
 

@@ -64,6 +64,15 @@ std::uint64_t shadeBlockedFacets(const FacetTable& facets, WorkRange work, const
 
 }  // namespace
 
+std::vector<double> sunBeamIrradiance(const Scene& scene) {
+  std::vector<double> beam(scene.grid.size(), 0.0);
+  if (scene.sun.zenith_rad >= kPi / 2) return beam;
+  const std::vector<double>& E0 = scene.atmosphere->extraterrestrialIrradiance();
+  const std::vector<double> tau_d = scene.atmosphere->directTransmittance(scene.sun.zenith_rad);
+  for (std::size_t c = 0; c < beam.size(); ++c) beam[c] = tau_d[c] * E0[c];
+  return beam;
+}
+
 void computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, WorkRange work,
                              const std::vector<std::uint32_t>* shadowRayFacets, SpectralField& E_dir,
                              StageStats& stats) {
@@ -80,10 +89,7 @@ void computeDirectIrradiance(const Scene& scene, const RayTracer& tracer, WorkRa
   }
   const Vec3d s = scene.sun.towardSun();
   const Vec3f towardSun(static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z));
-  const std::vector<double>& E0 = scene.atmosphere->extraterrestrialIrradiance();
-  const std::vector<double> tau_d = scene.atmosphere->directTransmittance(scene.sun.zenith_rad);
-  std::vector<double> beam(E0.size());  // τd · E0, W m-2 nm-1 on a surface normal to the sun
-  for (std::size_t c = 0; c < beam.size(); ++c) beam[c] = tau_d[c] * E0[c];
+  const std::vector<double> beam = sunBeamIrradiance(scene);
 
   for (std::size_t f = work.begin; f < work.end; ++f) std::fill_n(E_dir.row(f), E_dir.channels(), 0.f);
   lightFacetsFacingTheSun(facets, work, towardSun, beam, E_dir);

@@ -15,6 +15,10 @@
 
 namespace plenoscene {
 
+// τd(θs) · E0 per channel, W m-2 nm-1 on a surface normal to the sun; 0 with the sun at or
+// below the horizon. A facet's E_dir is F · this · cos θs'.
+std::vector<double> sunBeamIrradiance(const Scene& scene);
+
 // E_dir of the facets in `facets`, written into their rows of `E_dir` (the caller's field
 // of every facet; other rows are left as they are). `shadowRayFacets`: the facets whose
 // shadow ray is traced (the effects planner's list of those facing the sun whose sun ray

@@ -1,6 +1,7 @@
 #include "lightfield/lightfield_file.h"
 
 #include "io/atomic_file.h"
+#include "lightfield/sheet_grids.h"
 
 #include <fmt/format.h>
 #include <openvdb/openvdb.h>
@@ -92,7 +93,7 @@ std::string joined(const SpectralGrid& grid, bool fwhm) {
   return s;
 }
 
-openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d) {
+openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d, const SurfaceSheets* sheets) {
   openvdb::MetaMap meta;
   meta.insertMeta("plenoscene_format_version", openvdb::Int32Metadata(kStoreFormatVersion));
   meta.insertMeta("plenoscene_version", openvdb::StringMetadata(PLENOSCENE_VERSION));
@@ -114,6 +115,14 @@ openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d
   meta.insertMeta("atmosphere", openvdb::StringMetadata(d.atmosphere));
   meta.insertMeta("atmosphere_model", openvdb::StringMetadata(d.atmosphereModel.dump()));
   meta.insertMeta("settings", openvdb::StringMetadata(d.settings.dump()));
+  if (sheets) {
+    meta.insertMeta("materials_model", openvdb::StringMetadata(d.materialsModel.dump()));
+    std::string beam;
+    for (std::size_t c = 0; c < d.sunBeam.size(); ++c) beam += (c ? "," : "") + fmt::format("{}", d.sunBeam[c]);
+    meta.insertMeta("sun_beam_irradiance", openvdb::StringMetadata(beam));
+    meta.insertMeta("sheet_order", openvdb::Int32Metadata(sheets->order));
+    meta.insertMeta("sheet_tolerance", openvdb::DoubleMetadata(sheets->tolerance));
+  }
   return meta;
 }
 
@@ -157,9 +166,16 @@ GridContent contentOf(std::size_t g, const VoxelLobes& lobes, const StoreDescrip
 
 const char* openvdbVersion() { return openvdb::getLibraryVersionString(); }
 
-void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d) {
+void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d,
+                     const SurfaceSheets* sheets) {
   openvdb::initialize();
-  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size(), grids = 1 + N + C * N;
+  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size(), lobeGrids = 1 + N + C * N;
+  std::vector<openvdb::GridBase::ConstPtr> pointGrids;
+  if (sheets) {
+    pointGrids.push_back(sheetGrid(*sheets, lobes.voxelSize_m, d.halfFloats));
+    pointGrids.push_back(triangleGrid(*sheets, lobes.voxelSize_m));
+  }
+  const std::size_t grids = lobeGrids + pointGrids.size();
   openvdb::FloatGrid topology(0.f);
   topology.setTransform(openvdb::math::Transform::createLinearTransform(lobes.voxelSize_m));
   {
@@ -176,7 +192,7 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
                      openvdb::io::COMPRESS_ACTIVE_MASK |
                          (openvdb::io::Archive::hasBloscCompression() ? openvdb::io::COMPRESS_BLOSC
                                                                       : openvdb::io::COMPRESS_ZIP));
-  out.begin(fileMetadata(lobes, d), static_cast<std::int32_t>(grids));
+  out.begin(fileMetadata(lobes, d, sheets), static_cast<std::int32_t>(grids));
   // Grids are filled and serialised in parallel and appended in order; a few in flight per
   // thread bound the memory.
   std::size_t next = 0;
@@ -186,6 +202,7 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
         if (next == grids) control.stop();
         return next++;
       }) & tbb::make_filter<std::size_t, GridChunk>(tbb::filter_mode::parallel, [&](std::size_t g) {
+        if (g >= lobeGrids) return out.serialise(pointGrids[g - lobeGrids]);
         const GridContent content = contentOf(g, lobes, d);
         ReusedGrid& r = reused.local();
         for (std::size_t v = 0; v < V; ++v) {

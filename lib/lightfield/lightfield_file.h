@@ -9,16 +9,20 @@
 
 #include "core/direction.h"
 #include "core/spectral_grid.h"
+#include "lightfield/surface_sheets.h"
 #include "lightfield/voxel_lobes.h"
 
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace plenoscene {
 
 // 2: adds `atmosphere_model`, what rebuilds the scene's sun and atmosphere (a query needs it).
-inline constexpr int kStoreFormatVersion = 2;
+// 3: adds the surface inside the voxels (grids `sheets`, `surface_triangles`, metadata
+//    `materials_model`, `sun_beam_irradiance`, `sheet_order`, `sheet_tolerance`).
+inline constexpr int kStoreFormatVersion = 3;
 
 struct StoreDescription {
   SpectralGrid grid;
@@ -34,10 +38,16 @@ struct StoreDescription {
   nlohmann::json atmosphereModel;
   nlohmann::json settings;  // what produced it (scene file, accuracy settings), as JSON text in the file
   bool halfFloats = false;
+  // Format 3 on: {"materials": …, "files": …} (reflectance/embedded_materials.h), and the
+  // sun's τd·E0 per channel (W m-2 nm-1 normal to the beam) the sheets' sun term scales.
+  nlohmann::json materialsModel;
+  std::vector<double> sunBeam;
 };
 
-// Writes through a temporary file renamed when complete.
-void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& description);
+// Writes through a temporary file renamed when complete. `sheets` may be null (a store of
+// voxel lobes alone, as format 2 held).
+void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& description,
+                     const SurfaceSheets* sheets = nullptr);
 
 // The version of OpenVDB the store is written and read with, e.g. "10.0.1".
 const char* openvdbVersion();

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/csv_table.h"
+#include "lightfield/sheet_grids.h"
 
 #include <fmt/format.h>
 #include <openvdb/io/Stream.h>
@@ -106,7 +107,8 @@ void requireFiniteLobes(const VoxelLobes& lobes, const StoreDescription& d, cons
                                  value, ijk[0], ijk[1], ijk[2], grid == "surface_area" ? " >= 0" : ""));
   };
   for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
-    if (!(std::isfinite(lobes.surfaceArea[v]) && lobes.surfaceArea[v] >= 0)) fail("surface_area", v, lobes.surfaceArea[v]);
+    if (!(std::isfinite(lobes.surfaceArea[v]) && lobes.surfaceArea[v] >= 0))
+      fail("surface_area", v, lobes.surfaceArea[v]);
     for (std::size_t k = 0; k < N; ++k) {
       if (!std::isfinite(lobes.area[v * N + k])) fail(fmt::format("A_{:03d}", k), v, lobes.area[v * N + k]);
     }
@@ -124,24 +126,53 @@ void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, co
     throw InputError(fmt::format("{}: metadata '{}' is {}; expected {}", path, key, got, expected));
   };
   const double transform = surface.voxelSize().x();
-  if (!(std::isfinite(voxelSize_m) && voxelSize_m > 0)) bad("voxel_size_m", "a voxel edge > 0 m", fmt::format("{:g}", voxelSize_m));
+  if (!(std::isfinite(voxelSize_m) && voxelSize_m > 0))
+    bad("voxel_size_m", "a voxel edge > 0 m", fmt::format("{:g}", voxelSize_m));
   if (std::abs(transform - voxelSize_m) > 1e-9 * voxelSize_m) {
     bad("voxel_size_m", fmt::format("the voxel size of the grids' transform, {:g} m", transform),
         fmt::format("{:g} m", voxelSize_m));
   }
   if (radianceGrids != d.grid.size() * coefficients) {
-    bad("wavelengths_nm", fmt::format("{} wavelengths, one per {} radiance grids L_<λ>_*", radianceGrids / coefficients,
-                                      coefficients),
+    bad("wavelengths_nm",
+        fmt::format("{} wavelengths, one per {} radiance grids L_<λ>_*", radianceGrids / coefficients, coefficients),
         fmt::format("{} wavelengths", d.grid.size()));
   }
   const Vec3d& o = d.origin_m;
-  if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z))) bad("origin_m", "finite coordinates", "not finite");
+  if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z)))
+    bad("origin_m", "finite coordinates", "not finite");
   if (!(std::isfinite(d.sunZenith_deg) && std::isfinite(d.sunAzimuth_deg))) {
     bad("sun_zenith_deg, sun_azimuth_deg", "finite angles", "not finite");
   }
   if (surface.activeVoxelCount() == 0) {
     throw InputError(path + ": the store holds no surface voxel (grid 'surface_area' is empty)");
   }
+}
+
+openvdb::points::PointDataGrid::Ptr pointGrid(const std::map<std::string, openvdb::GridBase::Ptr>& byName,
+                                              const std::string& name, const std::string& path) {
+  const auto it = byName.find(name);
+  if (it == byName.end()) throw InputError(path + ": grid '" + name + "' is missing");
+  auto g = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(it->second);
+  if (!g) throw InputError(path + ": grid '" + name + "' is not a point data grid");
+  return g;
+}
+
+// Format 3: the surface sheets, and what their formula (13) needs into `d`.
+SurfaceSheets readSheets(const std::map<std::string, openvdb::GridBase::Ptr>& byName, const openvdb::MetaMap& meta,
+                         StoreDescription& d, const std::string& path) {
+  d.materialsModel = nlohmann::json::parse(metaValue<std::string>(meta, "materials_model", path));
+  d.sunBeam = numbersOf(meta, "sun_beam_irradiance", path);
+  if (d.sunBeam.size() != d.grid.size()) {
+    throw InputError(fmt::format("{}: metadata 'sun_beam_irradiance' holds {} values; expected one per wavelength ({})",
+                                 path, d.sunBeam.size(), d.grid.size()));
+  }
+  const int order = metaValue<int>(meta, "sheet_order", path);
+  if (order < 0 || order > 16) {
+    throw InputError(fmt::format("{}: metadata 'sheet_order' is {}; expected an SH degree in 0 … 16", path, order));
+  }
+  const auto sheets = pointGrid(byName, kSheetGridName, path), triangles = pointGrid(byName, kTriangleGridName, path);
+  return readSheetGrids(*sheets, *triangles, d.grid.size(), order, metaValue<double>(meta, "sheet_tolerance", path),
+                        path);
 }
 
 }  // namespace
@@ -230,6 +261,11 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     for (std::size_t k = 0; k < N; ++k) area.push_back(grid(fmt::format("A_{:03d}", k)));
     for (std::size_t c = 0; c < d.grid.size(); ++c) {
       for (std::size_t k = 0; k < N; ++k) radiance.push_back(grid(fmt::format("L_{}_{:03d}", d.grid.label(c), k)));
+    }
+    if (version >= 3 && (byName.count(kSheetGridName) || byName.count(kTriangleGridName))) {  // the surface is optional
+      store.sheets_ = std::make_unique<SurfaceSheets>(readSheets(byName, *meta, d, path));
+      store.grids_.push_back({kSheetGridName, "", store.sheets_->size()});
+      store.grids_.push_back({kTriangleGridName, "m", store.sheets_->triangles.size()});
     }
     std::size_t radianceGrids = 0;
     for (const auto& [name, g] : byName) radianceGrids += name.rfind("L_", 0) == 0;

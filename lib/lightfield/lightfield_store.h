@@ -96,6 +96,10 @@ class LightFieldStore {
   // arrays the accessors read, in the file's voxel order).
   const VoxelLobes& lobes() const { return lobes_; }
 
+  // The surface inside the voxels (format 3 on): the mesh's triangles and their radiance
+  // sheets; null for a format 1 or 2 store.
+  const SurfaceSheets* sheets() const { return sheets_.get(); }
+
  private:
   struct Index;
   LightFieldStore();
@@ -108,6 +112,7 @@ class LightFieldStore {
   std::vector<GridSummary> grids_;
   Vec3d lower_m_, upper_m_;
   std::unique_ptr<Index> index_;
+  std::unique_ptr<SurfaceSheets> sheets_;
 };
 
 }  // namespace plenoscene

@@ -65,18 +65,24 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   out.seen.assign(n, Seen::Nothing);
   out.distance_m.assign(n, 0.0);
   out.voxel.assign(n, {0, 0, 0});
-  std::vector<std::int64_t> voxelOfRay(n, -1);
+  std::vector<std::int64_t> surfaceOfRay(n, -1);  // the triangle met, or the voxel's index into lobes()
+  const StoredSurface* surface = query.surface;
 
-  // 1. The first surface voxel along every ray.
+  // 1. The first surface along every ray.
   auto start = Clock::now();
   {
     tbb::enumerable_thread_specific<LightFieldStore::Accessor> accessors([&] { return store.accessor(); });
-    Progress progress("query: marching rays", n, query.showProgress && n >= 1'000'000);
+    Progress progress("query: tracing rays", n, query.showProgress && n >= 1'000'000);
     forEachRayInTiles(rays, [&](std::size_t i) {
       const SensorRay ray = rays.ray(i);
-      const auto hit = accessors.local().firstSurface(ray.origin_m, ray.direction);
-      if (hit) {
-        voxelOfRay[i] = static_cast<std::int64_t>(hit->voxel);
+      if (surface) {
+        if (const auto hit = surface->firstHit(ray.origin_m, ray.direction)) {
+          surfaceOfRay[i] = hit->triangle;
+          out.distance_m[i] = hit->distance_m;
+          out.voxel[i] = surface->voxelOf(hit->triangle);
+        }
+      } else if (const auto hit = accessors.local().firstSurface(ray.origin_m, ray.direction)) {
+        surfaceOfRay[i] = static_cast<std::int64_t>(hit->voxel);
         out.distance_m[i] = hit->distance_m;
         out.voxel[i] = hit->ijk;
       }
@@ -98,10 +104,13 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
     forEachRayInTiles(rays, [&](std::size_t i) {
       const SensorRay ray = rays.ray(i);
       float* L = &out.L_sensor[i * C];
-      if (voxelOfRay[i] >= 0) {
+      if (surfaceOfRay[i] >= 0) {
         std::vector<double>& Lo = scratch.local();
-        const bool front = accessors.local().radianceOfVoxel(static_cast<std::size_t>(voxelOfRay[i]), -ray.direction,
-                                                             query.channels.data(), C, Lo.data());
+        const bool front = surface
+                               ? surface->radiance(static_cast<std::uint32_t>(surfaceOfRay[i]), -ray.direction,
+                                                   query.channels.data(), C, Lo.data())
+                               : accessors.local().radianceOfVoxel(static_cast<std::size_t>(surfaceOfRay[i]),
+                                                                   -ray.direction, query.channels.data(), C, Lo.data());
         out.seen[i] = front ? Seen::Surface : Seen::SurfaceFromBehind;
         for (std::size_t c = 0; c < C; ++c) L[c] = front ? static_cast<float>(Lo[c]) : 0.f;
       } else if (ray.direction.z > 0 && atmosphere.sky().covers(ray.direction)) {
@@ -130,7 +139,7 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   // 3. τu and L_path per surface ray from a table built for this query's paths.
   std::vector<std::size_t> surfaceRays;
   for (std::size_t i = 0; i < n; ++i) {
-    if (voxelOfRay[i] >= 0) surfaceRays.push_back(i);
+    if (surfaceOfRay[i] >= 0) surfaceRays.push_back(i);
   }
   times.surfaceRays = surfaceRays.size();
   for (const Seen s : out.seen) times.skyRays += s == Seen::Sky;

@@ -1,19 +1,22 @@
 // Formula (14) for every ray of a ray set, from the light-field store alone:
 //   L_sensor = Lo·τu + L_path,
-// with Lo the lobe of the first surface voxel along the ray toward the sensor, and τu,
-// L_path of the path from the voxel's entry point to the sensor (tabulated per query,
-// path_term_table.h). A ray that meets no surface voxel sees the sky when it goes up (the
+// with Lo of the first surface along the ray toward the sensor, and τu, L_path of the path
+// from that surface point to the sensor (tabulated per query, path_term_table.h). With the
+// store's surface (format 3, stored_surface.h) the surface is the first of the store's
+// triangles and Lo its sheet's formula (13); without it, the first surface voxel (entered
+// at its face) and its lobe. A ray that meets no surface sees the sky when it goes up (the
 // atmosphere's downwelling sky radiance toward that direction, no path terms), and
-// otherwise nothing: L = 0, the mask value. A voxel seen from behind or edge-on (a
-// projected area ≤ 1 % of its facet area toward the sensor) stops the ray too: surfaces
-// are opaque and facets emit from their front side only, so Lo = 0 there and the sensor
-// sees the path radiance alone. Rays run in parallel over tiles of 16 × 16 (TBB).
+// otherwise nothing: L = 0, the mask value. A surface seen from behind (a triangle; a voxel
+// edge-on too, a projected area ≤ 1 % of its facet area toward the sensor) stops the ray:
+// surfaces are opaque and facets emit from their front side only, so Lo = 0 there and the
+// sensor sees the path radiance alone. Rays run in parallel over tiles of 16 × 16 (TBB).
 #pragma once
 
 #include "atmosphere/atmosphere.h"
 #include "lightfield/lightfield_store.h"
 #include "query/path_term_table.h"
 #include "query/ray_set.h"
+#include "query/stored_surface.h"
 
 #include <cstdint>
 #include <vector>
@@ -24,16 +27,17 @@ namespace plenoscene {
 struct SensorQuery {
   const LightFieldStore* store = nullptr;
   const Atmosphere* atmosphere = nullptr;
-  std::vector<std::size_t> channels;   // store channels, in output order
-  double pathTolerance = 1e-4;         // largest relative error of the tabulated τu and L_path
-  std::size_t pathCallBudget = 16000;  // atmosphere calls the path-term table may spend
+  const StoredSurface* surface = nullptr;  // the store's triangles and sheets; null: its voxel lobes
+  std::vector<std::size_t> channels;       // store channels, in output order
+  double pathTolerance = 1e-4;             // largest relative error of the tabulated τu and L_path
+  std::size_t pathCallBudget = 16000;      // atmosphere calls the path-term table may spend
   bool showProgress = false;
 };
 
 enum class Seen : std::uint8_t {
   Nothing = 0,            // went down (or sideways) and met no surface: mask value 0
-  Surface = 1,            // a surface voxel, seen from its front
-  SurfaceFromBehind = 2,  // a surface voxel seen from behind or edge-on: Lo = 0
+  Surface = 1,            // a surface (triangle or voxel), seen from its front
+  SurfaceFromBehind = 2,  // a surface seen from behind (a voxel: or edge-on): Lo = 0
   Sky = 3,                // went up and met no surface: sky radiance
 };
 
@@ -42,12 +46,13 @@ struct RayRadiance {
   std::vector<float> L_sensor;           // W m-2 sr-1 nm-1
   std::vector<float> Lo, tau_u, L_path;  // filled only with keepParts
   std::vector<Seen> seen;
-  std::vector<double> distance_m;                  // sensor to the surface point (0 without a surface)
-  std::vector<LightFieldStore::VoxelCoord> voxel;  // the surface voxel ({0, 0, 0} without one)
+  std::vector<double> distance_m;  // sensor to the surface point (0 without a surface)
+  std::vector<LightFieldStore::VoxelCoord>
+      voxel;  // the surface voxel, or the voxel of the triangle's sheet ({0, 0, 0} without one)
 };
 
 struct QueryTimes {
-  double marching_s = 0;   // first surface voxel of every ray
+  double marching_s = 0;   // first surface of every ray
   double lobes_s = 0;      // Lo toward the sensor, and the sky
   double pathTable_s = 0;  // tabulating τu and L_path (direct atmosphere calls)
   double pathTerms_s = 0;  // applying (14) per ray from the table

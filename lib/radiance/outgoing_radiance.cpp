@@ -195,11 +195,11 @@ void OutgoingRadiance::addBackground(std::size_t t, double weight, const LocalFr
   }
 }
 
-void OutgoingRadiance::toward(std::size_t f, const std::vector<Vec3d>& toViewer_world, float* L,
-                              bool isotropicShortcut) const {
+void OutgoingRadiance::toward(std::size_t f, const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut,
+                              LightTerms terms) const {
   const std::uint32_t facet = static_cast<std::uint32_t>(f);
   const float one = 1.f;
-  towardSum(&facet, &one, 1, toViewer_world, L, isotropicShortcut);
+  towardSum(&facet, &one, 1, toViewer_world, L, isotropicShortcut, terms);
 }
 
 // Formula (13) summed over a group of facets i with weights w_i that share a frame:
@@ -210,7 +210,8 @@ void OutgoingRadiance::toward(std::size_t f, const std::vector<Vec3d>& toViewer_
 // the frame (a facet that sees every covered node), so only the nodes some facet does not
 // see, or that carry background, cost a product over the directions.
 void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weights, std::size_t count,
-                                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut) const {
+                                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut,
+                                 LightTerms lightTerms) const {
   const std::size_t channels = scene_.grid.size(), K = quadrature_.size(), D = toViewer_world.size();
   const FacetTable& facets = scene_.facets;
   std::fill_n(L, D * channels, 0.f);
@@ -227,7 +228,7 @@ void OutgoingRadiance::towardSum(const std::uint32_t* group, const float* weight
     if (!facets.valid[f]) continue;
     W += weights[i];
     for (std::size_t c = 0; c < channels; ++c) {
-      E_sun[c] += weights[i] * double(E_dir_.at(f, c));
+      if (lightTerms == LightTerms::All) E_sun[c] += weights[i] * double(E_dir_.at(f, c));
       E_diffuse[c] += weights[i] * double(diffuse_.at(f, c));
     }
   }

@@ -25,6 +25,11 @@
 
 namespace plenoscene {
 
+// Which incident light formula (13) reflects: all of it, or all but the direct sun on the
+// facet itself (the sky, the background, and the sun light the other facets reflect),
+// which is smooth in the view direction and is what a store fits as a lobe.
+enum class LightTerms { All, Diffuse };
+
 class OutgoingRadiance {
  public:
   OutgoingRadiance(const Scene& scene, const SkyQuadrature& quadrature, const SkyVisibility& visibility,
@@ -33,15 +38,21 @@ class OutgoingRadiance {
   // L (W m-2 sr-1 nm-1) per channel toward each unit world direction, written to
   // L[d · channels + c]; 0 toward directions below the facet's horizon. With
   // `isotropicShortcut`, a target whose model is isotropic (Lambertian) takes ρ·E_in/π.
-  void toward(std::size_t facet, const std::vector<Vec3d>& toViewer_world, float* L,
-              bool isotropicShortcut = true) const;
+  void toward(std::size_t facet, const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut = true,
+              LightTerms terms = LightTerms::All) const;
 
   // Σ_i w_i·Lo_i toward each direction, for facets that share one normal and one material
   // (throws std::invalid_argument otherwise), written as toward() writes; invalid facets
   // add nothing. Formula (13) is linear in each facet's incident light, so the group costs
   // one BRF product, not one per facet: a voxel of the flat ground costs as one facet.
   void towardSum(const std::uint32_t* facets, const float* weights, std::size_t count,
-                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut = true) const;
+                 const std::vector<Vec3d>& toViewer_world, float* L, bool isotropicShortcut = true,
+                 LightTerms terms = LightTerms::All) const;
+
+  // The irradiance fields formula (13) is evaluated from, W m-2 nm-1: E_dir, and
+  // E_sky + E_bkg (what arrives as diffuse light).
+  const SpectralField& directIrradiance() const { return E_dir_; }
+  const SpectralField& diffuseIrradiance() const { return diffuse_; }
 
   // Memory that keeps the incident distribution, per facet, in bytes (fields excluded).
   double incidentBytesPerFacet() const;

@@ -7,6 +7,7 @@
 #include "core/json_reader.h"
 #include "core/registry.h"
 #include "core/spectral_grid.h"
+#include "io/file_source.h"
 #include "reflectance/reflectance_model.h"
 
 #include <memory>
@@ -15,9 +16,10 @@
 namespace plenoscene {
 
 // Reads the model's keys of one material object (not "model"; the caller finishes the
-// object); files it names resolve against `baseDirectory`.
+// object); files it names are read through `files` (from disk beside the scene file, or
+// the texts a light-field store carries).
 using BrfReader = std::shared_ptr<const ReflectanceModel> (*)(const JsonReader& material, const SpectralGrid& grid,
-                                                              const std::string& baseDirectory);
+                                                              const FileSource& files);
 
 // "lambertian", "rpv", "ross_li", "tabulated".
 const Registry<BrfReader>& brfModels();

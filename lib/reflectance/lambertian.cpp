@@ -18,7 +18,7 @@ void Lambertian::radianceFromDiffuse(const float* E, const Vec3d&, float* L) con
 }
 
 std::shared_ptr<const ReflectanceModel> readLambertian(const JsonReader& item, const SpectralGrid& grid,
-                                                       const std::string&) {
+                                                       const FileSource&) {
   return std::make_shared<Lambertian>(readSpectrum(item, "reflectance", grid, 0, 1));
 }
 

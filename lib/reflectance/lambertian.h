@@ -2,6 +2,8 @@
 // sends toward any direction is ρ·E/π whatever the incident distribution.
 #pragma once
 
+#include "io/file_source.h"
+
 #include "core/spectral_grid.h"
 #include "reflectance/reflectance_model.h"
 
@@ -33,6 +35,6 @@ class Lambertian final : public ReflectanceModel {
 
 // The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
 std::shared_ptr<const ReflectanceModel> readLambertian(const JsonReader& material, const SpectralGrid& grid,
-                                                       const std::string& baseDirectory);
+                                                       const FileSource& files);
 
 }  // namespace plenoscene

@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
-
 namespace plenoscene {
 
 std::vector<double> readSpectrum(const JsonReader& parent, const std::string& key, const SpectralGrid& grid, double lo,
@@ -32,19 +30,19 @@ std::vector<double> readSpectrum(const JsonReader& parent, const std::string& ke
 }
 
 std::shared_ptr<const ReflectanceModel> readReflectanceModel(const JsonReader& item, const SpectralGrid& grid,
-                                                             const std::string& baseDirectory) {
+                                                             const FileSource& files) {
   const BrfReader read = brfModels().get(item, "model", "lambertian");
-  std::shared_ptr<const ReflectanceModel> reflectance = read(item, grid, baseDirectory);
+  std::shared_ptr<const ReflectanceModel> reflectance = read(item, grid, files);
   item.finish();
   return reflectance;
 }
 
-std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& grid, const std::string& baseDirectory) {
+std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& grid, const FileSource& files) {
   std::vector<Material> materials;
   for (const std::string& name : m.keys()) {
     Material material;
     material.name = name;
-    material.reflectance = readReflectanceModel(m.object(name), grid, baseDirectory);
+    material.reflectance = readReflectanceModel(m.object(name), grid, files);
     materials.push_back(std::move(material));
   }
   if (materials.empty()) throw InputError(m.whereSelf() + ": define at least one material");
@@ -53,7 +51,7 @@ std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& gri
 }
 
 std::vector<Material> readMaterials(const JsonReader& m, const SpectralGrid& grid) {
-  return readMaterials(m, grid, std::filesystem::path(m.file()).parent_path().string());
+  return readMaterials(m, grid, DiskFiles(m.file()));
 }
 
 }  // namespace plenoscene

@@ -3,6 +3,7 @@
 
 #include "core/json_reader.h"
 #include "core/spectral_grid.h"
+#include "io/file_source.h"
 #include "reflectance/material.h"
 
 #include <string>
@@ -11,16 +12,15 @@
 namespace plenoscene {
 
 // Materials in the order of their names (the JSON object's order). Files a material
-// names (the tabulated model's CSV) are resolved against `baseDirectory`.
-std::vector<Material> readMaterials(const JsonReader& materials, const SpectralGrid& grid,
-                                    const std::string& baseDirectory);
+// names (the tabulated model's CSV) are read through `files`.
+std::vector<Material> readMaterials(const JsonReader& materials, const SpectralGrid& grid, const FileSource& files);
 
 // The same with files resolved against the folder of the file `materials` was read from.
 std::vector<Material> readMaterials(const JsonReader& materials, const SpectralGrid& grid);
 
-// One material object ({"model": ..., parameters}); `name` for messages.
+// One material object ({"model": ..., parameters}).
 std::shared_ptr<const ReflectanceModel> readReflectanceModel(const JsonReader& material, const SpectralGrid& grid,
-                                                             const std::string& baseDirectory);
+                                                             const FileSource& files);
 
 // A spectrum given as a number (constant) or {"wavelengths_nm": [...], "values": [...]},
 // each value in [lo, hi], sampled on the grid.

@@ -48,7 +48,7 @@ std::vector<double> RossLi::parameterKey(std::size_t c) const {
 }
 
 std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& item, const SpectralGrid& grid,
-                                                   const std::string&) {
+                                                   const FileSource&) {
   const std::vector<double> fIso = readSpectrum(item, "f_iso", grid, 0, 1);
   const std::vector<double> fVol = readSpectrum(item, "f_vol", grid, 0, 1, 0.0);
   const std::vector<double> fGeo = readSpectrum(item, "f_geo", grid, 0, 1, 0.0);

@@ -12,6 +12,8 @@
 // the backscatter side. Reciprocal: symmetric in i ↔ o. Shared read-only by every thread.
 #pragma once
 
+#include "io/file_source.h"
+
 #include "core/spectral_grid.h"
 #include "reflectance/directional_model.h"
 
@@ -54,6 +56,6 @@ class RossLi final : public DirectionalModel {
 
 // The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
 std::shared_ptr<const ReflectanceModel> readRossLi(const JsonReader& material, const SpectralGrid& grid,
-                                                   const std::string& baseDirectory);
+                                                   const FileSource& files);
 
 }  // namespace plenoscene

@@ -80,7 +80,7 @@ void Rpv::evaluateComponents(const BrfGeometry& g, std::size_t representative, d
   components[1] = components[0] / (1 + f.G);
 }
 
-std::shared_ptr<const ReflectanceModel> readRpv(const JsonReader& item, const SpectralGrid& grid, const std::string&) {
+std::shared_ptr<const ReflectanceModel> readRpv(const JsonReader& item, const SpectralGrid& grid, const FileSource&) {
   const std::vector<double> rho0 = readSpectrum(item, "rho0", grid, 0, 1);
   const std::vector<double> k = readSpectrum(item, "k", grid, 0, 2);
   const std::vector<double> theta = readSpectrum(item, "theta", grid, -0.99, 0.99);

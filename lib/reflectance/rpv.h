@@ -9,6 +9,8 @@
 // Shared read-only by every thread.
 #pragma once
 
+#include "io/file_source.h"
+
 #include "core/spectral_grid.h"
 #include "reflectance/directional_model.h"
 
@@ -44,6 +46,6 @@ class Rpv final : public DirectionalModel {
 
 // The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
 std::shared_ptr<const ReflectanceModel> readRpv(const JsonReader& material, const SpectralGrid& grid,
-                                                const std::string& baseDirectory);
+                                                const FileSource& files);
 
 }  // namespace plenoscene

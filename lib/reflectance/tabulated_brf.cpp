@@ -50,7 +50,12 @@ TabulatedBrf::TabulatedBrf(std::string source, Axes axes, std::vector<double> va
 
 std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsv(const std::string& path, const SpectralGrid& grid,
                                                     bool clampZenith) {
-  const CsvTable table = readCsvTable(path, "tabulated BRF");
+  return fromCsvTable(readCsvTable(path, "tabulated BRF"), grid, clampZenith);
+}
+
+std::shared_ptr<TabulatedBrf> TabulatedBrf::fromCsvTable(const CsvTable& table, const SpectralGrid& grid,
+                                                         bool clampZenith) {
+  const std::string& path = table.file;
   table.requireHeader({"incidence_zenith_deg", "view_zenith_deg", "relative_azimuth_deg", "wavelength_nm", "brf"});
   struct Row {
     double i, v, a, w, brf;
@@ -185,13 +190,12 @@ std::vector<double> TabulatedBrf::parameterKey(std::size_t channel) const {
 }
 
 std::shared_ptr<const ReflectanceModel> readTabulatedBrf(const JsonReader& item, const SpectralGrid& grid,
-                                                         const std::string& baseDirectory) {
-  std::filesystem::path file(item.string("file"));
-  if (file.is_relative()) file = std::filesystem::path(baseDirectory) / file;
+                                                         const FileSource& files) {
+  const std::string file = files.resolve(item.string("file"));
   const std::string beyond = item.string("zenith_beyond_table", "error");
   if (beyond != "error" && beyond != "clamp") item.fail("zenith_beyond_table", "\"error\" or \"clamp\"");
   try {
-    return TabulatedBrf::fromCsv(file.string(), grid, beyond == "clamp");
+    return TabulatedBrf::fromCsvTable(parseCsvTable(files.text(file, "tabulated BRF"), file), grid, beyond == "clamp");
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", item.where("file"), e.what()));
   }

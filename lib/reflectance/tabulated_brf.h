@@ -15,7 +15,10 @@
 // Shared read-only by every thread.
 #pragma once
 
+#include "io/file_source.h"
+
 #include "core/spectral_grid.h"
+#include "io/csv_table.h"
 #include "reflectance/directional_model.h"
 
 #include <string>
@@ -28,6 +31,7 @@ class TabulatedBrf final : public DirectionalModel {
  public:
   // Throws InputError naming the file (and line) for a malformed or incomplete table.
   static std::shared_ptr<TabulatedBrf> fromCsv(const std::string& path, const SpectralGrid& grid, bool clampZenith);
+  static std::shared_ptr<TabulatedBrf> fromCsvTable(const CsvTable& table, const SpectralGrid& grid, bool clampZenith);
 
   struct Axes {
     std::vector<double> incidence_deg;
@@ -55,6 +59,6 @@ class TabulatedBrf final : public DirectionalModel {
 
 // The material object's keys of the scene file (docs/scene-format.md §5; brf_models.h).
 std::shared_ptr<const ReflectanceModel> readTabulatedBrf(const JsonReader& material, const SpectralGrid& grid,
-                                                         const std::string& baseDirectory);
+                                                         const FileSource& files);
 
 }  // namespace plenoscene

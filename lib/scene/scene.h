@@ -78,6 +78,7 @@ struct StoreSettings {
   int order = 4;             // SH degree, or HEALPix N_side
   double voxelSize_m = 0;    // 0: twice the median facet edge
   bool halfFloats = false;
+  int sheetOrder = 4;  // SH degree of the sheets' diffuse lobes
 };
 
 // Probe facets of `plenoscene study` named in the scene (study.probes): the facet whose
@@ -103,6 +104,9 @@ struct Scene {
   // The "sun" and "atmosphere" objects with every file they name carried as text
   // (atmosphere/embedded_atmosphere.h): what a store keeps to rebuild them.
   std::shared_ptr<const nlohmann::json> atmosphereModel;
+  // The "materials" object with every file it names carried as text
+  // (reflectance/embedded_materials.h): what a store keeps to evaluate formula (13) later.
+  std::shared_ptr<const nlohmann::json> materialsModel;
   AccuracySettings accuracy;
   SkySampling sky;
   BackgroundSettings background;

@@ -8,6 +8,7 @@
 #include "core/tabulated_spectrum.h"
 #include "core/units.h"
 #include "io/coordinate_reference.h"
+#include "reflectance/embedded_materials.h"
 #include "reflectance/material_reader.h"
 #include "scene/background_estimators.h"
 #include "scene/geo_origin.h"
@@ -380,7 +381,9 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   scene.name = root.string("name", stem == "scene" ? path.parent_path().filename().string() : stem);
   scene.description = root.string("description", "");
   scene.grid = readWavelengths(root.object("wavelengths"));
-  scene.materials = readMaterials(root.object("materials"), scene.grid, baseDirectory);
+  scene.materials = readMaterials(root.object("materials"), scene.grid, DiskFiles::inFolder(baseDirectory));
+  scene.materialsModel = std::make_shared<const nlohmann::json>(
+      embedMaterials(document.at("materials"), (std::filesystem::path(baseDirectory) / "input").string()));
   std::optional<Vec3d> givenOrigin;
   if (root.has("georeference")) {
     const JsonReader geo = root.object("georeference");

@@ -69,6 +69,21 @@ void requireWithinBound(const std::string& stage, const SpectralField& E_bkg, co
                   stage, f, wavelengthOf(E_bkg, c), E_bkg.at(f, c), E_bkg.unit, bound.absolute));
 }
 
+void requireFiniteSheets(const std::string& stage, const SurfaceSheets& sheets) {
+  for (std::size_t s = 0; s < sheets.size(); ++s) {
+    const float F = sheets.litFraction[s];
+    const float* d = &sheets.diffuse[s * sheets.channels * sheets.coefficients];
+    const bool finite =
+        std::all_of(d, d + sheets.channels * sheets.coefficients, [](float v) { return std::isfinite(v); });
+    if (!(F >= 0 && F <= 1) || !finite) {
+      const auto& v = sheets.voxel[s];
+      throw NumericalError(
+          fmt::format("stage '{}': sheet {} of voxel ({}, {}, {}) has lit fraction {} and {} diffuse lobe", stage, s,
+                      v[0], v[1], v[2], F, finite ? "a finite" : "a non-finite"));
+    }
+  }
+}
+
 void requireFiniteLobes(const std::string& stage, const VoxelLobes& lobes) {
   const auto notFinite = [](float v) { return !std::isfinite(v); };
   const auto at = std::find_if(lobes.radiance.begin(), lobes.radiance.end(), notFinite);

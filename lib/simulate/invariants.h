@@ -7,6 +7,7 @@
 #include "core/effect_bound.h"
 #include "core/spectral_field.h"
 #include "core/work_range.h"
+#include "lightfield/surface_sheets.h"
 #include "lightfield/voxel_lobes.h"
 
 #include <string>
@@ -24,5 +25,7 @@ void requireWithinBound(const std::string& stage, const SpectralField& E_bkg, co
 
 // Every coefficient of every lobe is finite (lobe coefficients may be negative).
 void requireFiniteLobes(const std::string& stage, const VoxelLobes& lobes);
+// The sheets' lit fractions in [0, 1] and their diffuse lobes finite.
+void requireFiniteSheets(const std::string& stage, const SurfaceSheets& sheets);
 
 }  // namespace plenoscene

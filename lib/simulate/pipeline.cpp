@@ -32,6 +32,7 @@ const char* nameOf(Product product) {
     case Product::ViewRadiance: return "L_o";
     case Product::Lobes: return "lobes";
     case Product::LobeError: return "lobe error";
+    case Product::Sheets: return "sheets";
   }
   return "?";
 }

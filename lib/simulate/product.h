@@ -15,6 +15,7 @@ enum class Product {
   ViewRadiance,        // L_o toward the scene's view directions
   Lobes,               // the store's lobes per voxel
   LobeError,           // their reconstruction error
+  Sheets,              // the store's surface: triangles and radiance sheets
 };
 
 const char* nameOf(Product product);

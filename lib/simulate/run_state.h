@@ -13,6 +13,7 @@
 #include "irradiance/sky_visibility.h"
 #include "irradiance/stratified_sky_irradiance.h"
 #include "lightfield/lobe_basis.h"
+#include "lightfield/surface_sheets.h"
 #include "lightfield/voxel_lobes.h"
 #include "radiance/outgoing_radiance.h"
 #include "scene/scene.h"
@@ -57,8 +58,9 @@ struct RunState {
   std::unique_ptr<const OutgoingRadiance> radiance;  // (13) toward any direction
   std::vector<SpectralField> L_o;                    // (13) toward the scene's view directions
   std::unique_ptr<const LobeBasis> basis;
-  VoxelLobes lobes;     // the store's lobes
-  LobeError lobeError;  // their reconstruction error
+  VoxelLobes lobes;      // the store's lobes
+  LobeError lobeError;   // their reconstruction error
+  SurfaceSheets sheets;  // the store's surface
 
   std::vector<StageStats> stages;     // what each stage did and cost, in the order run
   std::vector<std::string> warnings;  // what a stage could not achieve (stderr and report.json)

@@ -4,6 +4,7 @@
 #include "core/wall_clock.h"
 #include "io/atomic_file.h"
 #include "io/run_output_folder.h"
+#include "irradiance/direct_irradiance.h"
 #include "lightfield/lightfield_file.h"
 #include "simulate/accuracy_report.h"
 #include "simulate/facet_preview.h"
@@ -112,7 +113,9 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
                 {"background_rays", scene.background.raysPerFacet},
                 {"voxel_size_m", lobes.voxelSize_m}};
   d.halfFloats = scene.store.halfFloats;
-  timed("write lightfield.vdb", [&] { writeLightField(path, lobes, d); });
+  d.materialsModel = *scene.materialsModel;
+  d.sunBeam = sunBeamIrradiance(scene);
+  timed("write lightfield.vdb", [&] { writeLightField(path, lobes, d, &run.sheets); });
   const double fileBytes = static_cast<double>(std::filesystem::file_size(path));
   const std::size_t V = std::max<std::size_t>(1, lobes.voxels.size());
   return {{"file", "lightfield.vdb"},
@@ -137,7 +140,7 @@ std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const Run
                                              const SimulateOptions& options) {
   const Scene& scene = run.scene;
   std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
-  if (scene.store.enabled) wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError});
+  if (scene.store.enabled) wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError, Product::Sheets});
   std::vector<RunProgress::Step> steps = pipeline.plannedSteps(wanted, run);
   const double facets = double(scene.facets.size()), channels = double(scene.grid.size());
   steps.push_back({"write facets.ply", facets * channels});
@@ -220,7 +223,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   run.releaseTracer();  // the store traces no ray: its peak memory need not hold the Embree scene too
   nlohmann::json storeReport;
   if (scene.store.enabled) {
-    pipeline.run(run, {Product::Lobes, Product::LobeError});
+    pipeline.run(run, {Product::Lobes, Product::LobeError, Product::Sheets});
     storeReport = writeStore(run, output.staged("lightfield.vdb"), timed);
     outputs.push_back("lightfield.vdb");
   }

@@ -5,6 +5,7 @@
 #include "irradiance/open_irradiance.h"
 #include "irradiance/sky_irradiance.h"
 #include "simulate/invariants.h"
+#include "store/sheet_builder.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <fmt/format.h>
@@ -302,6 +303,26 @@ class LobesStage final : public Stage {
   }
 };
 
+class SheetsStage final : public Stage {
+ public:
+  std::string name() const override { return "store sheets"; }
+  std::vector<Product> inputs() const override { return {Product::OutgoingRadiance, Product::Lobes}; }
+  std::vector<Product> outputs() const override { return {Product::Sheets}; }
+  double expectedWork(const RunState& run) const override {
+    return 4 * double(run.scene.facets.size() * run.scene.grid.size());
+  }
+  std::vector<StageStats> run(RunState& run) const override {
+    const SphericalHarmonicsBasis basis(run.scene.store.sheetOrder);
+    run.sheets =
+        buildSurfaceSheets(run.scene, *run.radiance, basis, run.lobes.voxelSize_m, run.scene.accuracy.tolerance);
+    requireFiniteSheets(name(), run.sheets);
+    StageStats stats = stageRecord(name());
+    stats.method = fmt::format("{} sheets of {} triangles, SH degree {} diffuse lobes, sheet tolerance {:g}",
+                               run.sheets.size(), run.sheets.triangles.size(), basis.order(), run.sheets.tolerance);
+    return {stats};
+  }
+};
+
 class LobeErrorStage final : public Stage {
  public:
   std::string name() const override { return "store lobe error"; }
@@ -336,6 +357,7 @@ std::vector<std::unique_ptr<const Stage>> standardStages() {
   stages.push_back(std::make_unique<ViewRadianceStage>());
   stages.push_back(std::make_unique<LobesStage>());
   stages.push_back(std::make_unique<LobeErrorStage>());
+  stages.push_back(std::make_unique<SheetsStage>());
   return stages;
 }
 
