@@ -2,7 +2,8 @@
 // pinhole image at 3 wavelengths (target < 1 s) and 10 000-point CSV queries (target
 // < 0.2 s) — a flight line (sensors 300 m up along 200 m, looking at ground and sphere
 // points) and a hemisphere of view directions (sensors 30–60 m away, view zenith 0–60°,
-// every azimuth) — each split into marching, lobe evaluation, path-term tabulation and
+// every azimuth) — each split into first-surface search (the store's triangles; for the
+// image also the voxel lobes alone, side by side), radiance evaluation, path-term tabulation and
 // application; plus the cost of the first direct Atmosphere::path call and of later ones,
 // and the first-surface rate; the points again with the path tolerance at 1e-3 instead of
 // 1e-4. Each run rebuilds the atmosphere from the store (as a query process does). Median
@@ -14,6 +15,7 @@
 #include "query/pinhole_camera.h"
 #include "query/point_query.h"
 #include "query/store_atmosphere.h"
+#include "query/stored_surface.h"
 #include "simulate/simulation.h"
 
 #include <fmt/format.h>
@@ -89,9 +91,13 @@ int main(int argc, char** argv) {
   t = Clock::now();
   const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, storePath);
   const double atmosphere_s = secondsSince(t);
+  t = Clock::now();
+  const StoredSurface surface(store, storePath);
+  const double surface_s = secondsSince(t);
   SensorQuery query;
   query.store = &store;
   query.atmosphere = rebuilt.atmosphere.get();
+  query.surface = &surface;
   for (std::size_t c = 0; c < std::min<std::size_t>(3, store.description().grid.size()); ++c)
     query.channels.push_back(c);
 
@@ -130,9 +136,15 @@ int main(int argc, char** argv) {
     return [&folder, in, out](const SensorQuery& q) { return runPointQuery(q, in, (folder / out).string()); };
   };
   const double tight = query.pathTolerance, loose = 1e-3;
-  std::vector<Run> image, line, wide, lineLoose, wideLoose;
+  std::vector<Run> image, voxelImage, line, wide, lineLoose, wideLoose;
   for (int repeat = 0; repeat < 3; ++repeat) {
     image.push_back(timed(tight, [&](const SensorQuery& q) {
+      QueryTimes times;
+      renderSensorImage(q, camera, std::nullopt, &times);
+      return times;
+    }));
+    voxelImage.push_back(timed(tight, [&](SensorQuery q) {
+      q.surface = nullptr;
       QueryTimes times;
       renderSensorImage(q, camera, std::nullopt, &times);
       return times;
@@ -144,16 +156,19 @@ int main(int argc, char** argv) {
   }
   const Run img = medianOf(image);
   fmt::print(
-      "Query on {} ({} voxels of {} m, {} {} lobes, {} channels queried); open {:.3f} s, atmosphere rebuilt "
-      "in {:.3f} s; first Atmosphere::path call {:.2f} ms, then {:.3f} ms per call (40 m path), {:.3f} ms "
-      "(300 m); first surface voxel {:.2f} Mrays/s (2 threads, pinhole rays). Median of 3 runs.\n\n",
+      "Query on {} ({} voxels of {} m, {} {} lobes, {} triangles in {} sheets, {} channels queried); open {:.3f} s, "
+      "surface (materials and ray tracer) built in {:.3f} s, atmosphere rebuilt in {:.3f} s; first Atmosphere::path "
+      "call {:.2f} ms, then {:.3f} ms per call (40 m path), {:.3f} ms (300 m); first surface {:.2f} Mrays/s on the "
+      "triangles, {:.2f} Mrays/s through the voxels (2 threads, pinhole rays). Median of 3 runs.\n\n",
       storePath, store.activeVoxels(), store.voxelSize_m(), store.basis().name(), store.basis().order(),
-      query.channels.size(), open_s, atmosphere_s, first_ms, call_ms, longCall_ms,
-      1e-6 * img.times.rays / img.times.marching_s);
+      store.sheets()->triangles.size(), store.sheets()->size(), query.channels.size(), open_s, surface_s, atmosphere_s,
+      first_ms, call_ms, longCall_ms, 1e-6 * img.times.rays / img.times.marching_s,
+      1e-6 * img.times.rays / medianOf(voxelImage).times.marching_s);
   fmt::print(
-      "| query | total (s, lower is better) | marching (s) | lobes (s) | path table (s) | path terms (s) | "
+      "| query | total (s, lower is better) | first surface (s) | radiance (s) | path table (s) | path terms (s) | "
       "table error τu / L_path (relative, at its check paths) | target |\n|---|---|---|---|---|---|---|---|\n");
   printRow("pinhole 1024 × 1024, 3 wavelengths", img, 1.0);
+  printRow("the same from the voxel lobes alone", medianOf(voxelImage), 1.0);
   printRow("10 000 points, flight line 300 m up (CSV in and out)", medianOf(line), 0.2);
   printRow("10 000 points, hemisphere 30–60 m (CSV in and out)", medianOf(wide), 0.2);
   printRow("the flight line, path tolerance 1e-3", medianOf(lineLoose), 0.2);

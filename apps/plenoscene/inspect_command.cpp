@@ -49,7 +49,8 @@ void printGrids(const std::vector<LightFieldStore::GridSummary>& grids) {
     }
     const std::string names = j - i > 1 ? fmt::format("{} … {} ({})", name, grids[j - 1].name, j - i) : name;
     const std::string voxels = lo == hi ? fmt::format("{}", lo) : fmt::format("{}–{}", lo, hi);
-    fmt::print("  {:<34} {:<16} {:>10} active voxels\n", names, grids[i].unit, voxels);
+    fmt::print("  {:<34} {:<16} {:>10} {}\n", names, grids[i].unit, voxels,
+               grids[i].points ? "points" : "active voxels");
     i = j;
   }
 }
@@ -88,6 +89,12 @@ std::function<void()> addInspectCommand(CLI::App& app) {
                d.origin_m.y, d.origin_m.z, d.crs.empty() ? "none" : d.crs);
     fmt::print("  sun           zenith {:g}°, azimuth {:g}°\n", d.sunZenith_deg, d.sunAzimuth_deg);
     fmt::print("  atmosphere    {}\n", d.atmosphere);
+    if (const SurfaceSheets* sheets = store.sheets()) {
+      fmt::print(
+          "  surface       {} triangles in {} radiance sheets (facets of a voxel that agree within {:g} of E_in); "
+          "formula (13) at query time: exact sun term, SH degree {} diffuse lobes\n",
+          sheets->triangles.size(), sheets->size(), sheets->tolerance, sheets->order);
+    }
     fmt::print("  settings      {}\n", d.settings.dump());
     printGrids(store.grids());
 

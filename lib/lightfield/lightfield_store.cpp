@@ -264,8 +264,8 @@ LightFieldStore LightFieldStore::open(const std::string& path) {
     }
     if (version >= 3 && (byName.count(kSheetGridName) || byName.count(kTriangleGridName))) {  // the surface is optional
       store.sheets_ = std::make_unique<SurfaceSheets>(readSheets(byName, *meta, d, path));
-      store.grids_.push_back({kSheetGridName, "", store.sheets_->size()});
-      store.grids_.push_back({kTriangleGridName, "m", store.sheets_->triangles.size()});
+      store.grids_.push_back({kSheetGridName, "", store.sheets_->size(), true});
+      store.grids_.push_back({kTriangleGridName, "m", store.sheets_->triangles.size(), true});
     }
     std::size_t radianceGrids = 0;
     for (const auto& [name, g] : byName) radianceGrids += name.rfind("L_", 0) == 0;

@@ -33,11 +33,13 @@ class LightFieldStore {
   int formatVersion() const { return formatVersion_; }         // plenoscene_format_version of the file
   const std::string& writtenBy() const { return writtenBy_; }  // plenoscene_version that wrote it
 
-  // The file's grids in the order they are read: surface_area, A_<k>, L_<label>_<k>.
+  // The file's grids in the order they are read: surface_area, A_<k>, L_<label>_<k>, then
+  // (format 3) the point grids sheets and surface_triangles, counted in points.
   struct GridSummary {
     std::string name;
     std::string unit;
-    std::size_t activeVoxels = 0;
+    std::size_t activeVoxels = 0;  // or points
+    bool points = false;
   };
   std::vector<GridSummary> grids() const;
 

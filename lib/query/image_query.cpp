@@ -47,6 +47,8 @@ nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const
           {"origin_m", {d.origin_m.x, d.origin_m.y, d.origin_m.z}},
           {"crs", d.crs},
           {"atmosphere", query.atmosphere ? query.atmosphere->description() : d.atmosphere},
+          {"surface", query.surface ? "the store's triangles; Lo from formula (13) of their radiance sheets"
+                                    : "the first surface voxel; Lo from its lobe"},
           {"no_surface", "sky radiance toward the ray where it goes up, else mask value 0"},
           {"path_terms",
            {{"method", "Chebyshev table over direction, ln length and height, checked against direct calls"},
@@ -80,7 +82,7 @@ SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, 
   image.metadata = queryMetadata(query, camera, t);
   const double spacing = surfacePixelSpacing_m(camera, result), voxel = query.store->voxelSize_m();
   image.metadata["surface_pixel_spacing_m"] = spacing;
-  if (spacing > 0 && spacing * kFinerThanVoxelsWarning < voxel) {
+  if (!query.surface && spacing > 0 && spacing * kFinerThanVoxelsWarning < voxel) {
     image.metadata["warnings"].push_back(fmt::format(
         "the pixels are {:.3g} m apart on the surface, {:.0f} times finer than the store's {:.3g} m voxels: the image "
         "resolves no more than the voxels (a store of smaller voxels, output.store.voxel_size_m, resolves more)",

@@ -11,9 +11,10 @@
 
 namespace plenoscene {
 
-// The image's metadata carries "surface_pixel_spacing_m" (below) and, when the pixels are
-// more than 4 times finer than the store's voxels, a "warnings" entry saying so: the image
-// then resolves no more than the voxels (docs/query.md).
+// The image's metadata carries "surface_pixel_spacing_m" (below) and, when the image is
+// answered from the voxel lobes alone and its pixels are more than 4 times finer than the
+// store's voxels, a "warnings" entry saying so: the image then resolves no more than the
+// voxels (docs/query.md). The store's triangles resolve what the mesh does.
 SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, const std::optional<GeoReference>& geo,
                                 QueryTimes* times = nullptr);
 

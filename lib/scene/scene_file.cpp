@@ -283,6 +283,7 @@ StoreSettings readStore(const JsonReader& s) {
   if (store.basis == "sh" && store.order > 16) s.fail("order", "an SH degree in [0, 16]");
   store.voxelSize_m = s.numberInRange("voxel_size_m", 1e-6, 1e6, 0);
   store.halfFloats = s.boolean("half_floats", store.halfFloats);
+  store.sheetOrder = static_cast<int>(s.integer("sheet_order", 0, 16, store.sheetOrder));
   s.finish();
   return store;
 }
