@@ -50,6 +50,20 @@ TEST_CASE("camera file: an orthographic view is a north-up grid of its footprint
   // The sensor is at 800 m up the view direction from a surface point.
   const Vec3d surface(0.3, 0.1, 0);
   CHECK(c.camera->sensorFor(ray, surface).z == Approx(800));
+  // Footprint sampling: auto by default (0.5 m pixels over the fixture's triangles of 0.25 m
+  // legs, longest edge 0.354 m: ⌈0.5 / 0.354⌉ = 2), or as given.
+  CHECK(c.footprintSamples == 2);
+  json given = {{"model", "orthographic"},
+                {"footprint_m", {-2, -1, 2, 1}},
+                {"ground_sample_distance_m", 0.5},
+                {"sensor_distance_m", 0},
+                {"footprint_samples", 5}};
+  CHECK(cameraFromJson(given, "camera.json", *f.store).footprintSamples == 5);
+  // Sub-ray (du, dv) = (½, ½) of pixel (0, 0) meets z = 0 at its south-east corner (−1.5, 0.5).
+  const SensorRay corner = c.camera->rayThrough(0, 0.5, 0.5);
+  const Vec3d cornerGround = corner.origin_m + corner.direction * (corner.origin_m.z / -corner.direction.z);
+  CHECK(cornerGround.x == Approx(-1.5));
+  CHECK(cornerGround.y == Approx(0.5));
 }
 
 TEST_CASE("camera file: pinhole and pushbroom rays", "[sensor]") {
@@ -133,6 +147,14 @@ TEST_CASE("camera file: errors name the file and key", "[sensor]") {
              Contains("camera.json") && Contains("look_at_m"));
   CHECK_THAT(errorOf({{"model", "orthographic"}, {"footprint_m", {0, 0, 1, 1}}, {"ground_sample_distance_m", 0.1}}),
              Contains("sensor_distance_m"));
+  for (const json& samples : {json(0), json(17), json("many")}) {
+    CHECK_THAT(errorOf({{"model", "orthographic"},
+                        {"footprint_m", {0, 0, 1, 1}},
+                        {"ground_sample_distance_m", 0.1},
+                        {"sensor_distance_m", 0},
+                        {"footprint_samples", samples}}),
+               Contains("camera.json: /footprint_samples"));
+  }
   CHECK_THAT(errorOf({{"model", "orthographic"},
                       {"footprint_m", {0, 0, 1, 1}},
                       {"ground_sample_distance_m", 0.1},

@@ -102,14 +102,17 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     }
     const CameraFile view = readCameraFile(args->camera, store);
     if (!args->quiet) {
-      const double rays = static_cast<double>(view.camera->size());
-      fmt::print(stderr, "query: {} × {} image, {:.3g} rays, about {:.0f} MiB to hold (at most {:.0f} MiB available)\n",
-                 view.camera->width(), view.camera->height(), rays,
+      const int n = view.footprintSamples;
+      const double rays = static_cast<double>(view.camera->size()) * n * n;
+      fmt::print(stderr,
+                 "query: {} × {} image, {} sub-rays per pixel, {:.3g} rays, about {:.0f} MiB to hold (at most {:.0f} "
+                 "MiB available)\n",
+                 view.camera->width(), view.camera->height(), n * n, rays,
                  queryBytesPerRay(query.channels.size(), false) * rays / 1048576.0,
                  static_cast<double>(availableMemoryBytes()) / 1048576.0);
     }
     QueryTimes times;
-    SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times);
+    SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times, view.footprintSamples);
     image.metadata["store"] = args->store;
     for (const auto& warning : image.metadata.value("warnings", nlohmann::json::array())) {
       fmt::print(stderr, "warning: query: {}\n", warning.get<std::string>());

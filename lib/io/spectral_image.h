@@ -31,7 +31,8 @@ struct SpectralImage {
   int height = 0;
   SpectralGrid grid;            // the wavelengths of the channels
   std::vector<float> radiance;  // [(row · width + column) · channels + channel], W m-2 sr-1 nm-1; row 0 at the top
-  std::vector<std::uint8_t> surfaceSeen;  // [row · width + column]: 1 where the pixel's ray met a surface voxel
+  std::vector<std::uint8_t>
+      surfaceSeen;  // [row · width + column]: 1 where the pixel's ray (or a sub-ray) met a surface
   std::optional<GeoReference> geo;
   nlohmann::json metadata;  // camera, store and settings, copied into the files' headers
 

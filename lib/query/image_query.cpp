@@ -1,5 +1,7 @@
 #include "query/image_query.h"
 
+#include "query/footprint_sampling.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -62,10 +64,37 @@ nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const
           {"rays_sky", t.skyRays}};
 }
 
+namespace {
+
+// Each pixel's mean over its sub-rays that saw something (a surface or the sky); a surface
+// pixel when any of them met a surface.
+void averageFootprints(const FootprintRays& subRays, const RayRadiance& sub, std::size_t pixels, std::size_t C,
+                       std::vector<float>& radiance, std::vector<std::uint8_t>& surfaceSeen) {
+  radiance.assign(pixels * C, 0.f);
+  surfaceSeen.assign(pixels, 0);
+  std::vector<double> sum(pixels * C, 0.0);
+  std::vector<std::uint32_t> count(pixels, 0);
+  for (std::size_t i = 0; i < sub.seen.size(); ++i) {
+    if (sub.seen[i] == Seen::Nothing) continue;
+    const std::size_t p = subRays.pixelOf(i);
+    ++count[p];
+    surfaceSeen[p] |= sawSurface(sub.seen[i]) ? 1 : 0;
+    for (std::size_t c = 0; c < C; ++c) sum[p * C + c] += sub.L_sensor[i * C + c];
+  }
+  for (std::size_t p = 0; p < pixels; ++p) {
+    for (std::size_t c = 0; c < C && count[p]; ++c) radiance[p * C + c] = float(sum[p * C + c] / count[p]);
+  }
+}
+
+}  // namespace
+
 SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, const std::optional<GeoReference>& geo,
-                                QueryTimes* times) {
+                                QueryTimes* times, int footprintSamples) {
+  const int n = std::max(1, footprintSamples);
+  const FootprintRays subRays(camera, n);
+  const RaySet& traced = n > 1 ? static_cast<const RaySet&>(subRays) : camera;
   RayRadiance result;
-  const QueryTimes t = computeAtSensorRadiance(query, camera, false, result);
+  const QueryTimes t = computeAtSensorRadiance(query, traced, false, result);
   if (times) *times = t;
   SpectralImage image;
   image.width = static_cast<int>(camera.width());
@@ -73,14 +102,17 @@ SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, 
   std::vector<SpectralChannel> channels;
   for (std::size_t c : query.channels) channels.push_back(query.store->description().grid[c]);
   image.grid = SpectralGrid(channels);
-  image.radiance = std::move(result.L_sensor);
-  image.surfaceSeen.resize(result.seen.size());
-  for (std::size_t i = 0; i < result.seen.size(); ++i) {
-    image.surfaceSeen[i] = result.seen[i] == Seen::Surface || result.seen[i] == Seen::SurfaceFromBehind;
+  if (n > 1) {
+    averageFootprints(subRays, result, camera.size(), query.channels.size(), image.radiance, image.surfaceSeen);
+  } else {
+    image.radiance = std::move(result.L_sensor);
+    image.surfaceSeen.resize(result.seen.size());
+    for (std::size_t i = 0; i < result.seen.size(); ++i) image.surfaceSeen[i] = sawSurface(result.seen[i]);
   }
   image.geo = geo;
   image.metadata = queryMetadata(query, camera, t);
-  const double spacing = surfacePixelSpacing_m(camera, result), voxel = query.store->voxelSize_m();
+  image.metadata["footprint_samples"] = n * n;
+  const double spacing = surfacePixelSpacing_m(traced, result) * n, voxel = query.store->voxelSize_m();
   image.metadata["surface_pixel_spacing_m"] = spacing;
   if (!query.surface && spacing > 0 && spacing * kFinerThanVoxelsWarning < voxel) {
     image.metadata["warnings"].push_back(fmt::format(

@@ -15,8 +15,9 @@ namespace plenoscene {
 // answered from the voxel lobes alone and its pixels are more than 4 times finer than the
 // store's voxels, a "warnings" entry saying so: the image then resolves no more than the
 // voxels (docs/query.md). The store's triangles resolve what the mesh does.
+// With footprintSamples n > 1, each pixel is the mean of n × n sub-rays (footprint_sampling.h).
 SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, const std::optional<GeoReference>& geo,
-                                QueryTimes* times = nullptr);
+                                QueryTimes* times = nullptr, int footprintSamples = 1);
 
 // The median distance between the surface points of horizontally neighbouring pixels that
 // both saw a surface, m: the image's sampling on the scene whatever the camera; 0 when no

@@ -29,8 +29,11 @@ OrthographicCamera::OrthographicCamera(const OrthographicSettings& s, double mar
   toSensor_ = directionFromAngles(s.viewZenith_rad, s.viewAzimuth_rad);
 }
 
-SensorRay OrthographicCamera::ray(std::size_t index) const {
-  const double column = static_cast<double>(index % width_) + 0.5, row = static_cast<double>(index / width_) + 0.5;
+SensorRay OrthographicCamera::ray(std::size_t index) const { return rayThrough(index, 0, 0); }
+
+SensorRay OrthographicCamera::rayThrough(std::size_t index, double du, double dv) const {
+  const double column = static_cast<double>(index % width_) + 0.5 + du;
+  const double row = static_cast<double>(index / width_) + 0.5 + dv;
   const Vec3d ground(s_.west_m + column * s_.groundSampleDistance_m, s_.north_m - row * s_.groundSampleDistance_m,
                      s_.groundZ_m);
   return {ground + toSensor_ * marchFrom_m_, -toSensor_};

@@ -34,6 +34,8 @@ class OrthographicCamera final : public RaySet {
   std::size_t width() const override { return width_; }
   std::size_t height() const override { return height_; }
   SensorRay ray(std::size_t index) const override;
+  SensorRay rayThrough(std::size_t index, double du, double dv) const override;
+  double pixelFootprint_m() const override { return s_.groundSampleDistance_m; }
   Vec3d sensorFor(const SensorRay& ray, const Vec3d& surface_m) const override;
   nlohmann::json describe() const override;
 

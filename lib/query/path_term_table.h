@@ -76,7 +76,8 @@ class PathTermTable {
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
   Vec3d centre_ = Vec3d(0, 0, 1), across1_ = Vec3d(1, 0, 0), across2_ = Vec3d(0, 1, 0);  // projection frame
-  double centreX_m_ = 0, centreY_m_ = 0;  // of the anchored ends: the sensors' with sensorHeight_, else the surface points'
+  double centreX_m_ = 0,
+         centreY_m_ = 0;       // of the anchored ends: the sensors' with sensorHeight_, else the surface points'
   bool sensorHeight_ = false;  // the height axis is the sensor's (else the surface point's)
   std::array<Axis, 4> axes_;
   std::vector<double> fine_;  // [((a·B + b)·T + t)·Z + z][quantity], quantity = 2·channels

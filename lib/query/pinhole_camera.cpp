@@ -24,8 +24,11 @@ PinholeCamera::PinholeCamera(const PinholeSettings& s) : s_(s) {
   halfHeight_ = std::tan(s.verticalFov_rad / 2);
 }
 
-SensorRay PinholeCamera::ray(std::size_t index) const {
-  const double column = static_cast<double>(index % width()) + 0.5, row = static_cast<double>(index / width()) + 0.5;
+SensorRay PinholeCamera::ray(std::size_t index) const { return rayThrough(index, 0, 0); }
+
+SensorRay PinholeCamera::rayThrough(std::size_t index, double du, double dv) const {
+  const double column = static_cast<double>(index % width()) + 0.5 + du;
+  const double row = static_cast<double>(index / width()) + 0.5 + dv;
   const double pixel = 2 * halfHeight_ / s_.height;  // square pixels
   const double x = (column - 0.5 * s_.width) * pixel, y = (0.5 * s_.height - row) * pixel;
   return {s_.position_m, (forward_ + right_ * x + up_ * y).normalized()};

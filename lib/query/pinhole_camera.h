@@ -27,6 +27,7 @@ class PinholeCamera final : public RaySet {
   std::size_t width() const override { return static_cast<std::size_t>(s_.width); }
   std::size_t height() const override { return static_cast<std::size_t>(s_.height); }
   SensorRay ray(std::size_t index) const override;
+  SensorRay rayThrough(std::size_t index, double du, double dv) const override;
   nlohmann::json describe() const override;
 
  private:

@@ -56,8 +56,11 @@ Vec3d PushbroomCamera::pointed(const Vec3d& platform, double across_m) const {
   return rotated(rotated(nadirFan, right_, cosPitch_, sinPitch_), -along_, cosRoll_, sinRoll_);
 }
 
-SensorRay PushbroomCamera::ray(std::size_t index) const {
-  const double column = static_cast<double>(index % width()) + 0.5, line = static_cast<double>(index / width()) + 0.5;
+SensorRay PushbroomCamera::ray(std::size_t index) const { return rayThrough(index, 0, 0); }
+
+SensorRay PushbroomCamera::rayThrough(std::size_t index, double du, double dv) const {
+  const double column = static_cast<double>(index % width()) + 0.5 + du;
+  const double line = static_cast<double>(index / width()) + 0.5 + dv;
   const double f = line / s_.lines;
   const Vec3d platform(s_.startX_m + f * (s_.endX_m - s_.startX_m), s_.startY_m + f * (s_.endY_m - s_.startY_m),
                        s_.altitude_m);

@@ -39,6 +39,8 @@ class PushbroomCamera final : public RaySet {
   std::size_t width() const override { return static_cast<std::size_t>(s_.pixels); }
   std::size_t height() const override { return static_cast<std::size_t>(s_.lines); }
   SensorRay ray(std::size_t index) const override;
+  SensorRay rayThrough(std::size_t index, double du, double dv) const override;
+  double pixelFootprint_m() const override { return s_.swath_m / s_.pixels; }
   nlohmann::json describe() const override;
 
   // Where a ray meets the plane z = ground_z, local frame.

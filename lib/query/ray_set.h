@@ -26,6 +26,16 @@ class RaySet {
   virtual std::size_t height() const = 0;
   std::size_t size() const { return width() * height(); }
   virtual SensorRay ray(std::size_t index) const = 0;
+  // The ray through the point (du, dv) of pixel `index`, in pixel units from its centre
+  // (du along its row, dv down its column, each in [−½, ½]), for footprint sampling
+  // (footprint_sampling.h). A point set's rays have no area: their one ray.
+  virtual SensorRay rayThrough(std::size_t index, double du, double dv) const {
+    (void)du, (void)dv;
+    return ray(index);
+  }
+  // A pixel's size on the ground where the view fixes it (orthographic: the ground sample
+  // distance; pushbroom: across-track), metres; 0 where it varies over the image (pinhole).
+  virtual double pixelFootprint_m() const { return 0; }
   // The sensor's position for a surface point met on `ray` (the ray's origin unless the
   // view places it otherwise, as an orthographic view at a fixed distance or altitude).
   virtual Vec3d sensorFor(const SensorRay& ray, const Vec3d& surface_m) const {
