@@ -52,7 +52,7 @@ plenoscene_layer(store LAYERS core lightfield scene radiance)
 # The pipeline of a run: effects planner, stages, facets.ply, previews, report.json.
 plenoscene_layer(simulate LAYERS core io atmosphere scene trace irradiance radiance lightfield store)
 # `plenoscene study`: sweeps of each method's error against its cost.
-plenoscene_layer(study LAYERS core io scene trace irradiance radiance lightfield store simulate)
+plenoscene_layer(study LAYERS core io scene trace irradiance radiance lightfield store simulate query)
 # `plenoscene generate`: the procedural town.
 plenoscene_layer(generate LAYERS core io scene)
 

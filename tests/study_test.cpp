@@ -158,7 +158,8 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
   const std::filesystem::path out = s.folder.path() / "out";
   for (const char* csv : {"sky_quadrature.csv", "sky_quadrature_references.csv", "sky_quadrature_orders.csv",
                           "background_estimator.csv", "bounces.csv", "sky_via_background.csv",
-                          "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv", "tolerance.csv"}) {
+                          "sky_via_background_materials.csv", "lobes.csv", "voxel_size.csv", "tolerance.csv",
+                          "sheets.csv"}) {
     CAPTURE(csv);
     const CsvText table = readCsvText((out / csv).string());  // quoted text cells read back whole
     CHECK(table.rows.size() >= 2);
@@ -173,7 +174,7 @@ TEST_CASE("Study: CSV files, plots and study.md are written and hold every sweep
   for (const std::string& title :
        {s.result.sky.section().title, s.result.tolerance.section().title, s.result.background.section().title,
         s.result.bounces.section().title, s.result.skyViaBackground.section().title, s.result.lobes.section().title,
-        s.result.voxelSize.section().title}) {
+        s.result.voxelSize.section().title, s.result.sheets.section().title}) {
     CHECK(md.find("## " + title) != std::string::npos);
   }
   std::size_t plots = 0;
@@ -255,6 +256,26 @@ TEST_CASE("Study: gathering converges to the exact pair sum, and bounces to thei
   REQUIRE(bounces.size() >= 2);
   CHECK(bounces[1].largestMissing < bounces[0].largestMissing);
   for (std::size_t b = 1; b < bounces.size(); ++b) CHECK(bounces[b].largestMissing <= bounces[b - 1].largestMissing);
+}
+
+TEST_CASE("Study: the sheet sweep answers like the mesh, with fewer sheets at a looser tolerance", "[study]") {
+  // Reference: formula (13) on the mesh along each pixel's ray (study/pixel_agreement.h).
+  const Study& s = quickStudy();
+  const auto& rows = s.result.sheets.rows;
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].tolerance < rows[1].tolerance);
+  CHECK(rows[0].sheets > rows[1].sheets);
+  CHECK(rows[0].surfaceBytes > rows[1].surfaceBytes);
+  for (const SheetRow& r : rows) {
+    CAPTURE(r.tolerance, r.nadir.within1, r.oblique.within1, r.nadir.p99, r.oblique.p99);
+    CHECK(r.sheetsPerVoxel >= 0.5);  // each voxel holds a sheet, or its neighbour's facets' centroids
+    CHECK(r.nadir.within5 >= 0.99);
+    CHECK(r.oblique.within5 >= 0.99);
+  }
+  // At the default tolerance (2e-3), every pixel of both views within 1 % but the few where a
+  // ray grazes an edge.
+  CHECK(rows[0].nadir.within1 >= 0.995);
+  CHECK(rows[0].oblique.within1 >= 0.995);
 }
 
 TEST_CASE("Study table: CSV quotes what needs quoting, markdown escapes bars, no value may be NaN", "[study]") {

@@ -20,4 +20,4 @@ add_executable(bench_scale bench_scale.cpp)
 target_link_libraries(bench_scale PRIVATE plenoscene_simulate plenoscene_generate CLI11::CLI11)
 
 add_executable(bench_store_fidelity bench_store_fidelity.cpp)
-target_link_libraries(bench_store_fidelity PRIVATE plenoscene_simulate plenoscene_query plenoscene_generate CLI11::CLI11)
+target_link_libraries(bench_store_fidelity PRIVATE plenoscene_study plenoscene_generate CLI11::CLI11)

@@ -24,6 +24,7 @@
 #include "simulate/pipeline.h"
 #include "simulate/run_state.h"
 #include "simulate/simulation.h"
+#include "study/pixel_agreement.h"
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -37,60 +38,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNoSurface = -1, kUnmatched = 1e9;  // per-pixel marks besides a relative difference
-
-struct Agreement {
-  std::size_t pixels = 0, within1 = 0, within5 = 0;
-  std::vector<double> worst;  // per pixel counted: the largest relative difference, or kUnmatched
-  std::vector<double> map;    // per ray: the same, or kNoSurface
-};
-
-Agreement compare(const RunState& run, const RaySet& rays, const RayRadiance& out, std::size_t C) {
-  const Scene& scene = run.scene;
-  Agreement a;
-  a.map.assign(rays.size(), kNoSurface);
-  std::vector<float> L(C);
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const SensorRay ray = rays.ray(i);
-    const Vec3d toViewer = -ray.direction;
-    const RayTracer::Hit hit = run.tracer->firstHit(toFloat(ray.origin_m), toFloat(ray.direction), 1e30f);
-    const bool meshFront = hit.facet >= 0 && (toDouble(scene.facets.normal[hit.facet]) ^ toViewer) > 0;
-    const bool storeFront = out.seen[i] == Seen::Surface;
-    if (!meshFront && !storeFront) continue;
-    ++a.pixels;
-    if (!meshFront || !storeFront) {
-      a.worst.push_back(kUnmatched);
-      a.map[i] = kUnmatched;
-      continue;
-    }
-    run.radiance->toward(static_cast<std::size_t>(hit.facet), {toViewer}, L.data());
-    double worst = 0;
-    for (std::size_t c = 0; c < C; ++c) {
-      const double ref = L[c];
-      worst =
-          std::max(worst, ref > 0 ? std::abs(out.Lo[i * C + c] / ref - 1) : (out.Lo[i * C + c] > 0 ? kUnmatched : 0));
-    }
-    a.worst.push_back(worst);
-    a.map[i] = worst;
-    a.within1 += worst <= 0.01;
-    a.within5 += worst <= 0.05;
-  }
-  return a;
+std::string percent(double x) {
+  return x >= PixelAgreement::kUnmatched ? "unmatched" : fmt::format("{:.2g} %", 100 * x);
 }
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(q * double(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
-std::string percent(double x) { return x >= kUnmatched ? "unmatched" : fmt::format("{:.2g} %", 100 * x); }
 
 // The per-pixel differences of two answers side by side, on one logarithmic colour bar;
 // each pixel drawn as kZoom × kZoom.
-void writeDifferenceFigure(const std::string& path, const RaySet& rays, const Agreement& left, const Agreement& right,
-                           const std::string& subtitle) {
+void writeDifferenceFigure(const std::string& path, const RaySet& rays, const PixelAgreement& left,
+                           const PixelAgreement& right, const std::string& subtitle) {
   constexpr int kGap = 16, kZoom = 2;
   const int w = int(rays.width()), h = int(rays.height()), W = 2 * w * kZoom + kGap, H = h * kZoom;
   const ColourBar bar{1e-4, 1, "|store / mesh − 1| (worst channel)", BarPalette::Viridis, AxisScale::Log};
@@ -109,7 +64,7 @@ void writeDifferenceFigure(const std::string& path, const RaySet& rays, const Ag
       const int panel = x < w * kZoom + kGap / 2 ? 0 : 1, px = x - panel * (w * kZoom + kGap);
       if (px < 0 || px >= w * kZoom) continue;
       const double d = (panel == 0 ? left : right).map[std::size_t(y / kZoom) * w + px / kZoom];
-      if (d == kNoSurface) continue;
+      if (d == PixelAgreement::kNoSurface) continue;
       const auto rgb = viridis(bar.position(std::max(d, bar.lo)));
       pixels[std::size_t(y) * W + x] = (std::uint32_t(rgb[0]) << 16) | (std::uint32_t(rgb[1]) << 8) | rgb[2];
     }
@@ -173,27 +128,23 @@ void measure(const std::string& name, const std::string& scenePath, const fs::pa
   const LightFieldStore store = LightFieldStore::open(storePath);
   const StoredSurface surface(store, storePath);
   const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, storePath);
-  SensorQuery query;
-  query.store = &store;
-  query.atmosphere = rebuilt.atmosphere.get();
-  for (std::size_t c = 0; c < store.description().grid.size(); ++c) query.channels.push_back(c);
+  SensorQuery query = SensorQuery::ofEveryChannel(store, *rebuilt.atmosphere, &surface);
   const Box box = boxOf(scene.facets);
   std::vector<std::pair<std::string, std::unique_ptr<RaySet>>> views;
   views.emplace_back(fmt::format("orthographic nadir, {:g} m pixels", gsd), orthographic(box, 0, 0, gsd));
   views.emplace_back(fmt::format("orthographic 30° / 120°, {:g} m pixels", gsd), orthographic(box, 30, 120, gsd));
   views.emplace_back("pinhole 512 × 512, 50° field, 45° down", pinhole(box));
   for (const auto& [view, rays] : views) {
-    std::vector<Agreement> answers;
+    std::vector<PixelAgreement> answers;
     for (const bool withSurface : {true, false}) {
       query.surface = withSurface ? &surface : nullptr;
       RayRadiance out;
       computeAtSensorRadiance(query, *rays, true, out);
-      const Agreement a = compare(run, *rays, out, query.channels.size());
-      const double n = double(std::max<std::size_t>(1, a.pixels));
+      const PixelAgreement a = agreementWithMesh(scene, *run.tracer, *run.radiance, *rays, out);
       fmt::print("| {} ({} facets, store {:.1f} MB) | {} | {} | {} | {:.2f} % | {:.2f} % | {} | {} |\n", name,
                  scene.facets.size(), double(fs::file_size(storePath)) / 1e6, view,
-                 withSurface ? "triangles and sheets" : "voxel lobes alone", a.pixels, 100 * a.within1 / n,
-                 100 * a.within5 / n, percent(quantile(a.worst, 0.99)), percent(quantile(a.worst, 1.0)));
+                 withSurface ? "triangles and sheets" : "voxel lobes alone", a.pixels, 100 * a.shareWithin1(),
+                 100 * a.shareWithin5(), percent(a.quantile(0.99)), percent(a.quantile(1.0)));
       answers.push_back(a);
     }
     if (!figurePath.empty() && &view == &views.front().first) {

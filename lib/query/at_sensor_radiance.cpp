@@ -48,6 +48,16 @@ void requireWithinTolerance(const PathTableQuality& q) {
 
 }  // namespace
 
+SensorQuery SensorQuery::ofEveryChannel(const LightFieldStore& store, const Atmosphere& atmosphere,
+                                        const StoredSurface* surface) {
+  SensorQuery query;
+  query.store = &store;
+  query.atmosphere = &atmosphere;
+  query.surface = surface;
+  for (std::size_t c = 0; c < store.description().grid.size(); ++c) query.channels.push_back(c);
+  return query;
+}
+
 double queryBytesPerRay(std::size_t channels, bool keepParts) {
   return 4.0 * static_cast<double>(channels) * (keepParts ? 4 : 2) + 1 + 8 + 12 + 8 + 4;
 }

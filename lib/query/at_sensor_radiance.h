@@ -32,6 +32,10 @@ struct SensorQuery {
   double pathTolerance = 1e-4;             // largest relative error of the tabulated τu and L_path
   std::size_t pathCallBudget = 16000;      // atmosphere calls the path-term table may spend
   bool showProgress = false;
+
+  // A query of every channel of the store.
+  static SensorQuery ofEveryChannel(const LightFieldStore& store, const Atmosphere& atmosphere,
+                                    const StoredSurface* surface);
 };
 
 enum class Seen : std::uint8_t {

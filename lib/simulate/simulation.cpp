@@ -4,7 +4,6 @@
 #include "core/wall_clock.h"
 #include "io/atomic_file.h"
 #include "io/run_output_folder.h"
-#include "irradiance/direct_irradiance.h"
 #include "lightfield/lightfield_file.h"
 #include "simulate/accuracy_report.h"
 #include "simulate/facet_preview.h"
@@ -12,6 +11,7 @@
 #include "simulate/ply_writer.h"
 #include "simulate/report.h"
 #include "simulate/stage.h"
+#include "store/store_description.h"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -98,23 +98,11 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
   const Scene& scene = run.scene;
   const LobeBasis& basis = *run.basis;
   const VoxelLobes& lobes = run.lobes;
-  StoreDescription d;
-  d.grid = scene.grid;
-  d.basis = basis.name();
-  d.order = basis.order();
-  d.origin_m = scene.mesh.origin_m;
-  d.crs = scene.crs;
-  d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
-  d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
-  d.atmosphere = scene.atmosphere->description();
-  d.atmosphereModel = *scene.atmosphereModel;
-  d.settings = {{"scene", scene.file},
-                {"sky", skySettingsReport(scene)},
-                {"background_rays", scene.background.raysPerFacet},
-                {"voxel_size_m", lobes.voxelSize_m}};
-  d.halfFloats = scene.store.halfFloats;
-  d.materialsModel = *scene.materialsModel;
-  d.sunBeam = sunBeamIrradiance(scene);
+  const StoreDescription d = storeDescriptionOf(scene, basis,
+                                                {{"scene", scene.file},
+                                                 {"sky", skySettingsReport(scene)},
+                                                 {"background_rays", scene.background.raysPerFacet},
+                                                 {"voxel_size_m", lobes.voxelSize_m}});
   timed("write lightfield.vdb", [&] { writeLightField(path, lobes, d, &run.sheets); });
   const double fileBytes = static_cast<double>(std::filesystem::file_size(path));
   const std::size_t V = std::max<std::size_t>(1, lobes.voxels.size());

@@ -5,6 +5,7 @@
 #include "core/wall_clock.h"
 #include "lightfield/lightfield_file.h"
 #include "lightfield/lightfield_store.h"
+#include "store/store_description.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <fmt/format.h>
@@ -17,7 +18,6 @@
 
 namespace plenoscene {
 namespace {
-
 
 double directRadiance(const StudyContext& context, std::size_t f, const Vec3d& toViewer) {
   std::vector<float> L(context.scene.grid.size());
@@ -102,17 +102,9 @@ StoreMeasurement measureStore(const StudyContext& context, const LobeBasis& basi
   m.coefficients = basis.size();
   m.valueBytesPerVoxel = double((lobes.channels + 1) * basis.size() + 1) * sizeof(float);
 
-  StoreDescription d;
-  d.grid = scene.grid;
-  d.basis = basis.name();
-  d.order = basis.order();
-  d.origin_m = scene.mesh.origin_m;
-  d.crs = scene.crs;
-  d.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
-  d.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
-  d.atmosphere = scene.atmosphere->description();
-  d.settings = {{"scene", scene.file}, {"written_by", "plenoscene study"}, {"voxel_size_m", voxelSize_m}};
-  d.halfFloats = scene.store.halfFloats;
+  const StoreDescription d =
+      storeDescriptionOf(scene, basis,
+                         {{"scene", scene.file}, {"written_by", "plenoscene study"}, {"voxel_size_m", voxelSize_m}});
   const std::string path = (std::filesystem::path(context.scratchDirectory) /
                             fmt::format("{}{}_{:g}m.vdb", basis.name(), basis.order(), voxelSize_m))
                                .string();

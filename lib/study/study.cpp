@@ -120,6 +120,7 @@ StudyResult runStudy(const std::string& scenePath, const std::string& outputDire
     run("lobes", "lobe sweep", result.lobes, [&] { return runLobeSweep(context, queries); });
     run("voxel_size", "voxel-size sweep", result.voxelSize, [&] { return runVoxelSizeSweep(context, queries); });
   }
+  run("sheets", "sheet sweep", result.sheets, [&] { return runSheetSweep(context); });
 
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string md = fmt::format(

@@ -8,6 +8,7 @@
 #include "study/background_estimator_sweep.h"
 #include "study/bounce_sweep.h"
 #include "study/lobe_sweep.h"
+#include "study/sheet_sweep.h"
 #include "study/sky_quadrature_sweep.h"
 #include "study/sky_via_background_sweep.h"
 #include "study/tolerance_sweep.h"
@@ -45,6 +46,7 @@ struct StudyResult {
   SkyViaBackgroundSweep skyViaBackground;
   LobeSweep lobes;
   VoxelSizeSweep voxelSize;
+  SheetSweep sheets;
   std::vector<std::string> files;  // written, relative to the output folder
   double seconds = 0;
 };

@@ -17,8 +17,8 @@
 namespace plenoscene {
 
 // The sweeps of a study, by the names `plenoscene study --sweeps` takes.
-inline const std::vector<std::string> kStudySweeps{"sky",   "tolerance", "background", "bounces", "sky_via_background",
-                                                   "lobes", "voxel_size"};
+inline const std::vector<std::string> kStudySweeps{"sky",   "tolerance",  "background", "bounces", "sky_via_background",
+                                                   "lobes", "voxel_size", "sheets"};
 
 struct StudyOptions {
   bool quick = false;  // fewer and smaller settings: for tests

@@ -113,8 +113,8 @@ ToleranceSweep runToleranceSweep(const StudyContext& context) {
   Progress progress("study: tolerance", 1 + tolerances.size() + 2 * fixed.size(), context.options.showProgress);
   const SkyRun reference = runSky(context, errorControl(base, referenceDepth), finest / 5);
   progress.add(1);
-  sweep.referenceMethod = fmt::format("error control at accuracy.tolerance {:g}, max_depth {}", finest / 5,
-                                      referenceDepth);
+  sweep.referenceMethod =
+      fmt::format("error control at accuracy.tolerance {:g}, max_depth {}", finest / 5, referenceDepth);
   sweep.referenceSeconds = reference.seconds;
   const FacetErrors errors(context, reference);
   {
@@ -159,8 +159,8 @@ StudySection ToleranceSweep::section() const {
     const bool controlled = r.tolerance > 0;
     const auto orDash = [&](double v, const char* format) { return controlled ? T::number(v, format) : T::text("-"); };
     table.addRow({T::text(r.series), T::text(r.setting), orDash(r.tolerance, "{:g}"), orDash(r.skyShare, "{:.2e}"),
-                  orDash(r.estimatedRms, "{:.2e}"), orDash(r.estimatedLargest, "{:.2e}"), T::number(r.trueRms, "{:.2e}"),
-                  T::number(r.trueLargest, "{:.2e}"), orDash(r.honestShare, "{:.3f}"),
+                  orDash(r.estimatedRms, "{:.2e}"), orDash(r.estimatedLargest, "{:.2e}"),
+                  T::number(r.trueRms, "{:.2e}"), T::number(r.trueLargest, "{:.2e}"), orDash(r.honestShare, "{:.3f}"),
                   orDash(r.shareAboveShare, "{:.3f}"), T::number(r.meanRaysPerFacet, "{:.0f}"),
                   T::number(r.seconds, "{:.2f}")});
   }
