@@ -21,12 +21,14 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// Lambertian ground, a tower with an RPV roof, a grey sphere, an oblique sun.
-json towerScene() {
+const json kRpvRoof = {{"model", "rpv"}, {"rho0", 0.1}, {"k", 0.7}, {"theta", -0.1}, {"rho_c", 0.15}};
+const json kRossLiRoof = {{"model", "ross_li"}, {"f_iso", 0.1},    {"f_vol", 0.05},
+                          {"f_geo", 0.02},      {"hotspot", true}, {"hotspot_width_deg", 3}};
+
+// Lambertian ground, a tower with a directional roof, a grey sphere, an oblique sun.
+json towerScene(const json& roofMaterial = kRpvRoof) {
   json d = baseScene();
-  d["materials"] = {{"soil", {{"reflectance", 0.2}}},
-                    {"roof", {{"model", "rpv"}, {"rho0", 0.1}, {"k", 0.7}, {"theta", -0.1}, {"rho_c", 0.15}}},
-                    {"grey", {{"reflectance", 0.5}}}};
+  d["materials"] = {{"soil", {{"reflectance", 0.2}}}, {"roof", roofMaterial}, {"grey", {{"reflectance", 0.5}}}};
   d["sun"] = {{"zenith_deg", 40}, {"azimuth_deg", 30}};
   d["atmosphere"] = {{"model", "clear_sky"}};
   d["accuracy"]["background"] = {{"estimator", "gathering"}, {"rays", 32}, {"bounces", 1}};
@@ -60,7 +62,7 @@ OrthographicCamera view(double zenith_deg, double azimuth_deg, double gsd_m) {
   return OrthographicCamera(s, 20);
 }
 
-struct PixelAgreement {
+struct PixelCounts {
   std::size_t pixels = 0, within1 = 0, within5 = 0;
   double largest = 0;
 };
@@ -69,15 +71,15 @@ struct PixelAgreement {
 // A pixel counts as within a bound when the store sees a front surface exactly where the
 // mesh does and every channel is within it; a pixel where either sees none is left out
 // only when both agree on it.
-PixelAgreement agreement(const QueryFixture& f, const OrthographicCamera& camera,
-                         const std::map<std::uint32_t, bool>* onlyMaterial = nullptr) {
+PixelCounts agreement(const QueryFixture& f, const OrthographicCamera& camera,
+                      const std::map<std::uint32_t, bool>* onlyMaterial = nullptr) {
   RayRadiance out;
   computeAtSensorRadiance(f.surfaceQuery(), camera, true, out);
   const Scene& scene = f.simulated->scene;
   const std::size_t C = scene.grid.size();
   const Vec3d toViewer = camera.towardSensor();
   std::vector<float> L(C);
-  PixelAgreement a;
+  PixelCounts a;
   for (std::size_t i = 0; i < camera.size(); ++i) {
     const SensorRay ray = camera.ray(i);
     const RayTracer::Hit hit = f.simulated->tracer->firstHit(toFloat(ray.origin_m), toFloat(ray.direction), 1e30f);
@@ -112,7 +114,7 @@ TEST_CASE("stored surface: 5 cm pixels agree with formula (13) on the mesh at sh
   // Nadir, 30° off nadir, and the sun's own direction (the RPV roof's hot spot).
   for (const auto& [zenith, azimuth] : std::vector<std::pair<double, double>>{{0, 0}, {30, 120}, {40, 30}}) {
     CAPTURE(zenith, azimuth);
-    const PixelAgreement a = agreement(f, view(zenith, azimuth, 0.05));
+    const PixelCounts a = agreement(f, view(zenith, azimuth, 0.05));
     CAPTURE(a.pixels, a.within1, a.within5, a.largest);
     REQUIRE(a.pixels > 10000);
     // The store's own bound: the sheet tolerance (2e-3 of E_in) and the diffuse lobe's fit.
@@ -121,15 +123,20 @@ TEST_CASE("stored surface: 5 cm pixels agree with formula (13) on the mesh at sh
   }
 }
 
-TEST_CASE("stored surface: the RPV roof keeps its hot spot within 1 % of formula (13)", "[stored_surface]") {
-  const QueryFixture& f = towerFixture();
-  const std::map<std::uint32_t, bool> roof{{1, true}};  // materials in the scene's order: soil, roof, grey
-  for (const auto& [zenith, azimuth] : std::vector<std::pair<double, double>>{{40, 30}, {0, 0}, {60, 210}}) {
-    CAPTURE(zenith, azimuth);
-    const PixelAgreement a = agreement(f, view(zenith, azimuth, 0.05), &roof);
-    CAPTURE(a.pixels, a.within1, a.largest);
-    REQUIRE(a.pixels > 300);
-    CHECK(a.within1 == a.pixels);
+TEST_CASE("stored surface: RPV and Ross-Li roofs keep their hot spot within 1 % of formula (13)", "[stored_surface]") {
+  const QueryFixture rossLi(towerScene(kRossLiRoof));
+  for (const QueryFixture* f : {&towerFixture(), &rossLi}) {
+    const std::string model = f->document["materials"]["roof"]["model"];
+    // Materials in the order of their names: grey, roof, soil.
+    const std::map<std::uint32_t, bool> roof{{1, true}};
+    REQUIRE(f->simulated->scene.materials[1].name == "roof");
+    for (const auto& [zenith, azimuth] : std::vector<std::pair<double, double>>{{40, 30}, {0, 0}, {60, 210}}) {
+      CAPTURE(model, zenith, azimuth);
+      const PixelCounts a = agreement(*f, view(zenith, azimuth, 0.05), &roof);
+      CAPTURE(a.pixels, a.within1, a.largest);
+      REQUIRE(a.pixels > 300);
+      CHECK(a.within1 == a.pixels);
+    }
   }
 }
 
@@ -203,7 +210,7 @@ TEST_CASE("stored surface: a store without sheets, or with a damaged sheet grid,
   const LightFieldStore store = LightFieldStore::open(lobesOnly);
   CHECK(store.sheets() == nullptr);
   CHECK_THROWS_WITH(StoredSurface(store, lobesOnly), Contains("lobes.vdb") && Contains("keeps no surface sheets"));
-  // A sheet grid whose ids are not 0 … S − 1 once each.
+  // A triangle that names a sheet the store does not hold.
   SurfaceSheets broken = f.writtenSheets;
   broken.sheetOfTriangle.front() = static_cast<std::uint32_t>(broken.size() + 7);
   const std::string badTriangle = (folder.path() / "bad.vdb").string();

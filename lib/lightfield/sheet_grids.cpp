@@ -160,7 +160,11 @@ SurfaceSheets readSheetGrids(const PointDataGrid& sheetPoints, const PointDataGr
       const openvdb::Vec3f n = normal.get(*index);
       s.normal[i] = Vec3f(n.x(), n.y(), n.z());
       s.area_m2[i] = area.get(*index);
-      s.material[i] = static_cast<std::uint32_t>(std::max(0, material.get(*index)));
+      if (material.get(*index) < 0) {
+        throw InputError(fmt::format("{}: sheet {} of grid '{}' has material {}; expected an index >= 0", path, i,
+                                     kSheetGridName, material.get(*index)));
+      }
+      s.material[i] = static_cast<std::uint32_t>(material.get(*index));
       s.litFraction[i] = lit.get(*index);
       const std::string what = fmt::format("sheet {} of grid '{}'", i, kSheetGridName);
       requireFinite(s.area_m2[i] + s.litFraction[i] + n.x() + n.y() + n.z(), what, path);
@@ -169,6 +173,11 @@ SurfaceSheets readSheetGrids(const PointDataGrid& sheetPoints, const PointDataGr
         requireFinite(s.diffuse[std::size_t(i) * stride + k], what + "'s diffuse lobe", path);
       }
     }
+  }
+  const auto missing = std::find(seen.begin(), seen.end(), 0);
+  if (missing != seen.end()) {
+    throw InputError(fmt::format("{}: grid '{}' holds no sheet of id {}; expected each of 0 … {} once", path,
+                                 kSheetGridName, missing - seen.begin(), S - 1));
   }
   for (auto leaf = trianglePoints.tree().cbeginLeaf(); leaf; ++leaf) {
     const points::AttributeHandle<openvdb::Vec3f> corner[3] = {

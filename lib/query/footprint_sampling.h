@@ -37,7 +37,7 @@ class FootprintRays final : public RaySet {
   int n_;
 };
 
-// The store's surface detail, m: the median edge of its triangles (with a surface), else
+// The store's surface detail, m: the median longest edge of its triangles (with a surface), else
 // half its voxel size (the default voxel is twice the median facet edge).
 double surfaceDetail_m(const LightFieldStore& store);
 

@@ -20,26 +20,30 @@ struct Clustering {
   const Scene& scene;
   const SpectralField& E_dir;
   const SpectralField& E_diffuse;
-  std::vector<double> beam;   // τd E0, W m-2 nm-1
-  std::vector<double> floor;  // 5 % of an open horizontal facet's E_in
-  std::vector<float> F;       // lit fraction per facet
+  std::vector<double> beam;       // τd E0, W m-2 nm-1
+  std::vector<double> darkFloor;  // 5 % of an open horizontal facet's E_in
+  std::vector<float> F;           // lit fraction per facet
+  Vec3d toSun;
   double tolerance;
   double normalSpread;  // cosine
 
-  double sunCosine(std::size_t f) const {
-    return std::max(0.0, toDouble(scene.facets.normal[f]) ^ scene.sun.towardSun());
-  }
+  double sunCosine(std::size_t f) const { return std::max(0.0, toDouble(scene.facets.normal[f]) ^ toSun); }
 
+  // Within half the tolerance of the seed, so within about the tolerance of the sheet's
+  // mean; facets that face the sun never share a sheet with facets that do not (the sheet's
+  // lit fraction would dilute the sun on the ones that do).
   bool agree(std::uint32_t i, std::uint32_t seed) const {
     const FacetTable& facets = scene.facets;
     if (facets.material[i] != facets.material[seed]) return false;
     if (!scene.materials[facets.material[i]].reflectance->isotropic() &&
         (toDouble(facets.normal[i]) ^ toDouble(facets.normal[seed])) < normalSpread)
       return false;
-    const double cosine = sunCosine(i);
+    const double cosine = sunCosine(i), seedCosine = sunCosine(seed);
+    const bool sunlit = std::any_of(beam.begin(), beam.end(), [](double b) { return b > 0; });
+    if (sunlit && (cosine > 0) != (seedCosine > 0)) return false;
     for (std::size_t c = 0; c < beam.size(); ++c) {
-      const double ref = tolerance * std::max(double(E_dir.at(i, c)) + E_diffuse.at(i, c), floor[c]);
-      if (std::abs(F[i] - F[seed]) * beam[c] * cosine > ref) return false;
+      const double ref = 0.5 * tolerance * std::max(double(E_dir.at(i, c)) + E_diffuse.at(i, c), darkFloor[c]);
+      if (std::abs(F[i] - F[seed]) * beam[c] * std::max(cosine, seedCosine) > ref) return false;
       if (std::abs(double(E_diffuse.at(i, c)) - E_diffuse.at(seed, c)) > ref) return false;
     }
     return true;
@@ -49,8 +53,9 @@ struct Clustering {
 // F = E_dir / (τd E0 cos θs'), read on the channel of the strongest beam.
 std::vector<float> litFractions(const Scene& scene, const SpectralField& E_dir, const std::vector<double>& beam) {
   std::vector<float> F(scene.facets.size(), 0.f);
+  if (beam.empty()) return F;
   const std::size_t c = std::max_element(beam.begin(), beam.end()) - beam.begin();
-  if (beam.empty() || beam[c] <= 0) return F;
+  if (beam[c] <= 0) return F;
   const Vec3d toSun = scene.sun.towardSun();
   for (std::size_t f = 0; f < F.size(); ++f) {
     const double cosine = toDouble(scene.facets.normal[f]) ^ toSun;
@@ -144,9 +149,10 @@ SurfaceSheets buildSurfaceSheets(const Scene& scene, const OutgoingRadiance& rad
                 sunBeamIrradiance(scene),
                 openHorizontalIrradiance(scene),
                 {},
+                scene.sun.towardSun(),
                 tolerance,
                 std::cos(radiansFromDegrees(kSheetNormalSpread_deg))};
-  for (double& f : cl.floor) f *= AccuracySettings::kDarkFloor;
+  for (double& f : cl.darkFloor) f *= AccuracySettings::kDarkFloor;
   cl.F = litFractions(scene, cl.E_dir, cl.beam);
   const VoxelFacets byVoxel = facetsByVoxel(facets, voxelSize_m);
   const std::size_t V = byVoxel.start.size() - 1, C = scene.grid.size(), N = basis.size();
@@ -204,7 +210,8 @@ SurfaceSheets buildSurfaceSheets(const Scene& scene, const OutgoingRadiance& rad
           centroid += toDouble(facets.centroid_m[f]) * a;
         }
         sheets.voxel[s] = byVoxel.entries[byVoxel.start[v]].first;
-        const Vec3d n = normal.normalized();
+        // Opposite facets of one Lambertian sheet (a thin wall) may cancel: the first one's normal then.
+        const Vec3d n = normal.length() > 1e-6 * area ? normal.normalized() : toDouble(facets.normal[members.front()]);
         sheets.normal[s] = toFloat(n);
         sheets.centroid_m[s] = toFloat(centroid / area);
         sheets.area_m2[s] = float(area);
