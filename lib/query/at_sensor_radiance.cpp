@@ -155,8 +155,8 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
   for (const Seen s : out.seen) times.skyRays += s == Seen::Sky;
   const auto pathOf = [&](std::size_t i) {
     const SensorRay ray = rays.ray(i);
-    const Vec3d surface = ray.origin_m + ray.direction * out.distance_m[i];
-    return PathGeometry{surface, rays.sensorFor(ray, surface)};
+    const Vec3d point = ray.origin_m + ray.direction * out.distance_m[i];
+    return PathGeometry{point, rays.sensorFor(ray, point)};
   };
   start = Clock::now();
   const PathTermTable table(

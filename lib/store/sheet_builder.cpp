@@ -24,6 +24,7 @@ struct Clustering {
   std::vector<double> darkFloor;  // 5 % of an open horizontal facet's E_in
   std::vector<float> F;           // lit fraction per facet
   Vec3d toSun;
+  bool sunlit;  // some channel has a direct beam
   double tolerance;
   double normalSpread;  // cosine
 
@@ -39,7 +40,6 @@ struct Clustering {
         (toDouble(facets.normal[i]) ^ toDouble(facets.normal[seed])) < normalSpread)
       return false;
     const double cosine = sunCosine(i), seedCosine = sunCosine(seed);
-    const bool sunlit = std::any_of(beam.begin(), beam.end(), [](double b) { return b > 0; });
     if (sunlit && (cosine > 0) != (seedCosine > 0)) return false;
     for (std::size_t c = 0; c < beam.size(); ++c) {
       const double ref = 0.5 * tolerance * std::max(double(E_dir.at(i, c)) + E_diffuse.at(i, c), darkFloor[c]);
@@ -150,9 +150,11 @@ SurfaceSheets buildSurfaceSheets(const Scene& scene, const OutgoingRadiance& rad
                 openHorizontalIrradiance(scene),
                 {},
                 scene.sun.towardSun(),
+                false,
                 tolerance,
                 std::cos(radiansFromDegrees(kSheetNormalSpread_deg))};
   for (double& f : cl.darkFloor) f *= AccuracySettings::kDarkFloor;
+  cl.sunlit = std::any_of(cl.beam.begin(), cl.beam.end(), [](double b) { return b > 0; });
   cl.F = litFractions(scene, cl.E_dir, cl.beam);
   const VoxelFacets byVoxel = facetsByVoxel(facets, voxelSize_m);
   const std::size_t V = byVoxel.start.size() - 1, C = scene.grid.size(), N = basis.size();
