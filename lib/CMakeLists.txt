@@ -47,8 +47,9 @@ plenoscene_layer(query LAYERS core io atmosphere reflectance lightfield scene tr
 plenoscene_layer(irradiance LAYERS core atmosphere reflectance scene trace)
 # Formula (13): outgoing radiance toward any direction.
 plenoscene_layer(radiance LAYERS core reflectance scene irradiance)
-# Building the store: facets binned into voxels, lobes fitted, their error measured.
-plenoscene_layer(store LAYERS core lightfield scene radiance)
+# Building the store: facets binned into voxels, lobes and sheets fitted, their error
+# measured, the spectral basis of many-channel lobes (Eigen).
+plenoscene_layer(store LAYERS core lightfield scene radiance PRIVATE Eigen3::Eigen)
 # The pipeline of a run: effects planner, stages, facets.ply, previews, report.json.
 plenoscene_layer(simulate LAYERS core io atmosphere scene trace irradiance radiance lightfield store)
 # `plenoscene study`: sweeps of each method's error against its cost.

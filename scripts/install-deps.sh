@@ -13,6 +13,7 @@ packages=(
   libcairo2-dev libpng-dev fonts-dejavu-core
   libhealpix-cxx-dev
   libgdal-dev
+  libeigen3-dev
 )
 for extra in "$@"; do
   case "$extra" in

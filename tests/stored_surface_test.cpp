@@ -179,7 +179,7 @@ TEST_CASE("stored surface: the grids are OpenVDB point grids with the documented
   openvdb::initialize();
   openvdb::io::File file(f.path);
   file.open();
-  CHECK(file.getMetadata()->metaValue<std::int32_t>("plenoscene_format_version") == 3);
+  CHECK(file.getMetadata()->metaValue<std::int32_t>("plenoscene_format_version") == kStoreFormatVersion);
   CHECK(file.getMetadata()->metaValue<std::int32_t>("sheet_order") == 4);
   const std::map<std::string, std::vector<std::string>> expected{
       {kSheetGridName, {"P", "id", "area", "normal", "material", "lit_fraction", "diffuse"}},

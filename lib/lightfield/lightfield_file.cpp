@@ -7,6 +7,7 @@
 #include <openvdb/openvdb.h>
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 
 #include <cstring>
@@ -93,6 +94,14 @@ std::string joined(const SpectralGrid& grid, bool fwhm) {
   return s;
 }
 
+// Comma-separated, each the shortest text that reads back to the same value.
+template <class T>
+std::string numbers(const std::vector<T>& values) {
+  std::string s;
+  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? "," : "") + fmt::format("{}", values[i]);
+  return s;
+}
+
 openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d, const SurfaceSheets* sheets) {
   openvdb::MetaMap meta;
   meta.insertMeta("plenoscene_format_version", openvdb::Int32Metadata(kStoreFormatVersion));
@@ -117,11 +126,21 @@ openvdb::MetaMap fileMetadata(const VoxelLobes& lobes, const StoreDescription& d
   meta.insertMeta("settings", openvdb::StringMetadata(d.settings.dump()));
   if (sheets) {
     meta.insertMeta("materials_model", openvdb::StringMetadata(d.materialsModel.dump()));
-    std::string beam;
-    for (std::size_t c = 0; c < d.sunBeam.size(); ++c) beam += (c ? "," : "") + fmt::format("{}", d.sunBeam[c]);
-    meta.insertMeta("sun_beam_irradiance", openvdb::StringMetadata(beam));
+    meta.insertMeta("sun_beam_irradiance", openvdb::StringMetadata(numbers(d.sunBeam)));
     meta.insertMeta("sheet_order", openvdb::Int32Metadata(sheets->order));
     meta.insertMeta("sheet_tolerance", openvdb::DoubleMetadata(sheets->tolerance));
+  }
+  const SpectralBasis& basis = d.spectral;
+  meta.insertMeta("spectral_rank", openvdb::Int32Metadata(static_cast<int>(basis.rank)));
+  if (basis.rank > 0) {
+    meta.insertMeta("spectral_basis", openvdb::StringMetadata(numbers(basis.spectra)));
+    meta.insertMeta("spectral_tolerance", openvdb::DoubleMetadata(d.spectralTolerance));
+    meta.insertMeta("spectral_error_voxels_largest", openvdb::DoubleMetadata(d.spectralErrorVoxels.largest));
+    meta.insertMeta("spectral_error_voxels_rms", openvdb::DoubleMetadata(d.spectralErrorVoxels.rms));
+    if (sheets) {
+      meta.insertMeta("spectral_error_sheets_largest", openvdb::DoubleMetadata(d.spectralErrorSheets.largest));
+      meta.insertMeta("spectral_error_sheets_rms", openvdb::DoubleMetadata(d.spectralErrorSheets.rms));
+    }
   }
   return meta;
 }
@@ -153,13 +172,30 @@ struct GridContent {
   std::size_t stride;
 };
 
-GridContent contentOf(std::size_t g, const VoxelLobes& lobes, const StoreDescription& d) {
-  const std::size_t N = lobes.coefficients, C = lobes.channels;
+// `weights`: the voxels' basis weights [voxel · R · N + r · N + k] with a spectral basis.
+GridContent contentOf(std::size_t g, const VoxelLobes& lobes, const StoreDescription& d,
+                      const std::vector<float>& weights) {
+  const std::size_t N = lobes.coefficients, C = lobes.channels, R = d.spectral.rank;
   if (g == 0) return {"surface_area", "m2", false, lobes.surfaceArea.data(), 1};
   if (g <= N) return {fmt::format("A_{:03d}", g - 1), "m2", d.halfFloats, &lobes.area[g - 1], N};
-  const std::size_t c = (g - 1 - N) / N, k = (g - 1 - N) % N;
-  return {fmt::format("L_{}_{:03d}", d.grid.label(c), k), "W m-2 sr-1 nm-1", d.halfFloats, &lobes.radiance[c * N + k],
-          C * N};
+  const std::size_t row = (g - 1 - N) / N, k = (g - 1 - N) % N;
+  if (R > 0) {
+    return {fmt::format("L_b{:02d}_{:03d}", row, k), "W m-2 sr-1 nm-1 per unit basis spectrum", d.halfFloats,
+            &weights[row * N + k], R * N};
+  }
+  return {fmt::format("L_{}_{:03d}", d.grid.label(row), k), "W m-2 sr-1 nm-1", d.halfFloats,
+          &lobes.radiance[row * N + k], C * N};
+}
+
+// Every voxel's lobes as weights of the basis spectra (nothing without a basis).
+std::vector<float> voxelWeights(const VoxelLobes& lobes, const SpectralBasis& basis) {
+  const std::size_t N = lobes.coefficients, C = lobes.channels, R = basis.rank, V = lobes.voxels.size();
+  std::vector<float> weights(R > 0 ? V * R * N : 0);
+  if (R == 0) return weights;
+  tbb::parallel_for(std::size_t{0}, V, [&](std::size_t v) {
+    basis.project(&lobes.radiance[v * C * N], N, &weights[v * R * N]);
+  });
+  return weights;
 }
 
 }  // namespace
@@ -169,10 +205,12 @@ const char* openvdbVersion() { return openvdb::getLibraryVersionString(); }
 void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d,
                      const SurfaceSheets* sheets) {
   openvdb::initialize();
-  const std::size_t N = lobes.coefficients, C = lobes.channels, V = lobes.voxels.size(), lobeGrids = 1 + N + C * N;
+  const std::size_t N = lobes.coefficients, V = lobes.voxels.size();
+  const std::size_t rows = d.spectral.rank > 0 ? d.spectral.rank : lobes.channels, lobeGrids = 1 + N + rows * N;
+  const std::vector<float> weights = voxelWeights(lobes, d.spectral);
   std::vector<openvdb::GridBase::ConstPtr> pointGrids;
   if (sheets) {
-    pointGrids.push_back(sheetGrid(*sheets, lobes.voxelSize_m, d.halfFloats));
+    pointGrids.push_back(sheetGrid(*sheets, lobes.voxelSize_m, d.halfFloats, d.spectral));
     pointGrids.push_back(triangleGrid(*sheets, lobes.voxelSize_m));
   }
   const std::size_t grids = lobeGrids + pointGrids.size();
@@ -203,7 +241,7 @@ void writeLightField(const std::string& path, const VoxelLobes& lobes, const Sto
         return next++;
       }) & tbb::make_filter<std::size_t, GridChunk>(tbb::filter_mode::parallel, [&](std::size_t g) {
         if (g >= lobeGrids) return out.serialise(pointGrids[g - lobeGrids]);
-        const GridContent content = contentOf(g, lobes, d);
+        const GridContent content = contentOf(g, lobes, d, weights);
         ReusedGrid& r = reused.local();
         for (std::size_t v = 0; v < V; ++v) {
           r.leaf[v]->setValueOnly(r.offset[v], content.values[v * content.stride]);

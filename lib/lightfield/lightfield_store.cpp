@@ -2,10 +2,10 @@
 
 #include "core/error.h"
 #include "io/csv_table.h"
+#include "lightfield/grid_file_reader.h"
 #include "lightfield/sheet_grids.h"
 
 #include <fmt/format.h>
-#include <openvdb/io/Stream.h>
 #include <openvdb/math/DDA.h>
 #include <openvdb/math/Ray.h>
 #include <openvdb/openvdb.h>
@@ -13,8 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <map>
+#include <algorithm>
 
 namespace plenoscene {
 
@@ -51,16 +50,9 @@ std::string summaryUnit(const openvdb::GridBase& g) {
   return unit ? unit->value() : "";
 }
 
-// The lobes of every voxel, gathered leaf by leaf from the coefficient grids into the
-// packed arrays (all grids share the topology of surface_area; a grid whose topology
-// differs reads OpenVDB's background 0 where it lacks a voxel).
-VoxelLobes packLobes(const openvdb::FloatGrid& surface, const std::vector<openvdb::FloatGrid::Ptr>& area,
-                     const std::vector<openvdb::FloatGrid::Ptr>& radiance, std::size_t channels, double voxelSize_m,
-                     openvdb::Int32Grid& index) {
-  VoxelLobes lobes;
-  lobes.voxelSize_m = voxelSize_m;
-  lobes.channels = channels;
-  lobes.coefficients = area.size();
+// The voxels of surface_area, in leaf order, numbered into `index` (same topology).
+std::vector<const openvdb::Int32Tree::LeafNodeType*> numberVoxels(const openvdb::FloatGrid& surface,
+                                                                   openvdb::Int32Grid& index, VoxelLobes& lobes) {
   index.setTree(std::make_shared<openvdb::Int32Tree>(surface.tree(), -1, openvdb::TopologyCopy()));
   std::vector<const openvdb::Int32Tree::LeafNodeType*> leaves;
   std::int32_t next = 0;
@@ -72,56 +64,34 @@ VoxelLobes packLobes(const openvdb::FloatGrid& surface, const std::vector<openvd
       lobes.voxels.push_back({ijk.x(), ijk.y(), ijk.z()});
     }
   }
-  const std::size_t V = lobes.voxels.size(), N = lobes.coefficients;
-  lobes.surfaceArea.resize(V);
-  lobes.area.resize(V * N);
-  lobes.radiance.resize(V * channels * N);
-  // Grid g's value of voxel v goes to target[v · stride + offset].
-  const auto gather = [&](const openvdb::FloatGrid& grid, float* target, std::size_t stride, std::size_t offset) {
-    const auto access = grid.getConstAccessor();
-    for (const auto* leaf : leaves) {
-      const auto* source = access.probeConstLeaf(leaf->origin());
-      for (auto v = leaf->cbeginValueOn(); v; ++v) {
-        const std::size_t voxel = static_cast<std::size_t>(*v);
-        target[voxel * stride + offset] = source ? source->getValue(v.pos()) : grid.background();
-      }
-    }
-  };
-  const std::size_t grids = 1 + N + channels * N;
-  tbb::parallel_for(std::size_t{0}, grids, [&](std::size_t g) {
-    if (g == 0) return gather(surface, lobes.surfaceArea.data(), 1, 0);
-    if (g <= N) return gather(*area[g - 1], lobes.area.data(), N, g - 1);
-    const std::size_t r = g - 1 - N;  // channel · N + k
-    gather(*radiance[r], lobes.radiance.data(), channels * N, r);
-  });
-  return lobes;
+  return leaves;
 }
 
-// The first non-finite (or, for surface_area, negative) value of the packed lobes, named by
-// its grid and voxel; the store's values are what every query multiplies.
-void requireFiniteLobes(const VoxelLobes& lobes, const StoreDescription& d, const std::string& path) {
-  const std::size_t N = lobes.coefficients, C = lobes.channels;
-  const auto fail = [&](const std::string& grid, std::size_t voxel, float value) {
-    const auto& ijk = lobes.voxels[voxel];
-    throw InputError(fmt::format("{}: grid '{}' holds {} at voxel ({}, {}, {}); expected a finite value{}", path, grid,
-                                 value, ijk[0], ijk[1], ijk[2], grid == "surface_area" ? " >= 0" : ""));
-  };
-  for (std::size_t v = 0; v < lobes.voxels.size(); ++v) {
-    if (!(std::isfinite(lobes.surfaceArea[v]) && lobes.surfaceArea[v] >= 0))
-      fail("surface_area", v, lobes.surfaceArea[v]);
-    for (std::size_t k = 0; k < N; ++k) {
-      if (!std::isfinite(lobes.area[v * N + k])) fail(fmt::format("A_{:03d}", k), v, lobes.area[v * N + k]);
-    }
-    for (std::size_t r = 0; r < C * N; ++r) {
-      const float value = lobes.radiance[v * C * N + r];
-      if (!std::isfinite(value)) fail(fmt::format("L_{}_{:03d}", d.grid.label(r / N), r % N), v, value);
+// Grid `name`'s value of every voxel into target[v · stride + offset], leaf by leaf (a grid
+// whose topology differs reads OpenVDB's background where it lacks a voxel). InputError
+// naming the grid and voxel for a non-finite value (every query multiplies them), or a
+// negative one where `nonNegative`.
+void gather(const openvdb::FloatGrid& grid, const std::vector<const openvdb::Int32Tree::LeafNodeType*>& leaves,
+            float* target, std::size_t stride, std::size_t offset, bool nonNegative, const std::string& path) {
+  const auto access = grid.getConstAccessor();
+  for (const auto* leaf : leaves) {
+    const auto* source = access.probeConstLeaf(leaf->origin());
+    for (auto v = leaf->cbeginValueOn(); v; ++v) {
+      const float value = source ? source->getValue(v.pos()) : grid.background();
+      if (!std::isfinite(value) || (nonNegative && value < 0)) {
+        const openvdb::Coord ijk = v.getCoord();
+        throw InputError(fmt::format("{}: grid '{}' holds {} at voxel ({}, {}, {}); expected a finite value{}", path,
+                                     grid.getName(), value, ijk.x(), ijk.y(), ijk.z(), nonNegative ? " >= 0" : ""));
+      }
+      target[static_cast<std::size_t>(*v) * stride + offset] = value;
     }
   }
 }
 
 // Metadata a query computes with: finite, in range, and in agreement with the grids.
-void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, const openvdb::FloatGrid& surface,
-                               std::size_t radianceGrids, std::size_t coefficients, const std::string& path) {
+void requireConsistentMetadata(const StoreDescription& d, std::size_t fileChannels, double voxelSize_m,
+                               const openvdb::FloatGrid& surface, std::size_t radianceGrids, std::size_t coefficients,
+                               const std::string& path) {
   const auto bad = [&](const std::string& key, const std::string& expected, const std::string& got) {
     throw InputError(fmt::format("{}: metadata '{}' is {}; expected {}", path, key, got, expected));
   };
@@ -132,10 +102,15 @@ void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, co
     bad("voxel_size_m", fmt::format("the voxel size of the grids' transform, {:g} m", transform),
         fmt::format("{:g} m", voxelSize_m));
   }
-  if (radianceGrids != d.grid.size() * coefficients) {
+  const std::size_t rank = d.spectral.rank;
+  if (rank == 0 && radianceGrids != fileChannels * coefficients) {
     bad("wavelengths_nm",
         fmt::format("{} wavelengths, one per {} radiance grids L_<λ>_*", radianceGrids / coefficients, coefficients),
-        fmt::format("{} wavelengths", d.grid.size()));
+        fmt::format("{} wavelengths", fileChannels));
+  }
+  if (rank > 0 && radianceGrids != rank * coefficients) {
+    bad("spectral_rank", fmt::format("{}, one per {} radiance grids L_b<r>_*", radianceGrids / coefficients, coefficients),
+        fmt::format("{}", rank));
   }
   const Vec3d& o = d.origin_m;
   if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z)))
@@ -148,31 +123,114 @@ void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, co
   }
 }
 
-openvdb::points::PointDataGrid::Ptr pointGrid(const std::map<std::string, openvdb::GridBase::Ptr>& byName,
-                                              const std::string& name, const std::string& path) {
-  const auto it = byName.find(name);
-  if (it == byName.end()) throw InputError(path + ": grid '" + name + "' is missing");
-  auto g = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(it->second);
+// Format 4: the spectral basis the radiance lobes are kept in (rank 0: lobes per channel).
+void readSpectralBasis(const openvdb::MetaMap& meta, StoreDescription& d, std::size_t channels,
+                       const std::string& path) {
+  const int rank = metaValue<int>(meta, "spectral_rank", path);
+  if (rank < 0 || static_cast<std::size_t>(rank) > channels) {
+    throw InputError(fmt::format("{}: metadata 'spectral_rank' is {}; expected 0 … {} (the channel count)", path, rank,
+                                 channels));
+  }
+  d.spectral.channels = channels;
+  d.spectral.rank = static_cast<std::size_t>(rank);
+  if (rank == 0) return;
+  for (double b : numbersOf(meta, "spectral_basis", path)) d.spectral.spectra.push_back(static_cast<float>(b));
+  if (d.spectral.spectra.size() != d.spectral.rank * channels) {
+    throw InputError(fmt::format("{}: metadata 'spectral_basis' holds {} values; expected spectral_rank × wavelengths "
+                                 "= {}",
+                                 path, d.spectral.spectra.size(), d.spectral.rank * channels));
+  }
+  d.spectralTolerance = metaValue<double>(meta, "spectral_tolerance", path);
+  d.spectralErrorVoxels.largest = metaValue<double>(meta, "spectral_error_voxels_largest", path);
+  d.spectralErrorVoxels.rms = metaValue<double>(meta, "spectral_error_voxels_rms", path);
+  if (meta.getMetadata<openvdb::DoubleMetadata>("spectral_error_sheets_largest")) {
+    d.spectralErrorSheets.largest = metaValue<double>(meta, "spectral_error_sheets_largest", path);
+    d.spectralErrorSheets.rms = metaValue<double>(meta, "spectral_error_sheets_rms", path);
+  }
+}
+
+// The file channels to read, in the order asked (all without a selection); InputError
+// listing the stored wavelengths for one the store does not hold.
+std::vector<std::size_t> keptChannels(const SpectralGrid& grid, const std::vector<double>& wanted_nm,
+                                      const std::string& path) {
+  std::vector<std::size_t> kept;
+  if (wanted_nm.empty()) {
+    for (std::size_t c = 0; c < grid.size(); ++c) kept.push_back(c);
+    return kept;
+  }
+  for (double w : wanted_nm) {
+    std::size_t c = 0;
+    while (c < grid.size() && !(std::abs(grid[c].centre_nm - w) < 1e-6)) ++c;
+    if (c == grid.size()) {
+      std::string stored;
+      for (std::size_t i = 0; i < grid.size(); ++i) stored += (i ? ", " : "") + fmt::format("{:g}", grid[i].centre_nm);
+      throw InputError(fmt::format("{}: wavelength {:g} nm is not in the store (it holds {} nm)", path, w, stored));
+    }
+    kept.push_back(c);
+  }
+  std::sort(kept.begin(), kept.end());  // a store's wavelengths increase
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
+}
+
+SpectralGrid subsetOf(const SpectralGrid& grid, const std::vector<std::size_t>& kept) {
+  std::vector<SpectralChannel> channels;
+  for (std::size_t c : kept) channels.push_back(grid[c]);
+  return SpectralGrid(channels);
+}
+
+// The file metadata that describes the store (docs/store-format.md).
+void readDescription(const openvdb::MetaMap& meta, int version, StoreDescription& d, const std::string& path) {
+  const std::vector<double> wavelengths = numbersOf(meta, "wavelengths_nm", path);
+  const std::vector<double> fwhm = numbersOf(meta, "fwhm_nm", path);
+  std::vector<SpectralChannel> channels;
+  for (std::size_t c = 0; c < wavelengths.size(); ++c)
+    channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
+  try {
+    d.grid = SpectralGrid(channels);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: metadata 'wavelengths_nm': {}", path, e.what()));
+  }
+  d.basis = metaValue<std::string>(meta, "basis", path);
+  d.order = metaValue<int>(meta, "order", path);
+  const openvdb::Vec3d o = metaValue<openvdb::Vec3d>(meta, "origin_m", path);
+  d.origin_m = Vec3d(o.x(), o.y(), o.z());
+  d.crs = metaValue<std::string>(meta, "crs", path);
+  d.sunZenith_deg = metaValue<double>(meta, "sun_zenith_deg", path);
+  d.sunAzimuth_deg = metaValue<double>(meta, "sun_azimuth_deg", path);
+  d.atmosphere = metaValue<std::string>(meta, "atmosphere", path);
+  if (version >= 2) d.atmosphereModel = nlohmann::json::parse(metaValue<std::string>(meta, "atmosphere_model", path));
+  d.settings = nlohmann::json::parse(metaValue<std::string>(meta, "settings", path));
+  if (version >= 4) readSpectralBasis(meta, d, d.grid.size(), path);
+}
+
+openvdb::points::PointDataGrid::Ptr pointGrid(const GridFileReader& reader, const std::string& name,
+                                              const std::string& path) {
+  auto g = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(reader.read(name));
   if (!g) throw InputError(path + ": grid '" + name + "' is not a point data grid");
   return g;
 }
 
-// Format 3: the surface sheets, and what their formula (13) needs into `d`.
-SurfaceSheets readSheets(const std::map<std::string, openvdb::GridBase::Ptr>& byName, const openvdb::MetaMap& meta,
-                         StoreDescription& d, const std::string& path) {
+// Format 3 on: the surface sheets with the kept channels, and what their formula (13) needs
+// into `d` (whose grid is still the file's).
+SurfaceSheets readSheets(const GridFileReader& reader, StoreDescription& d, const std::vector<std::size_t>& kept,
+                         const std::string& path) {
+  const openvdb::MetaMap& meta = reader.metadata();
   d.materialsModel = nlohmann::json::parse(metaValue<std::string>(meta, "materials_model", path));
-  d.sunBeam = numbersOf(meta, "sun_beam_irradiance", path);
-  if (d.sunBeam.size() != d.grid.size()) {
+  const std::vector<double> beam = numbersOf(meta, "sun_beam_irradiance", path);
+  if (beam.size() != d.grid.size()) {
     throw InputError(fmt::format("{}: metadata 'sun_beam_irradiance' holds {} values; expected one per wavelength ({})",
-                                 path, d.sunBeam.size(), d.grid.size()));
+                                 path, beam.size(), d.grid.size()));
   }
+  d.sunBeam.clear();
+  for (std::size_t c : kept) d.sunBeam.push_back(beam[c]);
   const int order = metaValue<int>(meta, "sheet_order", path);
   if (order < 0 || order > 16) {
     throw InputError(fmt::format("{}: metadata 'sheet_order' is {}; expected an SH degree in 0 … 16", path, order));
   }
-  const auto sheets = pointGrid(byName, kSheetGridName, path), triangles = pointGrid(byName, kTriangleGridName, path);
-  return readSheetGrids(*sheets, *triangles, d.grid.size(), order, metaValue<double>(meta, "sheet_tolerance", path),
-                        path);
+  const auto sheets = pointGrid(reader, kSheetGridName, path), triangles = pointGrid(reader, kTriangleGridName, path);
+  return readSheetGrids(*sheets, *triangles, {d.grid.size(), &d.spectral, kept}, order,
+                        metaValue<double>(meta, "sheet_tolerance", path), path);
 }
 
 }  // namespace
@@ -182,109 +240,126 @@ LightFieldStore::~LightFieldStore() = default;
 LightFieldStore::LightFieldStore(LightFieldStore&&) noexcept = default;
 LightFieldStore& LightFieldStore::operator=(LightFieldStore&&) noexcept = default;
 
-LightFieldStore LightFieldStore::open(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such light-field store");
-  openvdb::initialize();
+LightFieldStore LightFieldStore::open(const std::string& path, const StoreSelection& selection) {
+  const GridFileReader reader(path);  // InputError for a missing, non-VDB or truncated file
   LightFieldStore store;
   store.index_ = std::make_unique<Index>();
   try {
-    // One pass through a stream that throws at a short read: io::File goes on after one and
-    // then trusts garbage lengths (a file cut inside its metadata made it allocate gigabytes;
-    // one cut inside its last grid opened with corrupt coefficients). Everything is read now:
-    // no delayed loading from a file that may change.
-    std::ifstream in(path, std::ios::binary);
-    std::int64_t magic = 0;
-    if (!in.read(reinterpret_cast<char*>(&magic), sizeof magic) || magic != openvdb::OPENVDB_MAGIC) {
-      throw InputError(path + ": not an OpenVDB file (it does not start with the VDB magic number)");
-    }
-    in.seekg(0);
-    in.exceptions(std::ios::failbit | std::ios::badbit);
-    openvdb::io::Stream stream(in, false);
-    const openvdb::MetaMap::Ptr meta = stream.getMetadata();
-    const openvdb::GridPtrVecPtr all = stream.getGrids();
-    std::map<std::string, openvdb::GridBase::Ptr> byName;
-    for (const auto& g : *all) byName[g->getName()] = g;
-    if (!meta->getMetadata<openvdb::Int32Metadata>("plenoscene_format_version")) {
+    const openvdb::MetaMap& meta = reader.metadata();
+    if (!meta.getMetadata<openvdb::Int32Metadata>("plenoscene_format_version")) {
       std::string names;
-      for (const auto& g : *all) names += (names.empty() ? "" : ", ") + g->getName();
+      for (const auto& name : reader.names()) names += (names.empty() ? "" : ", ") + name;
       throw InputError(
           fmt::format("{}: an OpenVDB file, but not a plenoscene light-field store (no "
                       "plenoscene_format_version metadata; grids: {})",
                       path, names.empty() ? "none" : names));
     }
-    const int version = metaValue<int>(*meta, "plenoscene_format_version", path);
+    const int version = metaValue<int>(meta, "plenoscene_format_version", path);
     store.formatVersion_ = version;
-    if (const auto writer = meta->getMetadata<openvdb::StringMetadata>("plenoscene_version"))
+    if (const auto writer = meta.getMetadata<openvdb::StringMetadata>("plenoscene_version"))
       store.writtenBy_ = writer->value();
     if (version > kStoreFormatVersion) {
       throw InputError(fmt::format("{}: store format version {} is newer than this plenoscene reads ({})", path,
                                    version, kStoreFormatVersion));
     }
     StoreDescription& d = store.description_;
-    const std::vector<double> wavelengths = numbersOf(*meta, "wavelengths_nm", path);
-    const std::vector<double> fwhm = numbersOf(*meta, "fwhm_nm", path);
-    std::vector<SpectralChannel> channels;
-    for (std::size_t c = 0; c < wavelengths.size(); ++c)
-      channels.push_back({wavelengths[c], c < fwhm.size() ? fwhm[c] : 0});
-    try {
-      d.grid = SpectralGrid(channels);
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: metadata 'wavelengths_nm': {}", path, e.what()));
-    }
-    d.basis = metaValue<std::string>(*meta, "basis", path);
-    d.order = metaValue<int>(*meta, "order", path);
-    const openvdb::Vec3d o = metaValue<openvdb::Vec3d>(*meta, "origin_m", path);
-    d.origin_m = Vec3d(o.x(), o.y(), o.z());
-    d.crs = metaValue<std::string>(*meta, "crs", path);
-    d.sunZenith_deg = metaValue<double>(*meta, "sun_zenith_deg", path);
-    d.sunAzimuth_deg = metaValue<double>(*meta, "sun_azimuth_deg", path);
-    d.atmosphere = metaValue<std::string>(*meta, "atmosphere", path);
-    if (version >= 2)
-      d.atmosphereModel = nlohmann::json::parse(metaValue<std::string>(*meta, "atmosphere_model", path));
-    d.settings = nlohmann::json::parse(metaValue<std::string>(*meta, "settings", path));
-    store.voxelSize_m_ = metaValue<double>(*meta, "voxel_size_m", path);
+    readDescription(meta, version, d, path);
+    store.fileChannels_ = d.grid.size();
+    const std::vector<std::size_t> kept = keptChannels(d.grid, selection.wavelengths_nm, path);
+    store.voxelSize_m_ = metaValue<double>(meta, "voxel_size_m", path);
     store.basis_ = makeLobeBasis(d.basis, d.order);
     const std::size_t N = store.basis_->size();
-    if (static_cast<std::size_t>(metaValue<int>(*meta, "coefficients", path)) != N) {
+    if (static_cast<std::size_t>(metaValue<int>(meta, "coefficients", path)) != N) {
       throw InputError(path + ": the coefficient count does not match the basis");
     }
-    const auto grid = [&](const std::string& name) {
-      const auto it = byName.find(name);
-      if (it == byName.end()) throw InputError(path + ": grid '" + name + "' is missing");
-      openvdb::FloatGrid::Ptr g = openvdb::gridPtrCast<openvdb::FloatGrid>(it->second);
-      if (!g) throw InputError(path + ": grid '" + name + "' is not a float grid");
-      store.grids_.push_back({name, summaryUnit(*g), static_cast<std::size_t>(g->activeVoxelCount())});
-      return g;
-    };
-    const openvdb::FloatGrid::Ptr surface = grid("surface_area");
-    std::vector<openvdb::FloatGrid::Ptr> area, radiance;
-    for (std::size_t k = 0; k < N; ++k) area.push_back(grid(fmt::format("A_{:03d}", k)));
-    for (std::size_t c = 0; c < d.grid.size(); ++c) {
-      for (std::size_t k = 0; k < N; ++k) radiance.push_back(grid(fmt::format("L_{}_{:03d}", d.grid.label(c), k)));
-    }
-    if (version >= 3 && (byName.count(kSheetGridName) || byName.count(kTriangleGridName))) {  // the surface is optional
-      store.sheets_ = std::make_unique<SurfaceSheets>(readSheets(byName, *meta, d, path));
+    const bool surfaceStored = version >= 3 && (reader.has(kSheetGridName) || reader.has(kTriangleGridName));
+    store.hasVoxelLobes_ = !surfaceStored || selection.voxelLobesWithSurface;
+    store.readVoxelGrids(reader, kept, path);
+    if (surfaceStored) {
+      store.sheets_ = std::make_unique<SurfaceSheets>(readSheets(reader, d, kept, path));
       store.grids_.push_back({kSheetGridName, "", store.sheets_->size(), true});
       store.grids_.push_back({kTriangleGridName, "m", store.sheets_->triangles.size(), true});
     }
-    std::size_t radianceGrids = 0;
-    for (const auto& [name, g] : byName) radianceGrids += name.rfind("L_", 0) == 0;
-    requireConsistentMetadata(d, store.voxelSize_m_, *surface, radianceGrids, N, path);
-    store.index_->grid = openvdb::Int32Grid::create(-1);
-    store.lobes_ = packLobes(*surface, area, radiance, d.grid.size(), store.voxelSize_m_, *store.index_->grid);
-    requireFiniteLobes(store.lobes_, d, path);
-    const openvdb::CoordBBox box = surface->evalActiveVoxelBoundingBox();
-    const double h = store.voxelSize_m_;
-    store.lower_m_ = Vec3d((box.min().x() - 0.5) * h, (box.min().y() - 0.5) * h, (box.min().z() - 0.5) * h);
-    store.upper_m_ = Vec3d((box.max().x() + 0.5) * h, (box.max().y() + 0.5) * h, (box.max().z() + 0.5) * h);
+    d.grid = subsetOf(d.grid, kept);
   } catch (const InputError&) {
     throw;
-  } catch (const std::ios_base::failure&) {
-    throw InputError(path + ": the light-field store is truncated or damaged (the file ends before its data)");
   } catch (const std::exception& e) {
     throw InputError(fmt::format("{}: cannot read the light-field store: {}", path, e.what()));
   }
   return store;
+}
+
+// surface_area (the topology, the index and the bounds), then, if the voxel lobes are read,
+// A_<k> and the radiance grids of the kept channels (or every basis weight grid, from which
+// the kept channels are rebuilt), each read, gathered and released in parallel.
+void LightFieldStore::readVoxelGrids(const GridFileReader& reader, const std::vector<std::size_t>& kept,
+                                     const std::string& path) {
+  const StoreDescription& d = description_;
+  const std::size_t N = basis_->size(), K = kept.size(), R = d.spectral.rank;
+  const auto floatGrid = [&](const std::string& name) {
+    openvdb::FloatGrid::Ptr g = openvdb::gridPtrCast<openvdb::FloatGrid>(reader.read(name));
+    if (!g) throw InputError(path + ": grid '" + name + "' is not a float grid");
+    return g;
+  };
+  struct Wanted {
+    std::string name;
+    std::size_t stride, offset;  // of its values in the area lobes, the radiance lobes or the basis weights
+  };
+  // A_k, then L_b<r>_k (spectral basis) or L_<label>_k of the kept channels.
+  std::vector<Wanted> wanted;
+  for (std::size_t k = 0; k < N; ++k) wanted.push_back({fmt::format("A_{:03d}", k), N, k});
+  for (std::size_t row = 0; row < (R > 0 ? R : K); ++row) {
+    for (std::size_t k = 0; k < N; ++k) {
+      wanted.push_back({R > 0 ? fmt::format("L_b{:02d}_{:03d}", row, k)
+                              : fmt::format("L_{}_{:03d}", d.grid.label(kept[row]), k),
+                        R > 0 ? R * N : K * N, row * N + k});
+    }
+  }
+  for (const Wanted& w : wanted) {
+    if (!reader.has(w.name)) throw InputError(path + ": grid '" + w.name + "' is missing");
+  }
+  std::size_t radianceGrids = 0;
+  for (const auto& name : reader.names()) radianceGrids += name.rfind("L_", 0) == 0;
+  const openvdb::FloatGrid::Ptr surface = floatGrid("surface_area");
+  requireConsistentMetadata(d, fileChannels_, voxelSize_m_, *surface, radianceGrids, N, path);
+  index_->grid = openvdb::Int32Grid::create(-1);
+  lobes_.voxelSize_m = voxelSize_m_;
+  lobes_.channels = K;
+  lobes_.coefficients = N;
+  const auto leaves = numberVoxels(*surface, *index_->grid, lobes_);
+  const std::size_t V = lobes_.voxels.size();
+  lobes_.surfaceArea.resize(V);
+  gather(*surface, leaves, lobes_.surfaceArea.data(), 1, 0, /*nonNegative=*/true, path);
+  grids_.push_back({"surface_area", summaryUnit(*surface), V});
+  const openvdb::CoordBBox box = surface->evalActiveVoxelBoundingBox();
+  const double h = voxelSize_m_;
+  lower_m_ = Vec3d((box.min().x() - 0.5) * h, (box.min().y() - 0.5) * h, (box.min().z() - 0.5) * h);
+  upper_m_ = Vec3d((box.max().x() + 0.5) * h, (box.max().y() + 0.5) * h, (box.max().z() + 0.5) * h);
+  if (!hasVoxelLobes_) return;
+
+  std::vector<float> weights(V * R * N);
+  lobes_.area.resize(V * N);
+  lobes_.radiance.resize(V * K * N);
+  std::vector<GridSummary> summaries(wanted.size());
+  tbb::parallel_for(std::size_t{0}, wanted.size(), [&](std::size_t i) {
+    const Wanted& w = wanted[i];
+    float* target = i < N ? lobes_.area.data() : R > 0 ? weights.data() : lobes_.radiance.data();
+    const openvdb::FloatGrid::Ptr g = floatGrid(w.name);
+    gather(*g, leaves, target, w.stride, w.offset, /*nonNegative=*/false, path);
+    summaries[i] = {w.name, summaryUnit(*g), static_cast<std::size_t>(g->activeVoxelCount())};
+  });
+  grids_.insert(grids_.end(), summaries.begin(), summaries.end());
+  if (R == 0) return;
+  tbb::parallel_for(std::size_t{0}, V, [&](std::size_t v) {
+    d.spectral.reconstruct(&weights[v * R * N], N, kept, &lobes_.radiance[v * K * N]);
+  });
+  const auto overflow = std::find_if(lobes_.radiance.begin(), lobes_.radiance.end(), [](float x) { return !std::isfinite(x); });
+  if (overflow != lobes_.radiance.end()) {
+    const auto& ijk = lobes_.voxels[static_cast<std::size_t>(overflow - lobes_.radiance.begin()) / (K * N)];
+    throw InputError(fmt::format("{}: the grids L_b*_* and metadata 'spectral_basis' give a radiance of {} at voxel "
+                                 "({}, {}, {}); expected a finite value",
+                                 path, *overflow, ijk[0], ijk[1], ijk[2]));
+  }
 }
 
 std::size_t LightFieldStore::activeVoxels() const { return lobes_.voxels.size(); }
@@ -326,7 +401,7 @@ bool LightFieldStore::Accessor::occupied(const Vec3d& p) const {
 
 double LightFieldStore::Accessor::projectedArea(const Vec3d& p, const Vec3d& toViewer) const {
   const std::optional<std::size_t> voxel = voxelIndex(impl_->store->voxelOf(p));
-  if (!voxel) return 0;
+  if (!voxel || !impl_->store->hasVoxelLobes_) return 0;
   return std::max(0.0, impl_->store->basis_->evaluate(impl_->store->lobes_.areaLobe(*voxel), nullptr, toViewer));
 }
 
@@ -342,6 +417,7 @@ std::optional<double> LightFieldStore::Accessor::radiance(const Vec3d& p, const 
 bool LightFieldStore::Accessor::radianceOfVoxel(std::size_t voxel, const Vec3d& toViewer, const std::size_t* channels,
                                                 std::size_t count, double* L) const {
   const LightFieldStore& store = *impl_->store;
+  if (!store.hasVoxelLobes_) return false;
   const VoxelLobes& lobes = store.lobes_;
   LobeForm& form = impl_->form;
   store.basis_->formToward(toViewer, form);

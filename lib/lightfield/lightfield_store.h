@@ -1,6 +1,7 @@
 // A light-field store opened from lightfield.vdb: radiance at a position toward a
 // direction for a stored wavelength, and the first surface voxel along a ray, without the
-// mesh. On open the lobes are packed in memory: an Int32 grid over the store's topology
+// mesh. On open the grids asked for are read (StoreSelection) and the lobes packed in memory,
+// rebuilt per channel from the spectral basis where the file keeps one: an Int32 grid over the store's topology
 // holds each voxel's index into contiguous coefficient arrays (one tree lookup per voxel
 // instead of one per coefficient grid). The store is shared read-only; lookups go through
 // an Accessor, one per thread (it caches the tree path of the last voxel, as OpenVDB's
@@ -17,11 +18,23 @@
 
 namespace plenoscene {
 
+class GridFileReader;
+
+// What to read of a store. The wavelengths read are the store's wavelengths afterwards
+// (description().grid, channelOf); a store that holds the surface answers every query from
+// it, so its voxel lobes may be left unread (their topology, surface_area, is always read).
+struct StoreSelection {
+  std::vector<double> wavelengths_nm;  // stored wavelengths (nm, within 1e-6); empty: all
+  bool voxelLobesWithSurface = true;
+};
+
 class LightFieldStore {
  public:
-  // Throws InputError naming the file for a missing or non-VDB file, a VDB that is not a
-  // plenoscene store, a newer format version, a missing grid, or a truncated file.
-  static LightFieldStore open(const std::string& path);
+  // Reads the grids `selection` asks for, each released once packed. Throws InputError
+  // naming the file for a missing or non-VDB file, a VDB that is not a plenoscene store, a
+  // newer format version, a missing grid, a wavelength the store does not hold, or a
+  // truncated file.
+  static LightFieldStore open(const std::string& path, const StoreSelection& selection = {});
   ~LightFieldStore();
   LightFieldStore(LightFieldStore&&) noexcept;
   LightFieldStore& operator=(LightFieldStore&&) noexcept;
@@ -31,10 +44,14 @@ class LightFieldStore {
   double voxelSize_m() const { return voxelSize_m_; }
   std::size_t activeVoxels() const;
   int formatVersion() const { return formatVersion_; }         // plenoscene_format_version of the file
+  std::size_t fileChannels() const { return fileChannels_; }   // wavelengths in the file (all, read or not)
+  // False when opened without them (StoreSelection::voxelLobesWithSurface): lobes() then
+  // holds the voxels and their facet area only, and the accessors answer nothing from them.
+  bool hasVoxelLobes() const { return hasVoxelLobes_; }
   const std::string& writtenBy() const { return writtenBy_; }  // plenoscene_version that wrote it
 
-  // The file's grids in the order they are read: surface_area, A_<k>, L_<label>_<k>, then
-  // (format 3) the point grids sheets and surface_triangles, counted in points.
+  // The grids read, in this order: surface_area, A_<k>, L_<label>_<k> (or L_b<r>_<k>), then
+  // (format 3 on) the point grids sheets and surface_triangles, counted in points.
   struct GridSummary {
     std::string name;
     std::string unit;
@@ -105,10 +122,13 @@ class LightFieldStore {
  private:
   struct Index;
   LightFieldStore();
+  void readVoxelGrids(const GridFileReader& reader, const std::vector<std::size_t>& kept, const std::string& path);
   StoreDescription description_;
   std::unique_ptr<LobeBasis> basis_;
   double voxelSize_m_ = 0;
   int formatVersion_ = 0;
+  std::size_t fileChannels_ = 0;
+  bool hasVoxelLobes_ = true;
   std::string writtenBy_;
   VoxelLobes lobes_;
   std::vector<GridSummary> grids_;

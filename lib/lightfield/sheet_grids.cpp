@@ -69,7 +69,7 @@ void requireFinite(double value, const std::string& what, const std::string& pat
 
 }  // namespace
 
-PointDataGrid::Ptr sheetGrid(const SurfaceSheets& s, double h, bool halfFloats) {
+PointDataGrid::Ptr sheetGrid(const SurfaceSheets& s, double h, bool halfFloats, const SpectralBasis& spectral) {
   std::vector<openvdb::Vec3R> positions;
   std::vector<std::int32_t> id, material;
   std::vector<openvdb::Vec3f> normal;
@@ -85,14 +85,21 @@ PointDataGrid::Ptr sheetGrid(const SurfaceSheets& s, double h, bool halfFloats) 
   g.add("normal", normal);
   g.add("material", material);
   g.add("lit_fraction", s.litFraction);
-  const auto stride = static_cast<openvdb::Index>(s.channels * s.coefficients);
+  const std::size_t N = s.coefficients, R = spectral.rank, rows = R > 0 ? R : s.channels;
+  const auto stride = static_cast<openvdb::Index>(rows * N);
+  std::vector<float> weights;
+  if (R > 0) {
+    weights.resize(s.size() * R * N);
+    for (std::size_t i = 0; i < s.size(); ++i) spectral.project(s.diffuseLobe(i, 0), N, &weights[i * R * N]);
+  }
+  const std::vector<float>& diffuse = R > 0 ? weights : s.diffuse;
   if (halfFloats) {
     points::appendAttribute(g.grid->tree(), "diffuse",
                             points::TypedAttributeArray<float, points::TruncateCodec>::attributeType(), stride);
     points::populateAttribute(g.grid->tree(), g.index->tree(), "diffuse",
-                              points::PointAttributeVector<float>(s.diffuse, stride), stride);
+                              points::PointAttributeVector<float>(diffuse, stride), stride);
   } else {
-    g.add("diffuse", s.diffuse, stride);
+    g.add("diffuse", diffuse, stride);
   }
   g.grid->setName(kSheetGridName);
   g.grid->insertMeta("content", openvdb::StringMetadata("radiance sheets: lit fraction and diffuse lobes"));
@@ -121,21 +128,24 @@ PointDataGrid::Ptr triangleGrid(const SurfaceSheets& s, double h) {
 }
 
 SurfaceSheets readSheetGrids(const PointDataGrid& sheetPoints, const PointDataGrid& trianglePoints,
-                             std::size_t channels, int order, double tolerance, const std::string& path) {
+                             const SheetChannels& channels, int order, double tolerance, const std::string& path) {
   SurfaceSheets s;
-  s.channels = channels;
+  s.channels = channels.kept.size();
   s.order = order;
   s.coefficients = static_cast<std::size_t>((order + 1) * (order + 1));
   s.tolerance = tolerance;
   const std::size_t S = points::pointCount(sheetPoints.tree());
-  const auto stride = static_cast<openvdb::Index>(channels * s.coefficients);
+  const std::size_t N = s.coefficients, K = s.channels;
+  const SpectralBasis* spectral = channels.spectral && channels.spectral->rank > 0 ? channels.spectral : nullptr;
+  const auto stride = static_cast<openvdb::Index>((spectral ? spectral->rank : channels.inFile) * N);
+  std::vector<float> stored(stride);
   s.voxel.resize(S);
   s.centroid_m.resize(S);
   s.normal.resize(S);
   s.area_m2.resize(S);
   s.material.resize(S);
   s.litFraction.resize(S);
-  s.diffuse.resize(S * stride);
+  s.diffuse.resize(S * K * N);
   std::vector<char> seen(S, 0);
   const openvdb::math::Transform& transform = sheetPoints.transform();
   for (auto leaf = sheetPoints.tree().cbeginLeaf(); leaf; ++leaf) {
@@ -169,8 +179,14 @@ SurfaceSheets readSheetGrids(const PointDataGrid& sheetPoints, const PointDataGr
       const std::string what = fmt::format("sheet {} of grid '{}'", i, kSheetGridName);
       requireFinite(s.area_m2[i] + s.litFraction[i] + n.x() + n.y() + n.z(), what, path);
       for (openvdb::Index k = 0; k < stride; ++k) {
-        s.diffuse[std::size_t(i) * stride + k] = diffuse.get(*index, k);
-        requireFinite(s.diffuse[std::size_t(i) * stride + k], what + "'s diffuse lobe", path);
+        stored[k] = diffuse.get(*index, k);
+        requireFinite(stored[k], what + "'s diffuse lobe", path);
+      }
+      float* lobes = &s.diffuse[std::size_t(i) * K * N];
+      if (spectral) {
+        spectral->reconstruct(stored.data(), N, channels.kept, lobes);
+      } else {
+        for (std::size_t c = 0; c < K; ++c) std::copy_n(&stored[channels.kept[c] * N], N, &lobes[c * N]);
       }
     }
   }

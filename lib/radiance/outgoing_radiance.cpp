@@ -76,19 +76,21 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
     if (out[d].z > 0) t.visible.push_back(static_cast<std::uint32_t>(d));
   }
   const std::size_t J = t.visible.size();
+  // ρ/π of every channel at once: formula (13)'s first term for a unit irradiance.
+  const std::vector<float> unit(channels, 1.0f);
   t.brf.resize(K * J * channels);  // every entry is written below
   for (std::size_t k = 0; k < K; ++k) {
     for (std::size_t j = 0; j < J; ++j) {
-      for (std::size_t c = 0; c < channels; ++c) {
-        t.brf[(k * J + j) * channels + c] =
-            static_cast<float>(model.brf(quadrature.localDirections[k], out[t.visible[j]], c) / kPi);
-      }
+      model.radianceFromDirectional(unit.data(), quadrature.localDirections[k], out[t.visible[j]],
+                                    &t.brf[(k * J + j) * channels]);
     }
   }
   const Vec3d toSun = frame.localFromWorld(scene.sun.towardSun());
+  std::vector<float> sunBrf(channels);
   t.sun.assign(J * channels, 0.0);
   for (std::size_t j = 0; j < J; ++j) {
-    for (std::size_t c = 0; c < channels; ++c) t.sun[j * channels + c] = model.brf(toSun, out[t.visible[j]], c) / kPi;
+    model.radianceFromDirectional(unit.data(), toSun, out[t.visible[j]], sunBrf.data());
+    std::copy(sunBrf.begin(), sunBrf.end(), &t.sun[j * channels]);
   }
   const SkyRadiance& sky = scene.atmosphere->sky();
   t.covered.assign(K, 0);

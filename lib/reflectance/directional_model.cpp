@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -93,7 +94,22 @@ void DirectionalModel::radianceFromDirectional(const float* E, const Vec3d& in, 
     return;
   }
   const BrfGeometry g = brfGeometry(in, out);
-  for (std::size_t c = 0; c < channels_; ++c) L[c] = static_cast<float>(brf(g, c) / kPi * E[c]);
+  const std::size_t J = groups_.componentsPerGroup, G = groups_.representative.size();
+  if (G * J > kSharedComponents) {
+    for (std::size_t c = 0; c < channels_; ++c) L[c] = static_cast<float>(brf(g, c) / kPi * E[c]);
+    return;
+  }
+  // The components once per group of channels that share them (one RPV or Ross–Li
+  // evaluation for all the channels of equal shape parameters), then ρ_c = Σ_j w_cj·b_j.
+  std::array<double, kSharedComponents> b;
+  for (std::size_t group = 0; group < G; ++group) evaluateComponents(g, groups_.representative[group], &b[group * J]);
+  for (std::size_t c = 0; c < channels_; ++c) {
+    const double* w = &groups_.weights[c * J];
+    const double* bc = &b[groups_.groupOfChannel[c] * J];
+    double rho = 0;
+    for (std::size_t j = 0; j < J; ++j) rho += w[j] * bc[j];
+    L[c] = static_cast<float>(std::max(0.0, rho) / kPi * E[c]);  // brf's clip at 0
+  }
 }
 
 double DirectionalModel::tableValue(const std::vector<float>& table, double cosZenith, std::size_t c) const {
@@ -170,7 +186,8 @@ void DirectionalModel::evaluateComponents(const BrfGeometry& g, std::size_t repr
 // same nodes, weights and order of summation, with each geometry built once for all groups.
 void DirectionalModel::tabulate() {
   const std::size_t nodes = kTableIntervals + 1;
-  const TableGroups groups = tableGroups();
+  groups_ = tableGroups();
+  const TableGroups& groups = groups_;
   const std::size_t perGroup = groups.componentsPerGroup;
   const std::size_t components = groups.representative.size() * perGroup;
   std::vector<double> albedoOfComponent(nodes * components), diffuseOfComponent(nodes * components);

@@ -101,7 +101,10 @@ class DirectionalModel : public ReflectanceModel {
  private:
   double tableValue(const std::vector<float>& table, double cosZenith, std::size_t channel) const;
 
+  // radianceFromDirectional shares components across channels up to this many in all.
+  static constexpr std::size_t kSharedComponents = 32;
   std::size_t channels_;
+  TableGroups groups_;
   std::vector<float> albedo_;         // [node * channels + channel]: A(θ_node)
   std::vector<float> diffuseOverPi_;  // [node * channels + channel]: D(θ_node)/π
   std::vector<double> largestAlbedo_;

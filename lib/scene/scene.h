@@ -79,6 +79,9 @@ struct StoreSettings {
   double voxelSize_m = 0;    // 0: twice the median facet edge
   bool halfFloats = false;
   int sheetOrder = 4;  // SH degree of the sheets' diffuse lobes
+  // Largest relative RMS residual of any voxel's or sheet's lobes in the store's spectral
+  // basis (store/spectral_basis_fit.h); 0: one lobe per channel, never a basis.
+  double spectralTolerance = 1e-3;
 };
 
 // Probe facets of `plenoscene study` named in the scene (study.probes): the facet whose

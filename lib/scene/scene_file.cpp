@@ -284,6 +284,7 @@ StoreSettings readStore(const JsonReader& s) {
   store.voxelSize_m = s.numberInRange("voxel_size_m", 1e-6, 1e6, 0);
   store.halfFloats = s.boolean("half_floats", store.halfFloats);
   store.sheetOrder = static_cast<int>(s.integer("sheet_order", 0, 16, store.sheetOrder));
+  store.spectralTolerance = s.numberInRange("spectral_tolerance", 0, 0.05, store.spectralTolerance);
   s.finish();
   return store;
 }

@@ -33,6 +33,7 @@ const char* nameOf(Product product) {
     case Product::Lobes: return "lobes";
     case Product::LobeError: return "lobe error";
     case Product::Sheets: return "sheets";
+    case Product::SpectralBasis: return "spectral basis";
   }
   return "?";
 }

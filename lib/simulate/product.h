@@ -16,6 +16,7 @@ enum class Product {
   Lobes,               // the store's lobes per voxel
   LobeError,           // their reconstruction error
   Sheets,              // the store's surface: triangles and radiance sheets
+  SpectralBasis,       // the basis the store keeps many-channel lobes in
 };
 
 const char* nameOf(Product product);

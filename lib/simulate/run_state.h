@@ -15,6 +15,7 @@
 #include "lightfield/lobe_basis.h"
 #include "lightfield/surface_sheets.h"
 #include "lightfield/voxel_lobes.h"
+#include "store/spectral_basis_fit.h"
 #include "radiance/outgoing_radiance.h"
 #include "scene/scene.h"
 #include "simulate/effects_planner.h"
@@ -61,6 +62,7 @@ struct RunState {
   VoxelLobes lobes;      // the store's lobes
   LobeError lobeError;   // their reconstruction error
   SurfaceSheets sheets;  // the store's surface
+  SpectralFit spectral;  // the basis its lobes are kept in (rank 0: per channel), residuals of voxels and sheets
 
   std::vector<StageStats> stages;     // what each stage did and cost, in the order run
   std::vector<std::string> warnings;  // what a stage could not achieve (stderr and report.json)

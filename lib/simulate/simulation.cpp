@@ -98,11 +98,12 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
   const Scene& scene = run.scene;
   const LobeBasis& basis = *run.basis;
   const VoxelLobes& lobes = run.lobes;
-  const StoreDescription d = storeDescriptionOf(scene, basis,
-                                                {{"scene", scene.file},
-                                                 {"sky", skySettingsReport(scene)},
-                                                 {"background_rays", scene.background.raysPerFacet},
-                                                 {"voxel_size_m", lobes.voxelSize_m}});
+  StoreDescription d = storeDescriptionOf(scene, basis,
+                                          {{"scene", scene.file},
+                                           {"sky", skySettingsReport(scene)},
+                                           {"background_rays", scene.background.raysPerFacet},
+                                           {"voxel_size_m", lobes.voxelSize_m}});
+  withSpectralBasis(d, run.spectral, scene.store.spectralTolerance);
   timed("write lightfield.vdb", [&] { writeLightField(path, lobes, d, &run.sheets); });
   const double fileBytes = static_cast<double>(std::filesystem::file_size(path));
   const std::size_t V = std::max<std::size_t>(1, lobes.voxels.size());
@@ -114,7 +115,9 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
           {"active_voxels", lobes.voxels.size()},
           {"file_bytes", fileBytes},
           {"file_bytes_per_voxel", fileBytes / V},
-          {"value_bytes_per_voxel", (lobes.channels + 1) * basis.size() * (d.halfFloats ? 2 : 4) + 4},
+          {"value_bytes_per_voxel",
+           ((d.spectral.rank > 0 ? d.spectral.rank : lobes.channels) + 1) * basis.size() * (d.halfFloats ? 2 : 4) + 4},
+          {"spectral_basis", spectralBasisReport(d)},
           {"reconstruction_error",
            {{"against", "direct evaluation of formula (13) at 64 golden-spiral directions"},
             {"rms_relative", run.lobeError.rms},
@@ -128,7 +131,9 @@ std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const Run
                                              const SimulateOptions& options) {
   const Scene& scene = run.scene;
   std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
-  if (scene.store.enabled) wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError, Product::Sheets});
+  if (scene.store.enabled) {
+    wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError, Product::Sheets, Product::SpectralBasis});
+  }
   std::vector<RunProgress::Step> steps = pipeline.plannedSteps(wanted, run);
   const double facets = double(scene.facets.size()), channels = double(scene.grid.size());
   steps.push_back({"write facets.ply", facets * channels});
@@ -211,7 +216,7 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   run.releaseTracer();  // the store traces no ray: its peak memory need not hold the Embree scene too
   nlohmann::json storeReport;
   if (scene.store.enabled) {
-    pipeline.run(run, {Product::Lobes, Product::LobeError, Product::Sheets});
+    pipeline.run(run, {Product::Lobes, Product::LobeError, Product::Sheets, Product::SpectralBasis});
     storeReport = writeStore(run, output.staged("lightfield.vdb"), timed);
     outputs.push_back("lightfield.vdb");
   }

@@ -323,6 +323,29 @@ class SheetsStage final : public Stage {
   }
 };
 
+class SpectralBasisStage final : public Stage {
+ public:
+  std::string name() const override { return "store spectral basis"; }
+  std::vector<Product> inputs() const override { return {Product::Lobes, Product::Sheets}; }
+  std::vector<Product> outputs() const override { return {Product::SpectralBasis}; }
+  double expectedWork(const RunState& run) const override {
+    const double C = double(run.scene.grid.size());
+    return 0.05 * double(run.lobes.voxels.size() + run.sheets.size()) * C * C;
+  }
+  std::vector<StageStats> run(RunState& run) const override {
+    run.spectral = storeSpectralBasis(run.lobes, run.sheets, run.scene.store.spectralTolerance);
+    StageStats stats = stageRecord(name());
+    const std::size_t R = run.spectral.basis.rank;
+    stats.method = R > 0 ? fmt::format("{} basis spectra for {} channels", R, run.scene.grid.size())
+                         : "one lobe per channel (no basis of at most half the channels meets the tolerance)";
+    if (R > 0) {
+      stats.errorEstimate = std::max(run.spectral.residual[0].largest, run.spectral.residual[1].largest);
+      stats.errorMeaning = "largest relative RMS residual of a voxel's or sheet's lobes in the basis";
+    }
+    return {stats};
+  }
+};
+
 class LobeErrorStage final : public Stage {
  public:
   std::string name() const override { return "store lobe error"; }
@@ -358,6 +381,7 @@ std::vector<std::unique_ptr<const Stage>> standardStages() {
   stages.push_back(std::make_unique<LobesStage>());
   stages.push_back(std::make_unique<LobeErrorStage>());
   stages.push_back(std::make_unique<SheetsStage>());
+  stages.push_back(std::make_unique<SpectralBasisStage>());
   return stages;
 }
 

@@ -23,4 +23,25 @@ StoreDescription storeDescriptionOf(const Scene& scene, const LobeBasis& basis, 
   return d;
 }
 
+void withSpectralBasis(StoreDescription& d, const SpectralFit& fit, double tolerance) {
+  d.spectral = fit.basis;
+  if (fit.basis.rank == 0) return;
+  d.spectralTolerance = tolerance;
+  d.spectralErrorVoxels = fit.residual.at(0);
+  d.spectralErrorSheets = fit.residual.at(1);
+}
+
+nlohmann::json spectralBasisReport(const StoreDescription& d) {
+  if (d.spectral.rank == 0) return {{"rank", 0}, {"meaning", "one lobe per channel"}};
+  const auto residual = [](const SpectralResidual& r) {
+    return nlohmann::json{{"largest_relative", r.largest}, {"rms_relative", r.rms}, {"lobe_sets", r.items}};
+  };
+  return {{"rank", d.spectral.rank},
+          {"channels", d.spectral.channels},
+          {"tolerance", d.spectralTolerance},
+          {"meaning", "residual |M - B B^T M|_F / |M|_F of each lobe set M (channels x coefficients)"},
+          {"voxels", residual(d.spectralErrorVoxels)},
+          {"sheets", residual(d.spectralErrorSheets)}};
+}
+
 }  // namespace plenoscene

@@ -1,0 +1,156 @@
+#include "store/spectral_basis_fit.h"
+
+#include <Eigen/Dense>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace plenoscene {
+namespace {
+
+using Matrix = Eigen::MatrixXd;
+using FloatLobes = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+
+FloatLobes lobesOf(const LobeSets& sets, std::size_t channels, std::size_t i) {
+  const auto C = static_cast<Eigen::Index>(channels), N = static_cast<Eigen::Index>(sets.coefficients);
+  return FloatLobes(sets.lobes + i * channels * sets.coefficients, C, N);
+}
+
+// Lobe sets per family that the Gram matrix is built from, evenly spaced through the
+// family: the basis comes from a sample, its residual is then measured on every lobe set.
+constexpr std::size_t kGramSample = 512;
+
+// Each listed lobe set's captured share of its squared norm, ‖B M‖² / ‖M‖², under the
+// rows of B (orthonormal spectra); a lobe set of norm 0 is captured whole.
+std::vector<double> capturedShare(const Matrix& B, const LobeSets& sets, std::size_t channels,
+                                  const std::vector<std::size_t>& items) {
+  std::vector<double> share(items.size(), 1.0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, items.size(), 64), [&](const auto& range) {
+    Matrix M;
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      M = lobesOf(sets, channels, items[i]).cast<double>();
+      const double norm2 = M.squaredNorm();
+      if (norm2 > 0) share[i] = (B * M).squaredNorm() / norm2;
+    }
+  });
+  return share;
+}
+
+// Every `stride`-th lobe set of a family.
+std::vector<std::size_t> everyNth(std::size_t items, std::size_t stride) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t i = 0; i < items; i += stride) chosen.push_back(i);
+  return chosen;
+}
+
+std::size_t sampleStride(std::size_t items) { return std::max<std::size_t>(1, (items + kGramSample - 1) / kGramSample); }
+
+// G = Σ_i M_i M_iᵀ / ‖M_i‖²_F over a sample of every family, lobe sets packed side by side
+// in blocks so that each update is one symmetric rank-k product.
+Matrix scaledGram(const std::vector<LobeSets>& families, std::size_t channels) {
+  const auto C = static_cast<Eigen::Index>(channels);
+  tbb::enumerable_thread_specific<Matrix> partial([&] { return Matrix::Zero(C, C); });
+  for (const LobeSets& sets : families) {
+    if (sets.items == 0) continue;
+    const std::size_t stride = sampleStride(sets.items), sampled = (sets.items + stride - 1) / stride;
+    const std::size_t block = std::max<std::size_t>(1, 512 / std::max<std::size_t>(1, sets.coefficients));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sampled, block), [&](const auto& range) {
+      const auto N = static_cast<Eigen::Index>(sets.coefficients);
+      Matrix packed(C, N * static_cast<Eigen::Index>(range.size()));
+      Eigen::Index used = 0;
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const Matrix M = lobesOf(sets, channels, i * stride).cast<double>();
+        const double norm = M.norm();
+        if (!(norm > 0)) continue;
+        packed.middleCols(used, N) = M / norm;
+        used += N;
+      }
+      partial.local().selfadjointView<Eigen::Lower>().rankUpdate(packed.leftCols(used));
+    });
+  }
+  Matrix G = Matrix::Zero(C, C);
+  for (const Matrix& p : partial) G += p;
+  return G.selfadjointView<Eigen::Lower>();
+}
+
+SpectralResidual residualOf(const std::vector<double>& share) {
+  SpectralResidual r;
+  r.items = share.size();
+  double sum2 = 0;
+  for (double s : share) {
+    const double e2 = std::max(0.0, 1.0 - s);
+    r.largest = std::max(r.largest, std::sqrt(e2));
+    sum2 += e2;
+  }
+  r.rms = share.empty() ? 0 : std::sqrt(sum2 / double(share.size()));
+  return r;
+}
+
+SpectralBasis basisOf(const Matrix& spectra, std::size_t rank, std::size_t channels) {
+  SpectralBasis b;
+  b.channels = channels;
+  b.rank = rank;
+  for (std::size_t r = 0; r < rank; ++r) {
+    for (std::size_t c = 0; c < channels; ++c) b.spectra.push_back(static_cast<float>(spectra(r, c)));
+  }
+  return b;
+}
+
+}  // namespace
+
+// The rank from the Gram sample first (the smallest that holds every sampled lobe set),
+// then checked on every lobe set and raised until all hold.
+std::optional<SpectralFit> fitSpectralBasis(const std::vector<LobeSets>& families, std::size_t channels,
+                                            double tolerance, std::size_t largestRank) {
+  if (channels == 0 || largestRank == 0) return std::nullopt;
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scaledGram(families, channels));
+  // Rows: eigenvectors by decreasing eigenvalue (the solver sorts them increasing).
+  const Matrix spectra = eigen.eigenvectors().rowwise().reverse().transpose();
+  const auto holds = [&](std::size_t rank, bool sampled, std::vector<SpectralResidual>* residuals) {
+    const Matrix B = spectra.topRows(static_cast<Eigen::Index>(rank));
+    bool within = true;
+    for (const LobeSets& sets : families) {
+      const auto items = everyNth(sets.items, sampled ? sampleStride(sets.items) : 1);
+      const SpectralResidual r = residualOf(capturedShare(B, sets, channels, items));
+      within = within && r.largest <= tolerance;
+      if (residuals) residuals->push_back(r);
+    }
+    return within;
+  };
+  const std::size_t last = std::min(largestRank, channels);
+  std::size_t rank = 1;
+  while (rank < last && !holds(rank, true, nullptr)) ++rank;
+  for (; rank <= last; ++rank) {
+    SpectralFit fit;
+    if (!holds(rank, false, &fit.residual)) continue;
+    fit.basis = basisOf(spectra, rank, channels);
+    return fit;
+  }
+  return std::nullopt;
+}
+
+SpectralFit storeSpectralBasis(const VoxelLobes& lobes, const SurfaceSheets& sheets, double tolerance) {
+  const std::size_t C = lobes.channels;
+  SpectralFit none;
+  none.basis.channels = C;
+  none.residual.resize(2);
+  if (!(tolerance > 0) || C < 2) return none;
+  const std::vector<LobeSets> families{{lobes.radiance.data(), lobes.voxels.size(), lobes.coefficients},
+                                       {sheets.diffuse.data(), sheets.size(), sheets.coefficients}};
+  std::optional<SpectralFit> fit = fitSpectralBasis(families, C, tolerance, C / 2);
+  return fit ? *fit : none;
+}
+
+SpectralResidual spectralResidual(const SpectralBasis& basis, const LobeSets& sets) {
+  Matrix B(static_cast<Eigen::Index>(basis.rank), static_cast<Eigen::Index>(basis.channels));
+  for (std::size_t r = 0; r < basis.rank; ++r) {
+    for (std::size_t c = 0; c < basis.channels; ++c) B(Eigen::Index(r), Eigen::Index(c)) = basis.spectra[r * basis.channels + c];
+  }
+  return residualOf(capturedShare(B, sets, basis.channels, everyNth(sets.items, 1)));
+}
+
+}  // namespace plenoscene
