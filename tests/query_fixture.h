@@ -16,6 +16,8 @@
 #include "simulated_scene.h"
 #include "store/lobe_error.h"
 #include "store/sheet_builder.h"
+#include "store/spectral_basis_fit.h"
+#include "store/store_description.h"
 #include "store/voxel_lobe_builder.h"
 
 #include <memory>
@@ -68,6 +70,9 @@ struct QueryFixture {
     description.sunBeam = sunBeamIrradiance(scene);
     description.sunZenith_deg = degreesFromRadians(scene.sun.zenith_rad);
     description.sunAzimuth_deg = degreesFromRadians(scene.sun.azimuth_rad);
+    // As simulate does: many channels go through the spectral basis when it halves them.
+    withSpectralBasis(description, storeSpectralBasis(written, writtenSheets, scene.store.spectralTolerance),
+                      scene.store.spectralTolerance);
     path = (folder.path() / "lightfield.vdb").string();
     writeLightField(path, written, description, &writtenSheets);
     store = std::make_unique<LightFieldStore>(LightFieldStore::open(path));

@@ -4,15 +4,18 @@
 // the same ray and that facet's L_o from OutgoingRadiance (what facets.ply holds), and
 // the sheets' grids read back as they were written.
 #include "core/error.h"
+#include "input_error_message.h"
 #include "core/units.h"
 #include "lightfield/sheet_grids.h"
 #include "query/orthographic_camera.h"
 #include "query_fixture.h"
 
+#include <fmt/format.h>
 #include <openvdb/openvdb.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 using namespace plenoscene;
@@ -106,6 +109,16 @@ const QueryFixture& towerFixture() {
   return fixture;
 }
 
+// The tower at 24 wavelengths, 420–2260 nm every 80 nm: its store keeps a spectral basis.
+const QueryFixture& manyChannelFixture() {
+  static const QueryFixture fixture = [] {
+    json d = towerScene();
+    d["wavelengths"] = {{"range_nm", {420, 2260, 80}}};
+    return QueryFixture(d);
+  }();
+  return fixture;
+}
+
 }  // namespace
 
 TEST_CASE("stored surface: 5 cm pixels agree with formula (13) on the mesh at shadow edges and silhouettes",
@@ -121,6 +134,45 @@ TEST_CASE("stored surface: 5 cm pixels agree with formula (13) on the mesh at sh
     CHECK(a.within1 == a.pixels);
     CHECK(a.largest <= 0.01);
   }
+}
+
+TEST_CASE("stored surface: at many wavelengths the spectral basis keeps every pixel within 1 % of formula (13)",
+          "[stored_surface][spectral_basis]") {
+  // Reference: L_o (13) on the mesh at every channel, as in the 5 cm test above; the basis
+  // adds its residual (at most output.store.spectral_tolerance, 1e-3, of each sheet's lobes).
+  const QueryFixture& f = manyChannelFixture();
+  const StoreDescription& description = f.store->description();
+  REQUIRE(description.spectral.rank > 0);
+  CHECK(description.spectral.rank <= 12);
+  CHECK(description.spectralErrorSheets.largest <= 1e-3);
+  CHECK(description.spectralErrorVoxels.largest <= 1e-3);
+  for (const auto& [zenith, azimuth] : std::vector<std::pair<double, double>>{{0, 0}, {40, 30}}) {
+    CAPTURE(zenith, azimuth);
+    const PixelCounts a = agreement(f, view(zenith, azimuth, 0.05));
+    CAPTURE(a.pixels, a.within1, a.largest);
+    REQUIRE(a.pixels > 10000);
+    CHECK(a.within1 == a.pixels);
+  }
+
+  // One wavelength without the voxel lobes: what query reads. Its sheets are the full
+  // store's at that channel, value for value; no voxel-lobe grid is read.
+  const double w = description.grid[7].centre_nm;
+  const LightFieldStore one = LightFieldStore::open(f.path, {{w}, false});
+  REQUIRE(one.description().grid.size() == 1);
+  CHECK(one.description().grid[0].centre_nm == w);
+  CHECK(one.fileChannels() == 24);
+  CHECK_FALSE(one.hasVoxelLobes());
+  CHECK(one.description().sunBeam.at(0) == description.sunBeam.at(7));
+  for (const auto& g : one.grids()) CHECK((g.name == "surface_area" || g.points));
+  const SurfaceSheets& all = *f.store->sheets();
+  const SurfaceSheets& single = *one.sheets();
+  REQUIRE(single.size() == all.size());
+  for (std::size_t sheet = 0; sheet < all.size(); sheet += 37) {
+    for (std::size_t k = 0; k < all.coefficients; ++k)
+      CHECK(single.diffuseLobe(sheet, 0)[k] == all.diffuseLobe(sheet, 7)[k]);
+  }
+  CHECK_THAT(inputErrorOf([&] { LightFieldStore::open(f.path, {{w + 1}, false}); }),
+             Contains("not in the store") && Contains(fmt::format("{:g}", w + 1)));
 }
 
 TEST_CASE("stored surface: RPV and Ross-Li roofs keep their hot spot within 1 % of formula (13)", "[stored_surface]") {
@@ -224,4 +276,58 @@ TEST_CASE("stored surface: a store without sheets, or with a damaged sheet grid,
   writeLightField(badMaterial, f.written, d, &unknownMaterial);
   const LightFieldStore withBadMaterial = LightFieldStore::open(badMaterial);
   CHECK_THROWS_WITH(StoredSurface(withBadMaterial, badMaterial), Contains("material.vdb") && Contains("material 9"));
+}
+
+TEST_CASE("stored surface: a spectral basis is kept in documented grids and metadata; damaged ones are refused by name",
+          "[stored_surface][spectral_basis][data_format]") {
+  const QueryFixture& f = manyChannelFixture();
+  const StoreDescription& d = f.store->description();
+  const std::size_t R = d.spectral.rank, N = f.written.coefficients;
+  REQUIRE(R > 0);
+  openvdb::initialize();
+  openvdb::io::File file(f.path);
+  file.open();
+  const openvdb::MetaMap::Ptr meta = file.getMetadata();
+  CHECK(meta->metaValue<std::int32_t>("spectral_rank") == static_cast<std::int32_t>(R));
+  CHECK(meta->metaValue<double>("spectral_tolerance") == 1e-3);
+  CHECK(meta->metaValue<double>("spectral_error_voxels_largest") == d.spectralErrorVoxels.largest);
+  CHECK(meta->metaValue<double>("spectral_error_sheets_rms") == d.spectralErrorSheets.rms);
+  std::size_t basisGrids = 0, channelGrids = 0;
+  for (auto g = file.beginName(); g != file.endName(); ++g) {
+    basisGrids += g.gridName().rfind("L_b", 0) == 0;
+    channelGrids += g.gridName().rfind("L_", 0) == 0 && g.gridName().rfind("L_b", 0) != 0;
+  }
+  CHECK(basisGrids == R * N);
+  CHECK(channelGrids == 0);
+  const auto weights = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(fmt::format("L_b{:02d}_{:03d}", R - 1, N - 1)));
+  REQUIRE(weights);
+  CHECK(weights->metaValue<std::string>("unit") == "W m-2 sr-1 nm-1 per unit basis spectrum");
+  const auto sheets = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(file.readGrid(kSheetGridName));
+  const auto leaf = sheets->tree().cbeginLeaf();
+  CHECK(leaf->constAttributeArray("diffuse").stride() == R * f.writtenSheets.coefficients);
+  file.close();
+
+  TempDirectory folder;
+  const auto refusal = [&](const std::string& name, StoreDescription edited) {
+    const std::string path = (folder.path() / name).string();
+    writeLightField(path, f.written, edited, &f.writtenSheets);
+    return inputErrorOf([&] { LightFieldStore::open(path); });
+  };
+  StoreDescription shortBasis = d;
+  shortBasis.grid = f.simulated->scene.grid;
+  shortBasis.spectral.spectra.pop_back();
+  CHECK_THAT(refusal("short.vdb", shortBasis), Contains("short.vdb") && Contains("'spectral_basis'"));
+  // A store cut short anywhere in its grids.
+  const std::string whole = (folder.path() / "whole.vdb").string();
+  StoreDescription full = d;
+  full.grid = f.simulated->scene.grid;
+  writeLightField(whole, f.written, full, &f.writtenSheets);
+  const auto size = std::filesystem::file_size(whole);
+  for (double share : {0.3, 0.7, 0.999}) {
+    const std::string cut = (folder.path() / "cut.vdb").string();
+    std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, static_cast<std::uintmax_t>(share * double(size)));
+    CAPTURE(share);
+    CHECK_THAT(inputErrorOf([&] { LightFieldStore::open(cut); }), Contains("cut.vdb") && Contains("truncated"));
+  }
 }

@@ -21,3 +21,6 @@ target_link_libraries(bench_scale PRIVATE plenoscene_simulate plenoscene_generat
 
 add_executable(bench_store_fidelity bench_store_fidelity.cpp)
 target_link_libraries(bench_store_fidelity PRIVATE plenoscene_study plenoscene_generate CLI11::CLI11)
+
+add_executable(bench_hyperspectral bench_hyperspectral.cpp)
+target_link_libraries(bench_hyperspectral PRIVATE plenoscene_simulate CLI11::CLI11)

@@ -1,4 +1,4 @@
-// What the light-field store costs per basis (issue 6): on the default scene, for SH
+// What the light-field store costs per basis: on the default scene, for SH
 // degrees 2, 4, 6, 8 and HEALPix N_side 2, 4, 8 — lobe build time, write time, file size,
 // bytes per voxel, and the reconstruction error against a direct evaluation of formula (13)
 // (measureLobeError: every 4th voxel, 256 golden-spiral directions, relative to the voxel's

@@ -57,13 +57,34 @@ void printGrids(const std::vector<LightFieldStore::GridSummary>& grids) {
 
 }  // namespace
 
+// The store's spectral basis, its tolerance and residuals, or that it keeps a lobe per channel.
+void printSpectralBasis(const LightFieldStore& store) {
+  const StoreDescription& d = store.description();
+  if (d.spectral.rank == 0) {
+    fmt::print("  spectral      one lobe per wavelength\n");
+    return;
+  }
+  fmt::print(
+      "  spectral      {} basis spectra for {} wavelengths, each lobe set's relative RMS residual at most {:g}; "
+      "measured: voxels largest {:.2g}, RMS {:.2g}",
+      d.spectral.rank, store.fileChannels(), d.spectralTolerance, d.spectralErrorVoxels.largest,
+      d.spectralErrorVoxels.rms);
+  if (store.sheets()) {
+    fmt::print("; sheets largest {:.2g}, RMS {:.2g}", d.spectralErrorSheets.largest, d.spectralErrorSheets.rms);
+  }
+  fmt::print("\n");
+}
+
 std::function<void()> addInspectCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
+  auto wavelengths_nm = std::make_shared<std::vector<double>>();
   CLI::App* command = app.add_subcommand("inspect", "Summary of a light-field store (lightfield.vdb)");
   command->add_option("file", *path, "Light-field store written by `plenoscene simulate`")->required();
-  return [command, path] {
+  command->add_option("--wavelengths", *wavelengths_nm, "Stored wavelengths to read and summarise, nm (default: all)")
+      ->delimiter(',');
+  return [command, path, wavelengths_nm] {
     if (!command->parsed()) return;
-    const LightFieldStore store = LightFieldStore::open(*path);  // InputError for anything else
+    const LightFieldStore store = LightFieldStore::open(*path, {*wavelengths_nm});  // InputError for anything else
     const StoreDescription& d = store.description();
     const LobeBasis& basis = store.basis();
     const VoxelLobes lobes = store.lobes();
@@ -73,14 +94,19 @@ std::function<void()> addInspectCommand(CLI::App& app) {
     fmt::print("{}: plenoscene light-field store, format {} (written by plenoscene {})\n", *path, store.formatVersion(),
                store.writtenBy().empty() ? "?" : store.writtenBy());
     fmt::print("  size          {:.2f} MB, {} active voxels, {:.1f} bytes per voxel ({} values of {} bytes)\n",
-               bytes / 1e6, V, V ? bytes / V : 0.0, (lobes.channels + 1) * lobes.coefficients + 1,
+               bytes / 1e6, V, V ? bytes / V : 0.0,
+               ((d.spectral.rank > 0 ? d.spectral.rank : store.fileChannels()) + 1) * lobes.coefficients + 1,
                d.halfFloats ? "2 (half)" : "4");
     std::string wavelengths, widths;
     for (std::size_t c = 0; c < d.grid.size(); ++c) {
       wavelengths += fmt::format("{}{:g}", c ? ", " : "", d.grid[c].centre_nm);
       widths += fmt::format("{}{:g}", c ? ", " : "", d.grid[c].fwhm_nm);
     }
-    fmt::print("  wavelengths   {} nm (FWHM {} nm)\n", wavelengths, widths);
+    fmt::print("  wavelengths   {} nm (FWHM {} nm){}\n", wavelengths, widths,
+               store.fileChannels() > d.grid.size() ? fmt::format(", {} of the {} stored", d.grid.size(),
+                                                                  store.fileChannels())
+                                                    : "");
+    printSpectralBasis(store);
     fmt::print("  basis         {} order {} ({}), {} coefficients per lobe\n", basis.name(), basis.order(),
                basis.name() == "sh" ? "degree l_max" : "HEALPix N_side", basis.size());
     fmt::print("  voxels        {:g} m; voxel (i, j, k) centred at (i, j, k)·{:g} m in the local frame\n",

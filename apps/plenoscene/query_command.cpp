@@ -77,7 +77,8 @@ std::function<void()> addQueryCommand(CLI::App& app) {
       for (const std::string& name : imageWriters().names()) options += (options.empty() ? "--" : ", --") + name;
       throw InputError("query: --camera needs at least one of " + options);
     }
-    const LightFieldStore store = LightFieldStore::open(args->store);
+    // Only the wavelengths asked for, and no voxel lobes where the surface answers.
+    const LightFieldStore store = LightFieldStore::open(args->store, {args->wavelengths, false});
     const RebuiltAtmosphere rebuilt = atmosphereOfStore(store, args->store);
     std::unique_ptr<const StoredSurface> surface;
     if (store.sheets()) surface = std::make_unique<const StoredSurface>(store, args->store);

@@ -24,20 +24,21 @@ FloatLobes lobesOf(const LobeSets& sets, std::size_t channels, std::size_t i) {
 // family: the basis comes from a sample, its residual is then measured on every lobe set.
 constexpr std::size_t kGramSample = 512;
 
-// Each listed lobe set's captured share of its squared norm, ‖B M‖² / ‖M‖², under the
-// rows of B (orthonormal spectra); a lobe set of norm 0 is captured whole.
-std::vector<double> capturedShare(const Matrix& B, const LobeSets& sets, std::size_t channels,
-                                  const std::vector<std::size_t>& items) {
-  std::vector<double> share(items.size(), 1.0);
+// Each listed lobe set's relative residual ‖M − Bᵀ B M‖_F / ‖M‖_F under the rows of B,
+// computed directly (not as 1 − ‖B M‖²/‖M‖², which loses the small residuals to rounding);
+// 0 for a lobe set of norm 0.
+std::vector<double> relativeResidual(const Matrix& B, const LobeSets& sets, std::size_t channels,
+                                     const std::vector<std::size_t>& items) {
+  std::vector<double> residual(items.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, items.size(), 64), [&](const auto& range) {
     Matrix M;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       M = lobesOf(sets, channels, items[i]).cast<double>();
-      const double norm2 = M.squaredNorm();
-      if (norm2 > 0) share[i] = (B * M).squaredNorm() / norm2;
+      const double norm = M.norm();
+      if (norm > 0) residual[i] = (M - B.transpose() * (B * M)).norm() / norm;
     }
   });
-  return share;
+  return residual;
 }
 
 // Every `stride`-th lobe set of a family.
@@ -77,16 +78,15 @@ Matrix scaledGram(const std::vector<LobeSets>& families, std::size_t channels) {
   return G.selfadjointView<Eigen::Lower>();
 }
 
-SpectralResidual residualOf(const std::vector<double>& share) {
+SpectralResidual residualOf(const std::vector<double>& residual) {
   SpectralResidual r;
-  r.items = share.size();
+  r.items = residual.size();
   double sum2 = 0;
-  for (double s : share) {
-    const double e2 = std::max(0.0, 1.0 - s);
-    r.largest = std::max(r.largest, std::sqrt(e2));
-    sum2 += e2;
+  for (double e : residual) {
+    r.largest = std::max(r.largest, e);
+    sum2 += e * e;
   }
-  r.rms = share.empty() ? 0 : std::sqrt(sum2 / double(share.size()));
+  r.rms = residual.empty() ? 0 : std::sqrt(sum2 / double(residual.size()));
   return r;
 }
 
@@ -111,11 +111,12 @@ std::optional<SpectralFit> fitSpectralBasis(const std::vector<LobeSets>& familie
   // Rows: eigenvectors by decreasing eigenvalue (the solver sorts them increasing).
   const Matrix spectra = eigen.eigenvectors().rowwise().reverse().transpose();
   const auto holds = [&](std::size_t rank, bool sampled, std::vector<SpectralResidual>* residuals) {
-    const Matrix B = spectra.topRows(static_cast<Eigen::Index>(rank));
+    // The spectra as the store keeps them, in single precision.
+    const Matrix B = spectra.topRows(static_cast<Eigen::Index>(rank)).cast<float>().cast<double>();
     bool within = true;
     for (const LobeSets& sets : families) {
       const auto items = everyNth(sets.items, sampled ? sampleStride(sets.items) : 1);
-      const SpectralResidual r = residualOf(capturedShare(B, sets, channels, items));
+      const SpectralResidual r = residualOf(relativeResidual(B, sets, channels, items));
       within = within && r.largest <= tolerance;
       if (residuals) residuals->push_back(r);
     }
@@ -150,7 +151,7 @@ SpectralResidual spectralResidual(const SpectralBasis& basis, const LobeSets& se
   for (std::size_t r = 0; r < basis.rank; ++r) {
     for (std::size_t c = 0; c < basis.channels; ++c) B(Eigen::Index(r), Eigen::Index(c)) = basis.spectra[r * basis.channels + c];
   }
-  return residualOf(capturedShare(B, sets, basis.channels, everyNth(sets.items, 1)));
+  return residualOf(relativeResidual(B, sets, basis.channels, everyNth(sets.items, 1)));
 }
 
 }  // namespace plenoscene
