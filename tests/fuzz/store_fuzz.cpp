@@ -26,20 +26,23 @@ namespace {
 
 const std::string kDirectory = "/tmp/plenoscene_fuzz_" + std::to_string(::getpid());
 
-// A store of 2 wavelengths, SH order 1, and 27 voxels of known values, written once.
+// A store of 4 wavelengths kept in a spectral basis of 2 spectra, SH order 1, and 27 voxels
+// of known values, written once.
 const std::string& validStore() {
   static const std::string path = [] {
     plenoscene::VoxelLobes lobes;
     const auto basis = plenoscene::makeLobeBasis("sh", 1);
     lobes.voxelSize_m = 0.5;
-    lobes.channels = 2;
+    lobes.channels = 4;
     lobes.coefficients = basis->size();
     for (int i = 0; i < 27; ++i) lobes.voxels.push_back({i % 3, (i / 3) % 3, i / 9});
     lobes.radiance.assign(lobes.voxels.size() * lobes.channels * lobes.coefficients, 0.1f);
     lobes.area.assign(lobes.voxels.size() * lobes.coefficients, 0.2f);
     lobes.surfaceArea.assign(lobes.voxels.size(), 0.25f);
     plenoscene::StoreDescription d;
-    d.grid = plenoscene::SpectralGrid::fromList({450, 650});
+    d.grid = plenoscene::SpectralGrid::fromList({450, 550, 650, 750});
+    d.spectral = {4, 2, {0.5f, 0.5f, 0.5f, 0.5f, 0.5f, -0.5f, 0.5f, -0.5f}};  // orthonormal
+    d.spectralTolerance = 1e-3;
     d.basis = basis->name();
     d.order = basis->order();
     d.atmosphere = "fuzz";
