@@ -5,6 +5,8 @@
 #include "input_error_message.h"
 #include "lightfield/lightfield_store.h"
 #include "openvdb_direct.h"
+
+#include <openvdb/io/Stream.h>
 #include "radiance/outgoing_radiance.h"
 #include "simulate/simulation.h"
 #include "simulated_scene.h"
@@ -217,6 +219,19 @@ TEST_CASE("lightfield store: damaged and foreign files give a clear InputError, 
     const std::string path = (dir.path() / "density.vdb").string();
     openvdb::io::File(path).write({density});
     CHECK_THAT(openError(path), Catch::Contains("not a plenoscene light-field store") && Catch::Contains("density"));
+  }
+  SECTION("a store written to a stream, without the grid offsets a store is read by") {
+    openvdb::io::File in(good);
+    in.open(false);
+    const openvdb::GridPtrVec grids = *in.getGrids();
+    const openvdb::MetaMap::Ptr meta = in.getMetadata();
+    in.close();
+    const std::string path = (dir.path() / "streamed.vdb").string();
+    {
+      std::ofstream out(path, std::ios::binary);
+      openvdb::io::Stream(out).write(grids, *meta);
+    }
+    CHECK_THAT(openError(path), Catch::Contains(path) && Catch::Contains("without grid offsets"));
   }
   SECTION("a newer format version") {
     const std::string path = (dir.path() / "future.vdb").string();

@@ -132,3 +132,20 @@ TEST_CASE("spectral basis: residuals per family, sets of zero are exact, and cha
     CHECK(two[kCoefficients + k] == full[31 * kCoefficients + k]);
   }
 }
+
+TEST_CASE("spectral basis: a spectrum that the fit's sample misses is found by the check on every set",
+          "[spectral_basis]") {
+  // 3 000 sets of two spectra, one of which (index 7, between the evenly spaced sample's
+  // sets) also carries a third: the first basis lacks it, the check on all sets finds set 7
+  // above the tolerance, and the refit with it holds every set at rank 3.
+  const std::size_t items = 3000;
+  std::vector<float> lobes = lobeSets(items, 2, std::vector<double>(items, 1.0), 5);
+  for (std::size_t c = 0; c < kChannels; ++c) {
+    for (std::size_t k = 0; k < kCoefficients; ++k) lobes[(7 * kChannels + c) * kCoefficients + k] += static_cast<float>(spectrum(2, c));
+  }
+  const auto fit = fitSpectralBasis({{lobes.data(), items, kCoefficients}}, kChannels, 1e-4, kChannels / 2);
+  REQUIRE(fit);
+  CHECK(fit->basis.rank == 3);
+  CHECK(directResidual(fit->basis, lobes, 7) < 1e-4);
+  CHECK(fit->residual.at(0).largest < 1e-4);
+}

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 
 using namespace plenoscene;
@@ -308,15 +309,37 @@ TEST_CASE("stored surface: a spectral basis is kept in documented grids and meta
   file.close();
 
   TempDirectory folder;
-  const auto refusal = [&](const std::string& name, StoreDescription edited) {
+  // The store rewritten through OpenVDB with its file metadata edited.
+  const auto refusal = [&](const std::string& name, const std::function<void(openvdb::MetaMap&)>& edit) {
+    openvdb::io::File in(f.path);
+    in.open(false);
+    const openvdb::GridPtrVec grids = *in.getGrids();
+    const openvdb::MetaMap::Ptr edited = in.getMetadata();
+    in.close();
+    edit(*edited);
     const std::string path = (folder.path() / name).string();
-    writeLightField(path, f.written, edited, &f.writtenSheets);
+    openvdb::io::File(path).write(grids, *edited);
     return inputErrorOf([&] { LightFieldStore::open(path); });
   };
-  StoreDescription shortBasis = d;
-  shortBasis.grid = f.simulated->scene.grid;
-  shortBasis.spectral.spectra.pop_back();
-  CHECK_THAT(refusal("short.vdb", shortBasis), Contains("short.vdb") && Contains("'spectral_basis'"));
+  const std::string basis = meta->metaValue<std::string>("spectral_basis");
+  CHECK_THAT(refusal("short.vdb",
+                     [&](openvdb::MetaMap& m) {
+                       m.removeMeta("spectral_basis");
+                       m.insertMeta("spectral_basis", openvdb::StringMetadata(basis.substr(0, basis.rfind(','))));
+                     }),
+             Contains("short.vdb") && Contains("'spectral_basis'") && Contains("spectral_rank × wavelengths"));
+  CHECK_THAT(refusal("large.vdb",
+                     [&](openvdb::MetaMap& m) {
+                       m.removeMeta("spectral_basis");
+                       m.insertMeta("spectral_basis", openvdb::StringMetadata("1e300" + basis.substr(basis.find(','))));
+                     }),
+             Contains("large.vdb") && Contains("within [-1, 1]"));
+  CHECK_THAT(refusal("rank.vdb",
+                     [&](openvdb::MetaMap& m) {
+                       m.removeMeta("spectral_rank");
+                       m.insertMeta("spectral_rank", openvdb::Int32Metadata(static_cast<std::int32_t>(R + 1)));
+                     }),
+             Contains("rank.vdb") && Contains("spectral_rank"));
   // A store cut short anywhere in its grids.
   const std::string whole = (folder.path() / "whole.vdb").string();
   StoreDescription full = d;

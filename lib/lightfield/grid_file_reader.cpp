@@ -25,8 +25,10 @@ void GridFileReader::tagInput(std::istream& in, openvdb::io::StreamMetadata::Ptr
 }
 
 GridFileReader::GridFileReader(const std::string& path) : path_(path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such light-field store");
-  bytes_ = std::filesystem::file_size(path);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw InputError(path + ": no such light-field store");
+  bytes_ = std::filesystem::file_size(path, error);
+  if (error) throw InputError(path + ": cannot read the light-field store: " + error.message());
   openvdb::initialize();
   std::ifstream in(path, std::ios::binary);
   std::int64_t magic = 0;
@@ -37,6 +39,10 @@ GridFileReader::GridFileReader(const std::string& path) : path_(path) {
     in.seekg(0);
     in.exceptions(std::ios::failbit | std::ios::badbit);
     readHeader(in);
+    if (!inputHasGridOffsets()) {
+      throw InputError(path + ": an OpenVDB file without grid offsets (written to a stream); a light-field store "
+                              "is written with them, so that its grids can be read one at a time");
+    }
     auto meta = std::make_shared<openvdb::io::StreamMetadata>();
     tagInput(in, meta);
     metadata_ = std::make_shared<openvdb::MetaMap>();
@@ -48,6 +54,9 @@ GridFileReader::GridFileReader(const std::string& path) : path_(path) {
       const auto end = static_cast<std::uintmax_t>(descriptor.getEndPos());
       if (descriptor.getEndPos() <= descriptor.getGridPos() || end > bytes_) throw truncated(path);
       const std::string name = descriptor.gridName();
+      if (descriptor.isInstance()) {
+        throw InputError(path + ": grid '" + name + "' shares the tree of another grid; a light-field store holds none");
+      }
       names_.push_back(name);
       descriptors_.emplace(name, descriptor);
       descriptor.seekToEnd(in);
@@ -66,9 +75,6 @@ openvdb::GridBase::Ptr GridFileReader::read(const std::string& name) const {
   if (it == descriptors_.end()) throw InputError(path_ + ": grid '" + name + "' is missing");
   const openvdb::io::GridDescriptor& descriptor = it->second;
   try {
-    if (!openvdb::GridBase::isRegistered(descriptor.gridType())) {
-      throw InputError(path_ + ": grid '" + name + "' is of an unknown type, " + descriptor.gridType());
-    }
     openvdb::GridBase::Ptr grid = openvdb::GridBase::createGrid(descriptor.gridType());
     grid->setSaveFloatAsHalf(descriptor.saveFloatAsHalf());
     std::ifstream in(path_, std::ios::binary);

@@ -205,6 +205,15 @@ const char* openvdbVersion() { return openvdb::getLibraryVersionString(); }
 void writeLightField(const std::string& path, const VoxelLobes& lobes, const StoreDescription& d,
                      const SurfaceSheets* sheets) {
   openvdb::initialize();
+  const SpectralBasis& spectral = d.spectral;
+  if (spectral.rank > 0 && (spectral.channels != lobes.channels || spectral.spectra.size() != spectral.rank * spectral.channels)) {
+    throw std::invalid_argument(fmt::format("writeLightField: a spectral basis of {} values for {} channels and rank {}; "
+                                            "the lobes have {} channels",
+                                            spectral.spectra.size(), spectral.channels, spectral.rank, lobes.channels));
+  }
+  if (sheets && sheets->channels != lobes.channels) {
+    throw std::invalid_argument("writeLightField: the sheets and the voxel lobes differ in channels");
+  }
   const std::size_t N = lobes.coefficients, V = lobes.voxels.size();
   const std::size_t rows = d.spectral.rank > 0 ? d.spectral.rank : lobes.channels, lobeGrids = 1 + N + rows * N;
   const std::vector<float> weights = voxelWeights(lobes, d.spectral);

@@ -89,8 +89,7 @@ void gather(const openvdb::FloatGrid& grid, const std::vector<const openvdb::Int
 }
 
 // Metadata a query computes with: finite, in range, and in agreement with the grids.
-void requireConsistentMetadata(const StoreDescription& d, std::size_t fileChannels, double voxelSize_m,
-                               const openvdb::FloatGrid& surface, std::size_t radianceGrids, std::size_t coefficients,
+void requireConsistentMetadata(const StoreDescription& d, double voxelSize_m, const openvdb::FloatGrid& surface,
                                const std::string& path) {
   const auto bad = [&](const std::string& key, const std::string& expected, const std::string& got) {
     throw InputError(fmt::format("{}: metadata '{}' is {}; expected {}", path, key, got, expected));
@@ -102,6 +101,23 @@ void requireConsistentMetadata(const StoreDescription& d, std::size_t fileChanne
     bad("voxel_size_m", fmt::format("the voxel size of the grids' transform, {:g} m", transform),
         fmt::format("{:g} m", voxelSize_m));
   }
+  const Vec3d& o = d.origin_m;
+  if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z)))
+    bad("origin_m", "finite coordinates", "not finite");
+  if (!(std::isfinite(d.sunZenith_deg) && std::isfinite(d.sunAzimuth_deg))) {
+    bad("sun_zenith_deg, sun_azimuth_deg", "finite angles", "not finite");
+  }
+  if (surface.activeVoxelCount() == 0) {
+    throw InputError(path + ": the store holds no surface voxel (grid 'surface_area' is empty)");
+  }
+}
+
+// As many radiance grids as the wavelengths (or the basis spectra) and coefficients make.
+void requireRadianceGridCount(const StoreDescription& d, std::size_t fileChannels, std::size_t radianceGrids,
+                              std::size_t coefficients, const std::string& path) {
+  const auto bad = [&](const std::string& key, const std::string& expected, const std::string& got) {
+    throw InputError(fmt::format("{}: metadata '{}' is {}; expected {}", path, key, got, expected));
+  };
   const std::size_t rank = d.spectral.rank;
   if (rank == 0 && radianceGrids != fileChannels * coefficients) {
     bad("wavelengths_nm",
@@ -111,15 +127,6 @@ void requireConsistentMetadata(const StoreDescription& d, std::size_t fileChanne
   if (rank > 0 && radianceGrids != rank * coefficients) {
     bad("spectral_rank", fmt::format("{}, one per {} radiance grids L_b<r>_*", radianceGrids / coefficients, coefficients),
         fmt::format("{}", rank));
-  }
-  const Vec3d& o = d.origin_m;
-  if (!(std::isfinite(o.x) && std::isfinite(o.y) && std::isfinite(o.z)))
-    bad("origin_m", "finite coordinates", "not finite");
-  if (!(std::isfinite(d.sunZenith_deg) && std::isfinite(d.sunAzimuth_deg))) {
-    bad("sun_zenith_deg, sun_azimuth_deg", "finite angles", "not finite");
-  }
-  if (surface.activeVoxelCount() == 0) {
-    throw InputError(path + ": the store holds no surface voxel (grid 'surface_area' is empty)");
   }
 }
 
@@ -134,7 +141,14 @@ void readSpectralBasis(const openvdb::MetaMap& meta, StoreDescription& d, std::s
   d.spectral.channels = channels;
   d.spectral.rank = static_cast<std::size_t>(rank);
   if (rank == 0) return;
-  for (double b : numbersOf(meta, "spectral_basis", path)) d.spectral.spectra.push_back(static_cast<float>(b));
+  for (double b : numbersOf(meta, "spectral_basis", path)) {
+    if (!(std::abs(b) <= 1.001)) {  // rows of an orthonormal basis: |B_rc| ≤ 1
+      throw InputError(fmt::format("{}: metadata 'spectral_basis' holds {}; expected values of orthonormal spectra, "
+                                   "within [-1, 1]",
+                                   path, b));
+    }
+    d.spectral.spectra.push_back(static_cast<float>(b));
+  }
   if (d.spectral.spectra.size() != d.spectral.rank * channels) {
     throw InputError(fmt::format("{}: metadata 'spectral_basis' holds {} values; expected spectral_rank × wavelengths "
                                  "= {}",
@@ -149,7 +163,7 @@ void readSpectralBasis(const openvdb::MetaMap& meta, StoreDescription& d, std::s
   }
 }
 
-// The file channels to read, in the order asked (all without a selection); InputError
+// The file channels to read, in increasing order (all without a selection); InputError
 // listing the stored wavelengths for one the store does not hold.
 std::vector<std::size_t> keptChannels(const SpectralGrid& grid, const std::vector<double>& wanted_nm,
                                       const std::string& path) {
@@ -315,13 +329,21 @@ void LightFieldStore::readVoxelGrids(const GridFileReader& reader, const std::ve
                         R > 0 ? R * N : K * N, row * N + k});
     }
   }
-  for (const Wanted& w : wanted) {
-    if (!reader.has(w.name)) throw InputError(path + ": grid '" + w.name + "' is missing");
-  }
   std::size_t radianceGrids = 0;
   for (const auto& name : reader.names()) radianceGrids += name.rfind("L_", 0) == 0;
+  const std::size_t expected = (R > 0 ? R : fileChannels_) * N;
+  for (const Wanted& w : wanted) {
+    if (reader.has(w.name)) continue;
+    throw InputError(fmt::format("{}: grid '{}' is missing{}", path, w.name,
+                                 radianceGrids == expected
+                                     ? ""
+                                     : fmt::format(" (the file holds {} radiance grids L_*; metadata 'spectral_rank' {} "
+                                                   "and 'wavelengths_nm' ({} wavelengths) ask for {})",
+                                                   radianceGrids, R, fileChannels_, expected)));
+  }
+  requireRadianceGridCount(d, fileChannels_, radianceGrids, N, path);
   const openvdb::FloatGrid::Ptr surface = floatGrid("surface_area");
-  requireConsistentMetadata(d, fileChannels_, voxelSize_m_, *surface, radianceGrids, N, path);
+  requireConsistentMetadata(d, voxelSize_m_, *surface, path);
   index_->grid = openvdb::Int32Grid::create(-1);
   lobes_.voxelSize_m = voxelSize_m_;
   lobes_.channels = K;

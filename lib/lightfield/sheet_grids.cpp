@@ -188,6 +188,7 @@ SurfaceSheets readSheetGrids(const PointDataGrid& sheetPoints, const PointDataGr
       } else {
         for (std::size_t c = 0; c < K; ++c) std::copy_n(&stored[channels.kept[c] * N], N, &lobes[c * N]);
       }
+      for (std::size_t k = 0; k < K * N; ++k) requireFinite(lobes[k], what + "'s diffuse lobe, rebuilt", path);
     }
   }
   const auto missing = std::find(seen.begin(), seen.end(), 0);

@@ -29,7 +29,7 @@ openvdb::points::PointDataGrid::Ptr sheetGrid(const SurfaceSheets& sheets, doubl
 openvdb::points::PointDataGrid::Ptr triangleGrid(const SurfaceSheets& sheets, double voxelSize_m);
 
 // What the reader keeps of the diffuse lobes: the file's channel count, its spectral basis
-// (rank 0: one lobe per channel) and the channels wanted, in order.
+// (rank 0: one lobe per channel) and the channels wanted, in increasing order.
 struct SheetChannels {
   std::size_t inFile = 0;
   const SpectralBasis* spectral = nullptr;

@@ -86,11 +86,9 @@ void fillFrameTables(FrameTables& t, const Scene& scene, const SkyQuadrature& qu
     }
   }
   const Vec3d toSun = frame.localFromWorld(scene.sun.towardSun());
-  std::vector<float> sunBrf(channels);
   t.sun.assign(J * channels, 0.0);
   for (std::size_t j = 0; j < J; ++j) {
-    model.radianceFromDirectional(unit.data(), toSun, out[t.visible[j]], sunBrf.data());
-    std::copy(sunBrf.begin(), sunBrf.end(), &t.sun[j * channels]);
+    for (std::size_t c = 0; c < channels; ++c) t.sun[j * channels + c] = model.brf(toSun, out[t.visible[j]], c) / kPi;
   }
   const SkyRadiance& sky = scene.atmosphere->sky();
   t.covered.assign(K, 0);

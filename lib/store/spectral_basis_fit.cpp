@@ -50,21 +50,22 @@ std::vector<std::size_t> everyNth(std::size_t items, std::size_t stride) {
 
 std::size_t sampleStride(std::size_t items) { return std::max<std::size_t>(1, (items + kGramSample - 1) / kGramSample); }
 
-// G = Σ_i M_i M_iᵀ / ‖M_i‖²_F over a sample of every family, lobe sets packed side by side
-// in blocks so that each update is one symmetric rank-k product.
-Matrix scaledGram(const std::vector<LobeSets>& families, std::size_t channels) {
+// G = Σ_i M_i M_iᵀ / ‖M_i‖²_F over the sampled lobe sets of every family, packed side by
+// side in blocks so that each update is one symmetric rank-k product.
+Matrix scaledGram(const std::vector<LobeSets>& families, const std::vector<std::vector<std::size_t>>& sample,
+                  std::size_t channels) {
   const auto C = static_cast<Eigen::Index>(channels);
   tbb::enumerable_thread_specific<Matrix> partial([&] { return Matrix::Zero(C, C); });
-  for (const LobeSets& sets : families) {
-    if (sets.items == 0) continue;
-    const std::size_t stride = sampleStride(sets.items), sampled = (sets.items + stride - 1) / stride;
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    const LobeSets& sets = families[f];
+    const std::vector<std::size_t>& items = sample[f];
     const std::size_t block = std::max<std::size_t>(1, 512 / std::max<std::size_t>(1, sets.coefficients));
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sampled, block), [&](const auto& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, items.size(), block), [&](const auto& range) {
       const auto N = static_cast<Eigen::Index>(sets.coefficients);
       Matrix packed(C, N * static_cast<Eigen::Index>(range.size()));
       Eigen::Index used = 0;
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        const Matrix M = lobesOf(sets, channels, i * stride).cast<double>();
+        const Matrix M = lobesOf(sets, channels, items[i]).cast<double>();
         const double norm = M.norm();
         if (!(norm > 0)) continue;
         packed.middleCols(used, N) = M / norm;
@@ -76,6 +77,12 @@ Matrix scaledGram(const std::vector<LobeSets>& families, std::size_t channels) {
   Matrix G = Matrix::Zero(C, C);
   for (const Matrix& p : partial) G += p;
   return G.selfadjointView<Eigen::Lower>();
+}
+
+// The eigenvectors of G as rows, by decreasing eigenvalue (the solver sorts them increasing).
+Matrix principalSpectra(const Matrix& G) {
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(G);
+  return eigen.eigenvectors().rowwise().reverse().transpose();
 }
 
 SpectralResidual residualOf(const std::vector<double>& residual) {
@@ -102,34 +109,50 @@ SpectralBasis basisOf(const Matrix& spectra, std::size_t rank, std::size_t chann
 
 }  // namespace
 
-// The rank from the Gram sample first (the smallest that holds every sampled lobe set),
-// then checked on every lobe set and raised until all hold.
+// Rounds: the basis from the sample, the smallest rank that holds every sampled lobe set,
+// then the check on every lobe set; the sets that fail it join the sample (a material or
+// light seen in few voxels) and the basis is fitted again. The last round raises the rank
+// until every set holds.
 std::optional<SpectralFit> fitSpectralBasis(const std::vector<LobeSets>& families, std::size_t channels,
                                             double tolerance, std::size_t largestRank) {
+  constexpr int kRounds = 4;
   if (channels == 0 || largestRank == 0) return std::nullopt;
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scaledGram(families, channels));
-  // Rows: eigenvectors by decreasing eigenvalue (the solver sorts them increasing).
-  const Matrix spectra = eigen.eigenvectors().rowwise().reverse().transpose();
-  const auto holds = [&](std::size_t rank, bool sampled, std::vector<SpectralResidual>* residuals) {
-    // The spectra as the store keeps them, in single precision.
+  const std::size_t last = std::min(largestRank, channels);
+  std::vector<std::vector<std::size_t>> sample;
+  for (const LobeSets& sets : families) sample.push_back(everyNth(sets.items, sampleStride(sets.items)));
+  // Residuals of the listed lobe sets under the first `rank` spectra as the store keeps them
+  // (single precision); per family, and whether all are within the tolerance.
+  const auto check = [&](const Matrix& spectra, std::size_t rank, const std::vector<std::vector<std::size_t>>& items,
+                         std::vector<std::vector<double>>& residual) {
     const Matrix B = spectra.topRows(static_cast<Eigen::Index>(rank)).cast<float>().cast<double>();
     bool within = true;
-    for (const LobeSets& sets : families) {
-      const auto items = everyNth(sets.items, sampled ? sampleStride(sets.items) : 1);
-      const SpectralResidual r = residualOf(relativeResidual(B, sets, channels, items));
-      within = within && r.largest <= tolerance;
-      if (residuals) residuals->push_back(r);
+    for (std::size_t f = 0; f < families.size(); ++f) {
+      residual[f] = relativeResidual(B, families[f], channels, items[f]);
+      for (double e : residual[f]) within = within && e <= tolerance;
     }
     return within;
   };
-  const std::size_t last = std::min(largestRank, channels);
-  std::size_t rank = 1;
-  while (rank < last && !holds(rank, true, nullptr)) ++rank;
-  for (; rank <= last; ++rank) {
-    SpectralFit fit;
-    if (!holds(rank, false, &fit.residual)) continue;
-    fit.basis = basisOf(spectra, rank, channels);
-    return fit;
+  std::vector<std::vector<std::size_t>> every;
+  for (const LobeSets& sets : families) every.push_back(everyNth(sets.items, 1));
+  std::vector<std::vector<double>> residual(families.size());
+  for (int round = 0; round < kRounds; ++round) {
+    const Matrix spectra = principalSpectra(scaledGram(families, sample, channels));
+    std::size_t rank = 1;
+    while (rank < last && !check(spectra, rank, sample, residual)) ++rank;
+    for (; rank <= last; ++rank) {
+      if (check(spectra, rank, every, residual)) {
+        SpectralFit fit{basisOf(spectra, rank, channels), {}};
+        for (const auto& r : residual) fit.residual.push_back(residualOf(r));
+        return fit;
+      }
+      if (round + 1 < kRounds) break;  // refit with the failing sets before raising the rank
+    }
+    if (rank > last) return std::nullopt;
+    for (std::size_t f = 0; f < families.size(); ++f) {
+      for (std::size_t i = 0; i < residual[f].size() && sample[f].size() < 4 * kGramSample; ++i) {
+        if (residual[f][i] > tolerance) sample[f].push_back(i);
+      }
+    }
   }
   return std::nullopt;
 }

@@ -3,8 +3,9 @@
 // eigenvectors of largest eigenvalue of the Gram matrix G = Σ_i M̂_i M̂_iᵀ (C × C) minimise
 // Σ_i ‖M̂_i − B Bᵀ M̂_i‖²_F over all rank-R orthonormal B (Eckart–Young–Mirsky). Scaling
 // first makes the basis serve dim voxels as well as bright ones, so the bound below is
-// relative for each. G is summed over at most 512 lobe sets per family, evenly spaced;
-// the residuals are measured on all. The rank is the smallest for which every lobe set's relative
+// relative for each. G is summed over a sample (at most 512 lobe sets per family, evenly
+// spaced), the residuals are measured on all, and the sets that fail join the sample for a
+// new fit (up to four rounds). The rank is the smallest for which every lobe set's relative
 // residual ‖M − B Bᵀ M‖_F / ‖M‖_F (the RMS error over its channels and coefficients,
 // relative to its RMS value) is within the tolerance.
 #pragma once
