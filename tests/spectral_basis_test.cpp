@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -119,7 +120,11 @@ TEST_CASE("spectral basis: residuals per family, sets of zero are exact, and cha
   CHECK(fit->basis.rank == 3);
   REQUIRE(fit->residual.size() == 2);
   CHECK(fit->residual[1].items == items);
-  CHECK(spectralResidual(fit->basis, {b.data(), items, kCoefficients}).largest == Approx(fit->residual[1].largest).margin(1e-9));
+  // The second family's reported residuals against the direct ones; the dark set is exact.
+  double largest = 0;
+  for (std::size_t i = 1; i < items; ++i) largest = std::max(largest, directResidual(fit->basis, b, i));
+  CHECK(fit->residual[1].largest == Approx(largest).epsilon(0.05).margin(1e-7));
+  CHECK(fit->residual[1].largest < 1e-5);
   // Channels 5 and 31 rebuilt alone equal those rows of the full reconstruction.
   std::vector<float> weights(fit->basis.rank * kCoefficients), full(kChannels * kCoefficients), two(2 * kCoefficients);
   fit->basis.project(&a[7 * kChannels * kCoefficients], kCoefficients, weights.data());

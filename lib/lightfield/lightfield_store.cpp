@@ -163,6 +163,18 @@ void readSpectralBasis(const openvdb::MetaMap& meta, StoreDescription& d, std::s
   }
 }
 
+// The channel of a stored wavelength (nm, within 1e-6), or an InputError, after `prefix`,
+// that lists the stored ones.
+std::size_t channelIn(const SpectralGrid& grid, double wavelength_nm, const std::string& prefix) {
+  std::string stored;
+  for (std::size_t c = 0; c < grid.size(); ++c) {
+    if (std::abs(grid[c].centre_nm - wavelength_nm) < 1e-6) return c;
+    stored += (c ? ", " : "") + fmt::format("{:g}", grid[c].centre_nm);
+  }
+  throw InputError(fmt::format("{}wavelength {:g} nm is not in the store (it holds {} nm)", prefix, wavelength_nm,
+                               stored));
+}
+
 // The file channels to read, in increasing order (all without a selection); InputError
 // listing the stored wavelengths for one the store does not hold.
 std::vector<std::size_t> keptChannels(const SpectralGrid& grid, const std::vector<double>& wanted_nm,
@@ -172,16 +184,7 @@ std::vector<std::size_t> keptChannels(const SpectralGrid& grid, const std::vecto
     for (std::size_t c = 0; c < grid.size(); ++c) kept.push_back(c);
     return kept;
   }
-  for (double w : wanted_nm) {
-    std::size_t c = 0;
-    while (c < grid.size() && !(std::abs(grid[c].centre_nm - w) < 1e-6)) ++c;
-    if (c == grid.size()) {
-      std::string stored;
-      for (std::size_t i = 0; i < grid.size(); ++i) stored += (i ? ", " : "") + fmt::format("{:g}", grid[i].centre_nm);
-      throw InputError(fmt::format("{}: wavelength {:g} nm is not in the store (it holds {} nm)", path, w, stored));
-    }
-    kept.push_back(c);
-  }
+  for (double w : wanted_nm) kept.push_back(channelIn(grid, w, path + ": "));
   std::sort(kept.begin(), kept.end());  // a store's wavelengths increase
   kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
   return kept;
@@ -389,12 +392,7 @@ std::size_t LightFieldStore::activeVoxels() const { return lobes_.voxels.size();
 std::vector<LightFieldStore::GridSummary> LightFieldStore::grids() const { return grids_; }
 
 std::size_t LightFieldStore::channelOf(double wavelength_nm) const {
-  std::string stored;
-  for (std::size_t c = 0; c < description_.grid.size(); ++c) {
-    if (std::abs(description_.grid[c].centre_nm - wavelength_nm) < 1e-6) return c;
-    stored += (c ? ", " : "") + fmt::format("{:g}", description_.grid[c].centre_nm);
-  }
-  throw InputError(fmt::format("wavelength {:g} nm is not in the store (it holds {} nm)", wavelength_nm, stored));
+  return channelIn(description_.grid, wavelength_nm, "");
 }
 
 LightFieldStore::VoxelCoord LightFieldStore::voxelOf(const Vec3d& p) const {

@@ -328,9 +328,9 @@ class SpectralBasisStage final : public Stage {
   std::string name() const override { return "store spectral basis"; }
   std::vector<Product> inputs() const override { return {Product::Lobes, Product::Sheets}; }
   std::vector<Product> outputs() const override { return {Product::SpectralBasis}; }
+  // A few passes over every voxel's and sheet's lobes (about one per three facets each).
   double expectedWork(const RunState& run) const override {
-    const double C = double(run.scene.grid.size());
-    return 0.05 * double(run.lobes.voxels.size() + run.sheets.size()) * C * C;
+    return 2 * double(run.scene.facets.size() * run.scene.grid.size());
   }
   std::vector<StageStats> run(RunState& run) const override {
     run.spectral = storeSpectralBasis(run.lobes, run.sheets, run.scene.store.spectralTolerance);

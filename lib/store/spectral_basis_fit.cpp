@@ -169,12 +169,4 @@ SpectralFit storeSpectralBasis(const VoxelLobes& lobes, const SurfaceSheets& she
   return fit ? *fit : none;
 }
 
-SpectralResidual spectralResidual(const SpectralBasis& basis, const LobeSets& sets) {
-  Matrix B(static_cast<Eigen::Index>(basis.rank), static_cast<Eigen::Index>(basis.channels));
-  for (std::size_t r = 0; r < basis.rank; ++r) {
-    for (std::size_t c = 0; c < basis.channels; ++c) B(Eigen::Index(r), Eigen::Index(c)) = basis.spectra[r * basis.channels + c];
-  }
-  return residualOf(relativeResidual(B, sets, basis.channels, everyNth(sets.items, 1)));
-}
-
 }  // namespace plenoscene

@@ -41,7 +41,4 @@ std::optional<SpectralFit> fitSpectralBasis(const std::vector<LobeSets>& familie
 // channels); otherwise rank 0, one lobe per channel. Residuals: voxels, then sheets.
 SpectralFit storeSpectralBasis(const VoxelLobes& lobes, const SurfaceSheets& sheets, double tolerance);
 
-// The relative residuals of `sets` under `basis` (the same measure as the fit's).
-SpectralResidual spectralResidual(const SpectralBasis& basis, const LobeSets& sets);
-
 }  // namespace plenoscene
