@@ -34,8 +34,11 @@ plenoscene_layer(io LAYERS core PRIVATE PkgConfig::CAIRO PNG::PNG OpenEXR::OpenE
 plenoscene_layer(reflectance LAYERS core io)
 # Sun, sky radiance and the path terms of formula (14).
 plenoscene_layer(atmosphere LAYERS core io)
-# The store format: lightfield.vdb written and read with OpenVDB alone.
-plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::HEALPIX)
+# The store format: lightfield.vdb written and read with OpenVDB alone; lobes fitted with
+# Eigen's matrix products.
+plenoscene_layer(lightfield LAYERS core io PRIVATE OpenVDB::openvdb PkgConfig::HEALPIX Eigen3::Eigen)
+# HEALPix's flags carry -fopenmp; the lobes are fitted on TBB's threads, one product each.
+target_compile_definitions(plenoscene_lightfield PRIVATE EIGEN_DONT_PARALLELIZE)
 # The scene: file reader, meshes, facets, effects settings.
 plenoscene_layer(scene LAYERS core io atmosphere reflectance PRIVATE tinyobjloader::tinyobjloader_double)
 # Rays (Embree) and the occluder bounds.

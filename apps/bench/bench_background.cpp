@@ -3,6 +3,7 @@
 // exact result), sky-via-background on and off, bounces, and the whole `simulate` run with
 // the default settings. Prints one table; units and "better" stated per row. Ratios are
 // measured side by side in one run.
+#include "core/freed_memory_reuse.h"
 #include "irradiance/background_irradiance.h"
 #include "irradiance/exact_transport.h"
 #include "irradiance/gathering_transport.h"
@@ -36,6 +37,7 @@ void row(const std::string& figure, double value, const std::string& unit, const
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   const std::string scenePath = argc > 1 ? argv[1] : "assets/scenes/sphere-over-ground/scene.json";
   Scene scene = loadScene(scenePath);
   const RayTracer tracer(scene.mesh, scene.facets);

@@ -4,6 +4,7 @@
 // 211 wavelengths. Prints one table; every
 // figure states its unit and whether higher is better. Not a test: numbers depend on the
 // machine, so compare the ratios, which are measured side by side.
+#include "core/freed_memory_reuse.h"
 #include "core/json_reader.h"
 #include "core/local_frame.h"
 #include "irradiance/direct_irradiance.h"
@@ -159,6 +160,7 @@ void row(const std::string& figure, double value, const std::string& unit, const
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   const std::string scenePath = argc > 1 ? argv[1] : "assets/scenes/sphere-over-ground/scene.json";
   const int repeats = 7;
   const Scene scene = loadScene(scenePath);

@@ -3,6 +3,7 @@
 // alternate, medians of 7): rays traced per stage, seconds per stage and for all of
 // formulas (1)-(12), and the largest difference of E_in between the two. Not a test:
 // numbers depend on the machine; compare the ratios.
+#include "core/freed_memory_reuse.h"
 #include "core/json_reader.h"
 #include "simulate/simulation.h"
 #include "trace/ray_tracer.h"
@@ -88,6 +89,7 @@ void compare(const std::string& title, nlohmann::json document, int repeats) {
 }  // namespace
 
 int main() {
+  plenoscene::keepFreedMemoryForReuse();
   const std::string path = std::string(PLENOSCENE_ASSETS_DIR) + "/scenes/sphere-over-ground/scene.json";
   nlohmann::json document = JsonReader::parseFile(path);
   document["output"] = {{"previews", {{"enabled", false}}}};

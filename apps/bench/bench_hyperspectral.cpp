@@ -7,6 +7,7 @@
 // everything, one wavelength, one wavelength without the voxel lobes (as `query` opens a
 // store with the surface) — with the time and the peak memory of each. Every step runs in a
 // child process so that its peak memory is its own. Not a test: times depend on the machine.
+#include "core/freed_memory_reuse.h"
 #include "core/wall_clock.h"
 #include "lightfield/lightfield_store.h"
 #include "simulate/simulation.h"
@@ -86,6 +87,7 @@ std::string residualText(const nlohmann::json& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   CLI::App app{"Cost of many wavelengths: run time, store size, opening the store"};
   std::string scenePath = "assets/scenes/sphere-over-ground/scene.json", out = "bench-hyperspectral";
   std::vector<double> range{420, 2260, 8.76};

@@ -9,6 +9,7 @@
 // 1e-4. Each run rebuilds the atmosphere from the store (as a query process does). Median
 // of 3 runs, side by side in one process. Not a test: times depend on the machine.
 // Usage: bench_query [STORE.vdb] (default: simulates the default scene first).
+#include "core/freed_memory_reuse.h"
 #include "core/units.h"
 #include "core/wall_clock.h"
 #include "query/image_query.h"
@@ -77,6 +78,7 @@ std::string writePoints(const std::filesystem::path& file, bool flightLine) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "plenoscene_bench_query";
   std::filesystem::create_directories(folder);
   std::string storePath = argc > 1 ? argv[1] : "";

@@ -9,6 +9,7 @@
 // Prints time per stage, peak memory, memory per facet and the fitted growth exponents
 // (log-log least squares), and draws time and memory against facets into a PNG.
 // Not a test: times depend on the machine; compare ratios measured in the same run.
+#include "core/freed_memory_reuse.h"
 #include "core/process_usage.h"
 #include "core/wall_clock.h"
 #include "generate/town_scene.h"
@@ -469,6 +470,7 @@ void drawPlot(const std::string& path, const std::vector<nlohmann::json>& runs) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   Options options;
   CLI::App app{"bench_scale: simulate's time and memory against the facet count (issue 9)"};
   app.add_option("--sizes", options.sizes, "Facet counts")->delimiter(',')->capture_default_str();

@@ -2,6 +2,7 @@
 // `plenoscene study` (lib/study/sky_quadrature_sweep.h) alone — every rule and count on
 // every facet, read at the probe facets against references from the same run — printed
 // as markdown. Arguments: [scene.json] [--quick]. Not a test: times depend on the machine.
+#include "core/freed_memory_reuse.h"
 #include "study/study.h"
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 using namespace plenoscene;
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   std::string scenePath = "assets/scenes/sphere-over-ground/scene.json";
   StudyOptions options;
   options.showProgress = false;

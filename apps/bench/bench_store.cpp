@@ -5,6 +5,7 @@
 // largest radiance in the channel) — and the default settings' write against the targets
 // (< 1 s for lobes and file together, < 50 MB). Prints a markdown table; wall and CPU times
 // are the fastest of --repeat runs. Not a test: times depend on the machine.
+#include "core/freed_memory_reuse.h"
 #include "core/wall_clock.h"
 #include "lightfield/lightfield_file.h"
 #include "lightfield/lightfield_store.h"
@@ -39,6 +40,7 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   CLI::App app("Light-field store cost per basis and order on a scene");
   std::string scenePath = "assets/scenes/sphere-over-ground/scene.json";
   std::string only;

@@ -11,6 +11,7 @@
 // Not a test: it simulates each scene twice (once through `simulate` for the store, once
 // in process for the reference).
 // Usage: bench_store_fidelity [--town-facets N] [--no-town] [--figure PNG]
+#include "core/freed_memory_reuse.h"
 #include "core/units.h"
 #include "generate/town_scene.h"
 #include "io/canvas.h"
@@ -158,6 +159,7 @@ void measure(const std::string& name, const std::string& scenePath, const fs::pa
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   CLI::App app("Store queries against formula (13) on the mesh, pixel by pixel");
   long townFacets = 20000;
   bool noTown = false;

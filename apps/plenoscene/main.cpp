@@ -1,4 +1,5 @@
 // plenoscene: spectral light field of 3D scenes for optical remote sensing.
+#include "core/freed_memory_reuse.h"
 #include "commands.h"
 #include "core/build_revision.h"
 #include "core/error.h"
@@ -46,6 +47,7 @@ bool isUnknownCommand(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  plenoscene::keepFreedMemoryForReuse();
   CLI::App app{"plenoscene: spectral light field of 3D scenes for optical remote sensing"};
   app.require_subcommand(1);
   // Each subcommand registers its options and returns what runs it once parsed.

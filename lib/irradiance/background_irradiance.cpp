@@ -112,18 +112,18 @@ class SourceRadiance {
   std::vector<SpectralField> isotropicRadiance_;  // per term: L of isotropic sources, any direction
 };
 
-}  // namespace
-
-void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
-                  SpectralField* stderr_out, WorkRange targets) {
+// Gathers rows rowAt(0), ..., rowAt(count − 1) of one bounce, in parallel.
+template <typename RowAt>
+void gatherRows(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
+                SpectralField* stderr_out, std::size_t count, RowAt rowAt) {
   const std::size_t channels = scene.grid.size();
   const bool withError = stderr_out && !matrix.raysOfRow.empty();
   const SourceRadiance radiance(scene, terms);
-  const WorkRange rows = targets.clippedTo(matrix.rows());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(rows.begin, rows.end, 64), [&](const auto& range) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 64), [&](const auto& range) {
     std::vector<float> scratch(channels), sampleSum(channels);
     std::vector<double> sum(channels), sumOfSquares(channels);
-    for (std::size_t t = range.begin(); t != range.end(); ++t) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const std::size_t t = rowAt(i);
       for (const BounceTerm& term : terms) std::fill_n(term.E_out->row(t), channels, 0.f);
       std::fill(sum.begin(), sum.end(), 0.0);
       std::fill(sumOfSquares.begin(), sumOfSquares.end(), 0.0);
@@ -131,13 +131,13 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
       for (std::uint64_t e = matrix.rowStart[t]; e < matrix.rowStart[t + 1]; ++e) {
         const std::uint32_t s = matrix.source[e];
         const float w = matrix.weightOf(t, e);
-        std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
+        if (withError) std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
           const float* L = radiance(k, s, t, scratch.data());
           float* out = terms[k].E_out->row(t);
-          for (std::size_t c = 0; c < channels; ++c) {
-            out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, summed over i
-            sampleSum[c] += L[c];
+          for (std::size_t c = 0; c < channels; ++c) out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, over i
+          if (withError) {
+            for (std::size_t c = 0; c < channels; ++c) sampleSum[c] += L[c];
           }
         }
         if (withError) {
@@ -157,6 +157,19 @@ void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::
       }
     }
   });
+}
+
+}  // namespace
+
+void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
+                  SpectralField* stderr_out, WorkRange targets) {
+  const WorkRange rows = targets.clippedTo(matrix.rows());
+  gatherRows(scene, matrix, terms, stderr_out, rows.size(), [&](std::size_t i) { return rows.begin + i; });
+}
+
+void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
+                  SpectralField* stderr_out, const std::vector<std::uint32_t>& rows) {
+  gatherRows(scene, matrix, terms, stderr_out, rows.size(), [&](std::size_t i) { return std::size_t{rows[i]}; });
 }
 
 BackgroundResult noBackground(const Scene& scene) {

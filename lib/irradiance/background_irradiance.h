@@ -61,5 +61,8 @@ struct BounceTerm {
 // terms, per facet and channel. Only the rows of `targets` are written.
 void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
                   SpectralField* stderr_out, WorkRange targets = WorkRange::everything());
+// The same for the listed rows only (each below matrix.rows()).
+void gatherBounce(const Scene& scene, const TransportMatrix& matrix, const std::vector<BounceTerm>& terms,
+                  SpectralField* stderr_out, const std::vector<std::uint32_t>& rows);
 
 }  // namespace plenoscene

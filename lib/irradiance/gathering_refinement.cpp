@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace plenoscene {
@@ -32,24 +33,25 @@ TransportMatrix refineGathering(const Scene& scene, const RayTracer& tracer, Tra
   const auto most = static_cast<std::uint32_t>(scene.background.maxRaysPerFacet);
   const std::string unit = "W m-2 nm-1";
   SpectralField sun("sun", unit, scene.grid, n), sky("sky", unit, scene.grid, n), stderrOf("se", unit, scene.grid, n);
+  const std::vector<BounceTerm> firstBounce{{&E_dir, true, &sun}, {&E_sky, false, &sky}};
+  gatherBounce(scene, matrix, firstBounce, &stderrOf);
   for (int round = 0; round < kMostRounds; ++round) {
-    gatherBounce(scene, matrix, {{&E_dir, true, &sun}, {&E_sky, false, &sky}}, &stderrOf);
     SpectralField first = sun;  // the first bounce, formula (6): its sun and sky parts
     for (std::size_t i = 0; i < first.values.size(); ++i) first.values[i] += sky.values[i];
     const std::vector<double> relative = relativeGatheringError(scene, stderrOf, E_dir, E_sky, first);
-    std::vector<std::uint32_t> more(n, 0);
-    bool any = false;
+    std::vector<std::uint32_t> more(n, 0), traced;
     for (std::size_t t = 0; t < n; ++t) {
       if (relative[t] <= share || matrix.raysOfRow[t] == 0 || matrix.raysOfRow[t] >= most) continue;
       const double needed = relative[t] / share;  // the error falls as 1/√K
       more[t] = std::min<std::uint32_t>(most, matrix.raysOfRow[t] * growthFor(needed * needed));
-      any = true;
+      traced.push_back(static_cast<std::uint32_t>(t));
     }
-    if (!any) break;
+    if (traced.empty()) break;
     const TransportMatrix again =
         buildGatheringTransport(scene, tracer, more, scene.background.seed, stats, false, filter);
     matrix = replaceRows(matrix, again);
     summary.rounds = round + 1;
+    if (round + 1 < kMostRounds) gatherBounce(scene, matrix, firstBounce, &stderrOf, traced);  // the other rows hold
   }
   return matrix;
 }
@@ -77,12 +79,15 @@ TransportMatrix buildSceneGatheringTransport(const Scene& scene, const RayTracer
                                              const SpectralField& E_sky, const RayFilter* filter, StageStats& stats,
                                              bool showProgress, GatheringErrorSummary& summary) {
   const BackgroundSettings& b = scene.background;
+  const auto start = std::chrono::steady_clock::now();
   TransportMatrix matrix = buildGatheringTransport(scene, tracer, b.raysPerFacet, b.seed, stats, showProgress, filter);
   if (!b.errorControlledRays) return matrix;
   stats.method = fmt::format(
       "{} to {} cosine-weighted Fibonacci-lattice rays per facet, more where the estimated error exceeds {:.3g}",
       b.raysPerFacet, b.maxRaysPerFacet, scene.accuracy.componentShare());
-  return refineGathering(scene, tracer, std::move(matrix), E_dir, E_sky, filter, stats, summary);
+  matrix = refineGathering(scene, tracer, std::move(matrix), E_dir, E_sky, filter, stats, summary);
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();  // with the error estimates
+  return matrix;
 }
 
 void summariseGatheringError(const Scene& scene, const TransportMatrix& matrix, const std::vector<double>& relative,

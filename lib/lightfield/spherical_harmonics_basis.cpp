@@ -4,6 +4,8 @@
 #include "core/units.h"
 #include "lightfield/healpix_basis.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -69,7 +71,7 @@ struct LeastSquares {
   std::vector<std::uint64_t> usedBits;
   std::vector<std::uint32_t> used;
   std::vector<double> factor;   // Cholesky factor of the normal equations
-  std::vector<double> columns;  // [i · n + r]: P's column for sample used[i]; empty until formed
+  std::vector<float> columns;   // [i · n + r]: P's column for sample used[i]; empty until formed
 };
 constexpr std::size_t kKeptFits = 4;
 
@@ -175,16 +177,14 @@ void SphericalHarmonicsBasis::fit(const float* values, std::size_t channels, con
   }
   if (f.columns.empty() && (metBefore || channels >= U)) f.columns = projectionColumns(f.factor, f.used);
   if (!f.columns.empty()) {
-    std::vector<double> x(channels * n, 0.0);  // [c · n + r]
-    for (std::size_t i = 0; i < U; ++i) {
-      const double* column = &f.columns[i * n];
-      const float* v = &values[f.used[i] * channels];
-      for (std::size_t c = 0; c < channels; ++c) {
-        double* x_c = &x[c * n];
-        for (std::size_t r = 0; r < n; ++r) x_c[r] += column[r] * v[c];
-      }
-    }
-    for (std::size_t k = 0; k < x.size(); ++k) coefficients[k] = static_cast<float>(x[k]);
+    // X = P V as one matrix product (Eigen): P is n × U, the used samples' values U × channels.
+    thread_local std::vector<float> picked;  // [i · channels + c]: the values of sample used[i]
+    picked.resize(U * channels);
+    for (std::size_t i = 0; i < U; ++i) std::copy_n(&values[f.used[i] * channels], channels, &picked[i * channels]);
+    const Eigen::Map<const Eigen::MatrixXf> P(f.columns.data(), Eigen::Index(n), Eigen::Index(U));
+    const Eigen::Map<const Eigen::MatrixXf> V(picked.data(), Eigen::Index(channels), Eigen::Index(U));
+    Eigen::Map<Eigen::MatrixXf> X(coefficients, Eigen::Index(n), Eigen::Index(channels));  // [c · n + r]
+    X.noalias() = P * V.transpose();
     return;
   }
   std::vector<double> B(n * channels, 0.0);  // Yᵀ V, [r · channels + c]
@@ -223,7 +223,7 @@ std::vector<double> SphericalHarmonicsBasis::normalEquations(const std::vector<s
 }
 
 // P = (Yᵀ Y + ridge)⁻¹ Yᵀ over the used samples, one column per sample.
-std::vector<double> SphericalHarmonicsBasis::projectionColumns(const std::vector<double>& factor,
+std::vector<float> SphericalHarmonicsBasis::projectionColumns(const std::vector<double>& factor,
                                                                const std::vector<std::uint32_t>& used) const {
   const std::size_t n = size(), U = used.size();
   std::vector<double> Yt(n * U);  // Yᵀ, [r · U + i], solved in place into P
@@ -231,9 +231,9 @@ std::vector<double> SphericalHarmonicsBasis::projectionColumns(const std::vector
     for (std::size_t r = 0; r < n; ++r) Yt[r * U + i] = basisAtSamples_[used[i] * n + r];
   }
   solveFactored(factor, Yt.data(), n, U);
-  std::vector<double> columns(U * n);
+  std::vector<float> columns(U * n);
   for (std::size_t i = 0; i < U; ++i) {
-    for (std::size_t r = 0; r < n; ++r) columns[i * n + r] = Yt[r * U + i];
+    for (std::size_t r = 0; r < n; ++r) columns[i * n + r] = static_cast<float>(Yt[r * U + i]);
   }
   return columns;
 }

@@ -32,7 +32,7 @@ class SphericalHarmonicsBasis final : public LobeBasis {
 
  private:
   std::vector<double> normalEquations(const std::vector<std::uint32_t>& used) const;
-  std::vector<double> projectionColumns(const std::vector<double>& factor,
+  std::vector<float> projectionColumns(const std::vector<double>& factor,
                                         const std::vector<std::uint32_t>& used) const;
 
   int degree_;

@@ -100,15 +100,24 @@ void DirectionalModel::radianceFromDirectional(const float* E, const Vec3d& in, 
     return;
   }
   // The components once per group of channels that share them (one RPV or Ross–Li
-  // evaluation for all the channels of equal shape parameters), then ρ_c = Σ_j w_cj·b_j.
-  std::array<double, kSharedComponents> b;
-  for (std::size_t group = 0; group < G; ++group) evaluateComponents(g, groups_.representative[group], &b[group * J]);
+  // evaluation for all the channels of equal shape parameters), then ρ_c = Σ_j w_cj·b_j,
+  // in single precision like L (the loop over channels vectorises).
+  std::array<double, kSharedComponents> components;
+  for (std::size_t group = 0; group < G; ++group) {
+    evaluateComponents(g, groups_.representative[group], &components[group * J]);
+  }
+  std::array<float, kSharedComponents> b;
+  std::copy_n(components.begin(), G * J, b.begin());
+  const float* w = weightsOverPi_.data();
+  if (G == 1 && J == 1) {
+    for (std::size_t c = 0; c < channels_; ++c) L[c] = std::max(0.0f, w[c] * b[0]) * E[c];  // brf's clip at 0
+    return;
+  }
   for (std::size_t c = 0; c < channels_; ++c) {
-    const double* w = &groups_.weights[c * J];
-    const double* bc = &b[groups_.groupOfChannel[c] * J];
-    double rho = 0;
-    for (std::size_t j = 0; j < J; ++j) rho += w[j] * bc[j];
-    L[c] = static_cast<float>(std::max(0.0, rho) / kPi * E[c]);  // brf's clip at 0
+    const float* bc = &b[groups_.groupOfChannel[c] * J];
+    float rhoOverPi = 0;
+    for (std::size_t j = 0; j < J; ++j) rhoOverPi += w[c * J + j] * bc[j];
+    L[c] = std::max(0.0f, rhoOverPi) * E[c];
   }
 }
 
@@ -188,6 +197,8 @@ void DirectionalModel::tabulate() {
   const std::size_t nodes = kTableIntervals + 1;
   groups_ = tableGroups();
   const TableGroups& groups = groups_;
+  weightsOverPi_.resize(groups.weights.size());
+  for (std::size_t i = 0; i < groups.weights.size(); ++i) weightsOverPi_[i] = static_cast<float>(groups.weights[i] / kPi);
   const std::size_t perGroup = groups.componentsPerGroup;
   const std::size_t components = groups.representative.size() * perGroup;
   std::vector<double> albedoOfComponent(nodes * components), diffuseOfComponent(nodes * components);

@@ -105,6 +105,7 @@ class DirectionalModel : public ReflectanceModel {
   static constexpr std::size_t kSharedComponents = 32;
   std::size_t channels_;
   TableGroups groups_;
+  std::vector<float> weightsOverPi_;  // [channel * componentsPerGroup + j]: w_cj/π
   std::vector<float> albedo_;         // [node * channels + channel]: A(θ_node)
   std::vector<float> diffuseOverPi_;  // [node * channels + channel]: D(θ_node)/π
   std::vector<double> largestAlbedo_;

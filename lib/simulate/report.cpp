@@ -14,25 +14,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace plenoscene {
 namespace {
 
 nlohmann::json summaryOf(const SpectralField& field, const FacetTable& facets) {
-  nlohmann::json perChannel = nlohmann::json::object();
-  for (std::size_t c = 0; c < field.channels(); ++c) {
-    double lo = INFINITY, hi = -INFINITY, areaWeighted = 0, area = 0;
-    for (std::size_t f = 0; f < field.facetCount; ++f) {
-      if (!facets.valid[f]) continue;
-      const double v = field.at(f, c);
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-      areaWeighted += v * facets.area_m2[f];
-      area += facets.area_m2[f];
+  const std::size_t channels = field.channels();
+  std::vector<double> lo(channels, INFINITY), hi(channels, -INFINITY), areaWeighted(channels, 0.0);
+  double area = 0;
+  for (std::size_t f = 0; f < field.facetCount; ++f) {  // facet by facet: rows are contiguous
+    if (!facets.valid[f]) continue;
+    const float* row = field.row(f);
+    for (std::size_t c = 0; c < channels; ++c) {
+      lo[c] = std::min(lo[c], double(row[c]));
+      hi[c] = std::max(hi[c], double(row[c]));
+      areaWeighted[c] += double(row[c]) * facets.area_m2[f];
     }
-    perChannel[field.grid.label(c)] = {{"min", lo},
-                                       {"max", hi},
-                                       {"area_weighted_mean", area > 0 ? areaWeighted / area : 0}};
+    area += facets.area_m2[f];
+  }
+  nlohmann::json perChannel = nlohmann::json::object();
+  for (std::size_t c = 0; c < channels; ++c) {
+    perChannel[field.grid.label(c)] = {{"min", lo[c]},
+                                       {"max", hi[c]},
+                                       {"area_weighted_mean", area > 0 ? areaWeighted[c] / area : 0}};
   }
   return {{"unit", field.unit}, {"channels", perChannel}};
 }
@@ -44,15 +49,16 @@ void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const Bac
   if (b.estimator == BackgroundSettings::Estimator::None) return;
   const bool exact = b.estimator == BackgroundSettings::Estimator::Exact;
   // Share of sun-via-background in E_bkg over the scene, per channel (the paper's Fig. 7).
-  nlohmann::json share = nlohmann::json::object();
-  for (std::size_t c = 0; c < scene.grid.size(); ++c) {
-    double sun = 0, total = 0;
-    for (std::size_t f = 0; f < scene.facets.size(); ++f) {
-      sun += double(background.E_bkg_sun.at(f, c)) * scene.facets.area_m2[f];
-      total += double(background.E_bkg.at(f, c)) * scene.facets.area_m2[f];
+  const std::size_t channels = scene.grid.size();
+  std::vector<double> sun(channels, 0.0), total(channels, 0.0);
+  for (std::size_t f = 0; f < scene.facets.size(); ++f) {
+    for (std::size_t c = 0; c < channels; ++c) {
+      sun[c] += double(background.E_bkg_sun.at(f, c)) * scene.facets.area_m2[f];
+      total[c] += double(background.E_bkg.at(f, c)) * scene.facets.area_m2[f];
     }
-    share[scene.grid.label(c)] = total > 0 ? sun / total : 0.0;
   }
+  nlohmann::json share = nlohmann::json::object();
+  for (std::size_t c = 0; c < channels; ++c) share[scene.grid.label(c)] = total[c] > 0 ? sun[c] / total[c] : 0.0;
   report["background"] = {{"estimator", exact ? "exact" : "gathering"},
                           {"rays_per_facet", exact ? 0 : b.raysPerFacet},
                           {"near_field_ratio", b.nearFieldRatio},
