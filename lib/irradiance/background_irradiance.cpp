@@ -54,9 +54,8 @@ namespace {
 
 // Radiance of source s toward target t for one term (formula 6 for bounce 1, the same
 // with the previous bounce's irradiance after), from the source's reflectance model.
-// Isotropic (Lambertian) sources send the same radiance toward every target: it is
-// computed once per source and term, and an entry reads the source's row; other sources
-// evaluate their model toward each target.
+// Isotropic (Lambertian) sources send the same radiance toward every target: their model
+// is evaluated without the direction toward the target.
 class SourceRadiance {
  public:
   SourceRadiance(const Scene& scene, const std::vector<BounceTerm>& terms) : scene_(scene), terms_(terms) {
@@ -72,26 +71,15 @@ class SourceRadiance {
         toSun_local_[s] = LocalFrame::fromNormal(toDouble(facets.normal[s])).localFromWorld(towardSun);
       });
     }
-    for (std::size_t k = 0; k < terms.size(); ++k) {
-      isotropicRadiance_.emplace_back("L", "W m-2 sr-1 nm-1", scene.grid, facets.size());
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, facets.size(), 4096), [&](const auto& range) {
-        for (std::size_t s = range.begin(); s != range.end(); ++s) {
-          if (isotropicMaterial_[facets.material[s]])
-            evaluate(k, static_cast<std::uint32_t>(s), Vec3d(0, 0, 1), isotropicRadiance_[k].row(s));
-        }
-      });
-    }
   }
 
-  // Writes L per channel of term k, source s, toward target t into `L`, or returns the
-  // row that holds it.
-  const float* operator()(std::size_t k, std::uint32_t s, std::size_t t, float* L) const {
+  // Writes L per channel of term k, source s, toward target t into `L`.
+  void operator()(std::size_t k, std::uint32_t s, std::size_t t, float* L) const {
     const FacetTable& facets = scene_.facets;
-    if (isotropicMaterial_[facets.material[s]]) return isotropicRadiance_[k].row(s);
+    if (isotropicMaterial_[facets.material[s]]) return evaluate(k, s, Vec3d(0, 0, 1), L);
     const LocalFrame frame = LocalFrame::fromNormal(toDouble(facets.normal[s]));
     evaluate(k, s, frame.localFromWorld((toDouble(facets.centroid_m[t]) - toDouble(facets.centroid_m[s])).normalized()),
              L);  // (8)
-    return L;
   }
 
  private:
@@ -109,7 +97,6 @@ class SourceRadiance {
   const std::vector<BounceTerm>& terms_;
   std::vector<std::uint8_t> isotropicMaterial_;
   std::vector<Vec3d> toSun_local_;
-  std::vector<SpectralField> isotropicRadiance_;  // per term: L of isotropic sources, any direction
 };
 
 // Gathers rows rowAt(0), ..., rowAt(count − 1) of one bounce, in parallel.
@@ -133,7 +120,8 @@ void gatherRows(const Scene& scene, const TransportMatrix& matrix, const std::ve
         const float w = matrix.weightOf(t, e);
         if (withError) std::fill(sampleSum.begin(), sampleSum.end(), 0.f);
         for (std::size_t k = 0; k < terms.size(); ++k) {
-          const float* L = radiance(k, s, t, scratch.data());
+          radiance(k, s, t, scratch.data());
+          const float* L = scratch.data();
           float* out = terms[k].E_out->row(t);
           for (std::size_t c = 0; c < channels; ++c) out[c] += w * L[c];  // (9)–(12): L_b,i · cos θ_i · Ω_i, over i
           if (withError) {
