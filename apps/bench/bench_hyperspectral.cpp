@@ -3,7 +3,8 @@
 // range of many (by default 420–2260 nm every 8.76 nm, 211 channels) and the store in its
 // spectral basis, and with the same range and one lobe per channel
 // (output.store.spectral_tolerance 0): wall time of the run and of the store's stages, file
-// size, rank and residuals of the basis. Then the many-channel store opened three ways —
+// size, rank and residuals of the basis; each variant runs --repeat times in interleaved
+// rounds and its fastest run counts. Then the many-channel store opened three ways —
 // everything, one wavelength, one wavelength without the voxel lobes (as `query` opens a
 // store with the surface) — with the time and the peak memory of each. Every step runs in a
 // child process so that its peak memory is its own. Not a test: times depend on the machine.
@@ -94,22 +95,43 @@ int main(int argc, char** argv) {
   app.add_option("scene", scenePath, "Self-contained scene file (it names no other file)")->capture_default_str();
   app.add_option("--range", range, "Many-channel wavelengths: start, stop, step (nm)")->expected(3)->delimiter(',');
   app.add_option("-o,--out", out, "Folder for the runs")->capture_default_str();
+  int repeat = 3;
+  app.add_option("--repeat", repeat, "Runs of each variant, interleaved; the fastest counts")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
   CLI11_PARSE(app, argc, argv);
   try {
     std::ifstream in(scenePath);
     if (!in) throw std::runtime_error(scenePath + ": cannot open the scene");
     nlohmann::json scene = nlohmann::json::parse(in);
-    std::vector<RunRow> rows;
-    rows.push_back(simulateVariant("scene's wavelengths", scene, std::filesystem::path(out) / "few"));
+    struct Variant {
+      std::string label, folder;
+      nlohmann::json scene;
+    };
+    std::vector<Variant> variants{{"scene's wavelengths", "few", scene}};
     scene["wavelengths"] = {{"range_nm", range}};
-    rows.push_back(simulateVariant("many, spectral basis", scene, std::filesystem::path(out) / "many"));
+    variants.push_back({"many, spectral basis", "many", scene});
     scene["output"]["store"]["spectral_tolerance"] = 0;
-    rows.push_back(simulateVariant("many, per channel", scene, std::filesystem::path(out) / "many-per-channel"));
+    variants.push_back({"many, per channel", "many-per-channel", scene});
+    // Rounds of every variant in turn; each variant's fastest run is kept, so that a
+    // slow spell of a shared machine does not fall on one variant only.
+    std::vector<RunRow> rows(variants.size());
+    std::vector<double> slowest(variants.size(), 0.0);
+    for (int round = 0; round < repeat; ++round) {
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        const RunRow row = simulateVariant(variants[v].label, variants[v].scene, std::filesystem::path(out) / variants[v].folder);
+        if (round == 0 || row.wall < rows[v].wall) rows[v] = row;
+        slowest[v] = std::max(slowest[v], row.wall);
+      }
+    }
 
-    fmt::print("| run | channels | wall s | store stages s | store MB | spectral basis |\n|---|---|---|---|---|---|\n");
-    for (const RunRow& r : rows) {
-      fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n", r.label, r.channels, r.wall, r.store, r.bytes / 1e6,
-                 residualText(r.spectral));
+    fmt::print("Fastest of {} interleaved runs of each\n\n", repeat);
+    fmt::print("| run | channels | wall s | slowest run s | store stages s | store MB | spectral basis |\n"
+               "|---|---|---|---|---|---|---|\n");
+    for (std::size_t v = 0; v < rows.size(); ++v) {
+      const RunRow& r = rows[v];
+      fmt::print("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {} |\n", r.label, r.channels, r.wall, slowest[v], r.store,
+                 r.bytes / 1e6, residualText(r.spectral));
     }
     fmt::print("\nmany / few: run {:.2f}x, store {:.2f}x (spectral basis); run {:.2f}x, store {:.2f}x (per channel)\n",
                rows[1].wall / rows[0].wall, rows[1].bytes / rows[0].bytes, rows[2].wall / rows[0].wall,
