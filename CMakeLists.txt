@@ -29,6 +29,26 @@ find_package(PNG REQUIRED)
 pkg_check_modules(HEALPIX REQUIRED IMPORTED_TARGET healpix_cxx)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB 10 REQUIRED COMPONENTS openvdb)
+# The Python module (docs/python.md): built by default when Python's headers and pybind11
+# are present (python3-dev, pybind11-dev); its tests need python3-numpy and python3-pytest.
+# Debian's interpreter first: python3-numpy and python3-pytest install into it, and a python3
+# earlier on PATH (pyenv, a virtual environment) may not see them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(PLENOSCENE_PYTHON "Build the Python module plenoscene" ${python_default})
+set(PLENOSCENE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the Python module, under the install prefix")
+if(PLENOSCENE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the layers' static libraries go into the module
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion)
 # Loops over sqrt and over selects between floating-point values vectorize: sqrt sets no

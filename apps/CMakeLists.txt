@@ -1,2 +1,5 @@
 add_subdirectory(plenoscene)
 add_subdirectory(bench)
+if(PLENOSCENE_PYTHON)
+  add_subdirectory(python)
+endif()

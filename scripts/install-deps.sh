@@ -14,6 +14,7 @@ packages=(
   libhealpix-cxx-dev
   libgdal-dev
   libeigen3-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 for extra in "$@"; do
   case "$extra" in

@@ -33,6 +33,13 @@ add_test(NAME docs COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_docs.py $
 add_test(NAME corpus COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/run_corpus.py $<TARGET_FILE:plenoscene_cli>
                              ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
+# The Python module (docs/python.md), with pytest, imported from the build tree.
+if(PLENOSCENE_PYTHON)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=$<TARGET_FILE_DIR:plenoscene_python>;PLENOSCENE_SOURCE=${PROJECT_SOURCE_DIR};PLENOSCENE_CLI=$<TARGET_FILE:plenoscene_cli>")
+endif()
+
 option(PLENOSCENE_FUZZ "Build the fuzz targets (clang's libFuzzer)" OFF)
 if(PLENOSCENE_FUZZ)
   add_subdirectory(fuzz)

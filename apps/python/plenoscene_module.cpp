@@ -1,0 +1,262 @@
+// The `plenoscene` Python module (pybind11, docs/python.md): scenes loaded from a file or a
+// dict, the pipeline's formulas (1)–(13) run without writing files, the facets' fields as
+// numpy views of the run's own arrays, and stores queried for the at-sensor radiance of
+// formula (14) at points and through cameras, with the numbers of `plenoscene query`.
+// The GIL is released while the library computes.
+#include "core/error.h"
+#include "core/units.h"
+#include "lightfield/lightfield_store.h"
+#include "query/at_sensor_radiance.h"
+#include "query/camera_reader.h"
+#include "query/image_query.h"
+#include "query/point_query.h"
+#include "query/store_atmosphere.h"
+#include "query/stored_surface.h"
+#include "scene/scene.h"
+#include "simulate/pipeline.h"
+#include "simulate/run_state.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+using namespace plenoscene;
+
+namespace {
+
+nlohmann::json jsonOf(const py::handle& object) {
+  const std::string text = py::module_::import("json").attr("dumps")(object).cast<std::string>();
+  return nlohmann::json::parse(text);
+}
+
+py::object pythonOf(const nlohmann::json& value) {
+  return py::module_::import("json").attr("loads")(value.dump());
+}
+
+std::size_t channelIn(const SpectralGrid& grid, double wavelength_nm, const std::string& what) {
+  for (std::size_t c = 0; c < grid.size(); ++c) {
+    if (std::abs(grid[c].centre_nm - wavelength_nm) <= 1e-6) return c;
+  }
+  throw InputError(what + ": no channel at " + std::to_string(wavelength_nm) + " nm");
+}
+
+std::vector<double> wavelengthsOf(const SpectralGrid& grid) {
+  std::vector<double> nm;
+  for (const SpectralChannel& c : grid.channels()) nm.push_back(c.centre_nm);
+  return nm;
+}
+
+// A read-only numpy view of `values` that keeps `owner` alive.
+py::array_t<float> viewOf(const float* values, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+                          const py::object& owner) {
+  py::array_t<float> array(std::move(shape), std::move(strides), values, owner);
+  py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return array;
+}
+
+struct PyScene {
+  std::shared_ptr<const Scene> scene;
+};
+
+// A run of formulas (1)–(13): its state holds every field the stages made.
+struct PyRun {
+  std::shared_ptr<const Scene> scene;
+  std::unique_ptr<RunState> state;
+
+  std::vector<const SpectralField*> fields() const {
+    std::vector<const SpectralField*> all{&state->E_dir, &state->E_sky};
+    for (const SpectralField* f : {&state->E_dir_err, &state->E_sky_err}) {
+      if (f->facetCount == scene->facets.size()) all.push_back(f);
+    }
+    const BackgroundResult& b = state->background;
+    for (const SpectralField* f : {&b.E_bkg, &b.E_bkg_sun, &b.E_bkg_sky, &b.E_bkg_stderr}) {
+      if (f->facetCount == scene->facets.size()) all.push_back(f);
+    }
+    all.push_back(&state->E_in);
+    for (const SpectralField& f : state->L_o) all.push_back(&f);
+    return all;
+  }
+
+  const SpectralField& field(const std::string& name) const {
+    std::string names;
+    for (const SpectralField* f : fields()) {
+      if (f->name + f->qualifier == name) return *f;
+      names += (names.empty() ? "" : ", ") + f->name + f->qualifier;
+    }
+    throw InputError("run.field: no field '" + name + "' (the run holds " + names + ")");
+  }
+};
+
+PyRun simulate(const PyScene& scene, bool progress) {
+  PyRun run{scene.scene, std::make_unique<RunState>(*scene.scene, progress)};
+  py::gil_scoped_release released;
+  Pipeline::standard().run(*run.state, {Product::IncidentIrradiance, Product::ViewRadiance});
+  run.state->releaseTracer();  // the fields are made; the Embree scene is no longer needed
+  return run;
+}
+
+// An open store with what its queries need: the atmosphere rebuilt from its metadata and,
+// when it holds one, its surface.
+struct PyStore {
+  std::string path;
+  std::unique_ptr<const LightFieldStore> store;
+  RebuiltAtmosphere atmosphere;
+  std::unique_ptr<const StoredSurface> surface;
+
+  SensorQuery query() const { return SensorQuery::ofEveryChannel(*store, *atmosphere.atmosphere, surface.get()); }
+};
+
+std::unique_ptr<PyStore> openStore(const std::string& path, const std::vector<double>& wavelengths_nm) {
+  py::gil_scoped_release released;
+  auto s = std::make_unique<PyStore>();
+  s->path = path;
+  s->store = std::make_unique<const LightFieldStore>(LightFieldStore::open(path, {wavelengths_nm, false}));
+  s->atmosphere = atmosphereOfStore(*s->store, path);
+  if (s->store->sheets()) s->surface = std::make_unique<const StoredSurface>(*s->store, path);
+  return s;
+}
+
+// Formula (14) at sensor points looking along the opposite of (zenith, azimuth): world
+// metres, degrees (azimuth from East, counter-clockwise toward North), as `query --points`.
+py::array_t<float> queryPoints(const PyStore& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& xyz,
+                               const py::array_t<double, py::array::c_style | py::array::forcecast>& zenith_deg,
+                               const py::array_t<double, py::array::c_style | py::array::forcecast>& azimuth_deg) {
+  if (xyz.ndim() != 2 || xyz.shape(1) != 3) throw InputError("query_points: xyz must have shape (N, 3)");
+  const py::ssize_t n = xyz.shape(0);
+  if (zenith_deg.ndim() != 1 || azimuth_deg.ndim() != 1 || zenith_deg.shape(0) != n || azimuth_deg.shape(0) != n) {
+    throw InputError("query_points: view_zenith_deg and view_azimuth_deg must have shape (N,) with N = len(xyz)");
+  }
+  const Vec3d& origin = s.store->description().origin_m;
+  std::vector<SensorPoint> points(static_cast<std::size_t>(n));
+  const auto p = xyz.unchecked<2>();
+  const auto z = zenith_deg.unchecked<1>();
+  const auto a = azimuth_deg.unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    if (!(z(i) >= 0 && z(i) <= 90) || !std::isfinite(a(i))) {
+      throw InputError("query_points: row " + std::to_string(i) + ": view zenith must be in [0, 90] degrees, azimuth finite");
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(p(i, k))) throw InputError("query_points: row " + std::to_string(i) + ": xyz is not finite");
+    }
+    const double zr = radiansFromDegrees(z(i)), ar = radiansFromDegrees(a(i));
+    const Vec3d towardSensor(std::sin(zr) * std::cos(ar), std::sin(zr) * std::sin(ar), std::cos(zr));
+    points[i] = {Vec3d(p(i, 0), p(i, 1), p(i, 2)) - origin, -towardSensor, int(i)};
+  }
+  const SensorQuery query = s.query();
+  RayRadiance result;
+  {
+    py::gil_scoped_release released;
+    const PointRays rays(points);
+    computeAtSensorRadiance(query, rays, false, result);
+  }
+  const std::size_t channels = query.channels.size();
+  py::array_t<float> out({n, static_cast<py::ssize_t>(channels)});
+  std::copy(result.L_sensor.begin(), result.L_sensor.end(), out.mutable_data());
+  return out;
+}
+
+py::array_t<float> render(const PyStore& s, const py::dict& camera) {
+  const CameraFile view = cameraFromJson(jsonOf(camera), "<camera dict>", *s.store);
+  const SensorQuery query = s.query();
+  SpectralImage image;
+  {
+    py::gil_scoped_release released;
+    image = renderSensorImage(query, *view.camera, view.geo, nullptr, view.footprintSamples);
+  }
+  py::array_t<float> out({py::ssize_t(image.height), py::ssize_t(image.width), py::ssize_t(image.channels())});
+  std::copy(image.radiance.begin(), image.radiance.end(), out.mutable_data());
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(plenoscene, m) {
+  m.doc() = "plenoscene: spectral light field of 3D scenes for optical remote sensing";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+  py::class_<PyScene>(m, "Scene", "A scene (docs/scene-format.md), from a file or a dict of the same JSON")
+      .def(py::init([](const py::dict& document) {
+             const std::string base = std::filesystem::current_path().string();
+             return PyScene{std::make_shared<const Scene>(sceneFromJson(jsonOf(document), "<dict>", base))};
+           }),
+           py::arg("document"))
+      .def_static(
+          "load", [](const std::string& path) { return PyScene{std::make_shared<const Scene>(loadScene(path))}; },
+          py::arg("path"))
+      .def_property_readonly("name", [](const PyScene& s) { return s.scene->name; })
+      .def_property_readonly("facet_count", [](const PyScene& s) { return s.scene->facets.size(); })
+      .def_property_readonly("wavelengths_nm", [](const PyScene& s) { return wavelengthsOf(s.scene->grid); })
+      .def("simulate", &simulate, py::arg("progress") = false,
+           "Formulas (1)-(13) on every facet; nothing is written. Returns a Run.");
+
+  py::class_<PyRun>(m, "Run", "The fields of a simulation, per facet and wavelength")
+      .def_property_readonly("fields",
+                             [](const PyRun& r) {
+                               py::list list;
+                               for (const SpectralField* f : r.fields()) {
+                                 py::dict d;
+                                 d["name"] = f->name + f->qualifier;
+                                 d["unit"] = f->unit;
+                                 d["wavelengths_nm"] = wavelengthsOf(f->grid);
+                                 list.append(d);
+                               }
+                               return list;
+                             })
+      .def(
+          "field",
+          [](const py::object& self, const std::string& name, double wavelength_nm) {
+            const SpectralField& f = self.cast<const PyRun&>().field(name);
+            const std::size_t c = channelIn(f.grid, wavelength_nm, "run.field('" + name + "')");
+            return viewOf(f.values.data() + c, {py::ssize_t(f.facetCount)},
+                          {py::ssize_t(f.channels() * sizeof(float))}, self);
+          },
+          py::arg("name"), py::arg("wavelength_nm"), "One wavelength of a field over the facets (a view, no copy)")
+      .def(
+          "array",
+          [](const py::object& self, const std::string& name) {
+            const SpectralField& f = self.cast<const PyRun&>().field(name);
+            return viewOf(f.values.data(), {py::ssize_t(f.facetCount), py::ssize_t(f.channels())},
+                          {py::ssize_t(f.channels() * sizeof(float)), py::ssize_t(sizeof(float))}, self);
+          },
+          py::arg("name"), "A field as (facets, wavelengths) (a view, no copy)")
+      .def_property_readonly("facet_area_m2",
+                             [](const PyRun& r) {
+                               const std::vector<float>& area = r.scene->facets.area_m2;
+                               py::array_t<double> out(py::ssize_t(area.size()));
+                               std::copy(area.begin(), area.end(), out.mutable_data());
+                               return out;
+                             })
+      .def_property_readonly("facet_centroid_m", [](const PyRun& r) {
+        const FacetTable& facets = r.scene->facets;
+        py::array_t<double> xyz({py::ssize_t(facets.size()), py::ssize_t(3)});
+        auto out = xyz.mutable_unchecked<2>();
+        const Vec3d& o = r.scene->mesh.origin_m;
+        for (std::size_t f = 0; f < facets.size(); ++f) {
+          out(f, 0) = facets.centroid_m[f].x + o.x;
+          out(f, 1) = facets.centroid_m[f].y + o.y;
+          out(f, 2) = facets.centroid_m[f].z + o.z;
+        }
+        return xyz;
+      });
+
+  py::class_<PyStore>(m, "Store", "A light-field store (docs/store-format.md) and its queries (formula 14)")
+      .def_static("open", &openStore, py::arg("path"), py::arg("wavelengths_nm") = std::vector<double>{},
+                  "Opens a store; only the wavelengths asked for are read (all by default)")
+      .def_property_readonly("wavelengths_nm",
+                             [](const PyStore& s) { return wavelengthsOf(s.store->description().grid); })
+      .def("query_points", &queryPoints, py::arg("xyz"), py::arg("view_zenith_deg"), py::arg("view_azimuth_deg"),
+           "L_sensor (W m-2 sr-1 nm-1), shape (N, wavelengths)")
+      .def("render", &render, py::arg("camera"),
+           "L_sensor (W m-2 sr-1 nm-1) of a camera (docs/query.md), shape (rows, columns, wavelengths)")
+      .def_property_readonly("description", [](const PyStore& s) {
+        nlohmann::json d = {{"path", s.path}, {"wavelengths_nm", wavelengthsOf(s.store->description().grid)}};
+        return pythonOf(d);
+      });
+}

@@ -1,0 +1,84 @@
+"""The Python module against independent references: formula (1)'s sum, the command line's
+own store of the same scene, and the store's point queries for the pixels of an image."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import plenoscene
+
+SOURCE = os.environ["PLENOSCENE_SOURCE"]
+SCENE = os.path.join(SOURCE, "assets", "scenes", "sphere-over-ground", "scene.json")
+
+
+@pytest.fixture(scope="module")
+def run():
+    return plenoscene.Scene.load(SCENE).simulate()
+
+
+@pytest.fixture(scope="module")
+def store_path(tmp_path_factory):
+    out = tmp_path_factory.mktemp("simulate")
+    subprocess.run([os.environ["PLENOSCENE_CLI"], "simulate", SCENE, "-o", str(out), "--quiet"], check=True)
+    return str(out / "lightfield.vdb")
+
+
+def test_fields_are_views_that_sum_as_formula_1(run):
+    names = [f["name"] for f in run.fields]
+    for name in ("E_dir", "E_sky", "E_bkg", "E_in", "L_o_0_0"):
+        assert name in names
+    e_in = run.field("E_in", 550)
+    assert e_in.shape == (22400,)
+    assert not e_in.flags.owndata and not e_in.flags.writeable  # the run's own array, not a copy
+    # Formula (1): E_in = E_dir + E_sky + E_bkg, facet by facet.
+    total = run.field("E_dir", 550).astype(np.float64) + run.field("E_sky", 550) + run.field("E_bkg", 550)
+    np.testing.assert_allclose(e_in, total, rtol=1e-5)
+    assert run.array("E_in").shape == (22400, 3)
+    np.testing.assert_array_equal(run.array("E_in")[:, 1], e_in)
+
+
+def test_store_points_see_the_simulated_radiance(run, store_path):
+    # Reference: L_o (13) toward the zenith of open ground facets, from the simulation; a
+    # sensor 1 cm above each facet looking straight down sees it through the store's surface
+    # with a path of 1 cm (tau_u = 1, L_path = 0 to far below 1e-3).
+    store = plenoscene.Store.open(store_path)
+    assert store.wavelengths_nm == [450.0, 550.0, 650.0]
+    centroid = run.facet_centroid_m
+    open_ground = np.flatnonzero((np.abs(centroid[:, 0]) > 3.5) & (centroid[:, 2] < 0.01))[::500]
+    assert len(open_ground) >= 10
+    xyz = centroid[open_ground] + [0, 0, 0.01]
+    zeros = np.zeros(len(open_ground))
+    L = store.query_points(xyz, zeros, zeros)
+    assert L.shape == (len(open_ground), 3)
+    np.testing.assert_allclose(L, run.array("L_o_0_0")[open_ground], rtol=1e-2)
+
+
+def test_render_agrees_with_point_queries_of_its_pixels(store_path):
+    store = plenoscene.Store.open(store_path, wavelengths_nm=[550])
+    camera = {"model": "orthographic", "view_zenith_deg": 0, "footprint_m": [-2, -1, 2, 1],
+              "ground_sample_distance_m": 0.5, "sensor_altitude_m": 100, "footprint_samples": 1}
+    image = store.render(camera)  # one ray through each pixel's centre
+    assert image.shape == (4, 8, 1)
+    # Pixel (row, column) is centred at west + (column + 1/2) gsd, north - (row + 1/2) gsd.
+    rows, columns = np.mgrid[0:4, 0:8]
+    xyz = np.stack([-2 + (columns.ravel() + 0.5) * 0.5, 1 - (rows.ravel() + 0.5) * 0.5, np.full(32, 100.0)], axis=1)
+    points = store.query_points(xyz, np.zeros(32), np.zeros(32))
+    np.testing.assert_allclose(image.reshape(32, 1), points, rtol=1e-5)
+
+
+def test_bad_input_names_the_key_or_the_value():
+    with pytest.raises(plenoscene.InputError, match="/wavelengths"):
+        plenoscene.Scene({"wavelengths": "x"})
+    with pytest.raises(plenoscene.InputError, match="no field 'E_nope'"):
+        plenoscene.Scene.load(SCENE).simulate().field("E_nope", 550)
+
+
+def test_bad_queries_raise(store_path):
+    store = plenoscene.Store.open(store_path)
+    with pytest.raises(plenoscene.InputError, match="shape"):
+        store.query_points(np.zeros((3, 2)), np.zeros(3), np.zeros(3))
+    with pytest.raises(plenoscene.InputError, match="zenith"):
+        store.query_points(np.zeros((1, 3)), np.array([120.0]), np.zeros(1))
+    with pytest.raises(plenoscene.InputError, match="lightfield"):
+        plenoscene.Store.open(store_path + ".missing")
