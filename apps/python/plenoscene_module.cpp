@@ -4,7 +4,10 @@
 // formula (14) at points and through cameras, with the numbers of `plenoscene query`.
 // The GIL is released while the library computes.
 #include "core/error.h"
+#include "core/json_reader.h"
 #include "core/units.h"
+#include "atmosphere/sensor_above_surface.h"
+#include "io/file_source.h"
 #include "lightfield/lightfield_store.h"
 #include "query/at_sensor_radiance.h"
 #include "query/camera_reader.h"
@@ -12,17 +15,25 @@
 #include "query/point_query.h"
 #include "query/store_atmosphere.h"
 #include "query/stored_surface.h"
+#include "reflectance/brf_table.h"
+#include "reflectance/material_reader.h"
 #include "scene/scene.h"
 #include "simulate/pipeline.h"
 #include "simulate/run_state.h"
+#include "simulate/simulation.h"
+#include "simulate/stage.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,30 +74,24 @@ py::array_t<float> viewOf(const float* values, std::vector<py::ssize_t> shape, s
 
 struct PyScene {
   std::shared_ptr<const Scene> scene;
+  StageStats reading;  // how long reading the scene took
 };
+
+PyScene sceneRead(const std::function<Scene()>& read) {
+  PyScene s;
+  s.reading = measuredStep("read scene", [&] { s.scene = std::make_shared<const Scene>(read()); });
+  return s;
+}
 
 // A run of formulas (1)–(13): its state holds every field the stages made.
 struct PyRun {
   std::shared_ptr<const Scene> scene;
   std::unique_ptr<RunState> state;
-
-  std::vector<const SpectralField*> fields() const {
-    std::vector<const SpectralField*> all{&state->E_dir, &state->E_sky};
-    for (const SpectralField* f : {&state->E_dir_err, &state->E_sky_err}) {
-      if (f->facetCount == scene->facets.size()) all.push_back(f);
-    }
-    const BackgroundResult& b = state->background;
-    for (const SpectralField* f : {&b.E_bkg, &b.E_bkg_sun, &b.E_bkg_sky, &b.E_bkg_stderr}) {
-      if (f->facetCount == scene->facets.size()) all.push_back(f);
-    }
-    all.push_back(&state->E_in);
-    for (const SpectralField& f : state->L_o) all.push_back(&f);
-    return all;
-  }
+  nlohmann::json report;
 
   const SpectralField& field(const std::string& name) const {
     std::string names;
-    for (const SpectralField* f : fields()) {
+    for (const SpectralField* f : outputFields(*state)) {
       if (f->name + f->qualifier == name) return *f;
       names += (names.empty() ? "" : ", ") + f->name + f->qualifier;
     }
@@ -94,11 +99,40 @@ struct PyRun {
   }
 };
 
-PyRun simulate(const PyScene& scene, bool progress) {
-  PyRun run{scene.scene, std::make_unique<RunState>(*scene.scene, progress)};
+// Tells `progress` (a callable, or None) each step and the run's share done, and stops the
+// run when Python has a signal to raise (Ctrl-C: KeyboardInterrupt), from whichever thread
+// reports.
+// `progress` must outlive the run; the listener holds no reference of its own, so that it
+// may be destroyed without the GIL.
+RunProgress::Listener listenerFor(const py::object& progress) {
+  return [callback = &progress](const std::string& step, double fraction) {
+    py::gil_scoped_acquire held;
+    if (!callback->is_none()) (*callback)(step, fraction);
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+}
+
+PyRun simulate(const PyScene& scene, const std::optional<std::string>& outDir, const py::object& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool printed = py::isinstance<py::bool_>(progress) && progress.cast<bool>();
+  const py::object callback = PyCallable_Check(progress.ptr()) ? progress : py::none();
+  PyRun run{scene.scene, std::make_unique<RunState>(*scene.scene, true), {}};
+  SimulateOptions options{printed, true, listenerFor(callback)};
   py::gil_scoped_release released;
-  Pipeline::standard().run(*run.state, {Product::IncidentIrradiance, Product::ViewRadiance});
+  if (outDir) {
+    run.report = simulateInto(*run.state, scene.reading, *outDir, options, scene.reading.seconds);
+    return run;
+  }
+  const std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
+  const Pipeline pipeline = Pipeline::standard();
+  RunProgress line(pipeline.plannedSteps(wanted, *run.state), printed);
+  line.listen(options.listener);
+  run.state->runProgress = &line;
+  pipeline.run(*run.state, wanted);
+  run.state->runProgress = nullptr;
   run.state->releaseTracer();  // the fields are made; the Embree scene is no longer needed
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.report = runReport(*run.state, outputFields(*run.state), {}, seconds);
   return run;
 }
 
@@ -175,32 +209,99 @@ py::array_t<float> render(const PyStore& s, const py::dict& camera) {
   return out;
 }
 
+using Angles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// BRF = π·BRDF (formula 7) of a material (a dict as in a scene's "materials") at
+// incidence, view and relative azimuth angles (degrees, 0 = backscatter), per wavelength.
+py::array_t<double> brf(const py::dict& material, const std::vector<double>& wavelengths_nm, const Angles& incidence_deg,
+                        const Angles& view_deg, const Angles& azimuth_deg) {
+  const py::ssize_t n = incidence_deg.size();
+  if (incidence_deg.ndim() != 1 || view_deg.ndim() != 1 || azimuth_deg.ndim() != 1 || view_deg.size() != n ||
+      azimuth_deg.size() != n) {
+    throw InputError("brf: incidence_deg, view_deg and azimuth_deg must be 1-D arrays of one length");
+  }
+  const SpectralGrid grid = SpectralGrid::fromList(wavelengths_nm);
+  const nlohmann::json document = jsonOf(material);
+  const JsonReader reader(document, "<material>", "");
+  const auto model = readReflectanceModel(reader, grid, DiskFiles::inFolder(std::filesystem::current_path().string()));
+  const auto zi = incidence_deg.unchecked<1>(), zv = view_deg.unchecked<1>(), phi = azimuth_deg.unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    if (!(zi(i) >= 0 && zi(i) <= 90) || !(zv(i) >= 0 && zv(i) <= 90) || !std::isfinite(phi(i))) {
+      throw InputError("brf: row " + std::to_string(i) + ": zenith angles must be in [0, 90] degrees, azimuths finite");
+    }
+  }
+  py::array_t<double> out({n, py::ssize_t(grid.size())});
+  auto values = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (std::size_t c = 0; c < grid.size(); ++c) values(i, py::ssize_t(c)) = brfAt(*model, zi(i), zv(i), phi(i), c);
+  }
+  return out;
+}
+
+// The scene's atmosphere on its wavelengths: E0, τd toward the scene's sun and at any
+// sun zenith asked for, and the path terms of formula (14) from a surface point to a sensor.
+py::dict atmosphere(const PyScene& scene, const std::array<double, 3>& surface_m, const std::array<double, 3>& sensor_m,
+                    const std::vector<double>& sun_zenith_deg) {
+  const Atmosphere& a = *scene.scene->atmosphere;
+  const Vec3d surface(surface_m[0], surface_m[1], surface_m[2]), sensor(sensor_m[0], sensor_m[1], sensor_m[2]);
+  requireSensorAboveSurface("atmosphere: sensor_m", sensor.z, surface.z, "the surface point (surface_m)");
+  const auto array = [](const std::vector<double>& v) { return py::array_t<double>(py::ssize_t(v.size()), v.data()); };
+  py::dict d;
+  d["wavelengths_nm"] = array(wavelengthsOf(scene.scene->grid));
+  d["E0_W_m2_nm"] = array(a.extraterrestrialIrradiance());
+  d["sun_zenith_deg"] = degreesFromRadians(scene.scene->sun.zenith_rad);
+  d["tau_d"] = array(a.directTransmittance(scene.scene->sun.zenith_rad));
+  py::list tauAt;
+  for (double z : sun_zenith_deg) {
+    if (!(z >= 0 && z <= 90)) throw InputError("atmosphere: sun_zenith_deg must be in [0, 90] degrees");
+    tauAt.append(array(a.directTransmittance(radiansFromDegrees(z))));
+  }
+  d["tau_d_at"] = tauAt;
+  const PathTerms path = a.path(surface, sensor);
+  d["tau_u"] = array(path.transmittance);
+  d["L_path_W_m2_sr_nm"] = array(path.radiance);
+  d["description"] = a.description();
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(plenoscene, m) {
   m.doc() = "plenoscene: spectral light field of 3D scenes for optical remote sensing";
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
 
+  m.def("brf", &brf, py::arg("material"), py::arg("wavelengths_nm"), py::arg("incidence_deg"), py::arg("view_deg"),
+        py::arg("azimuth_deg"),
+        "BRF (formula 7) of a material dict at each (incidence, view, relative azimuth) in degrees, relative azimuth "
+        "0 = backscatter; shape (N, wavelengths)");
+
+  m.def("atmosphere", &atmosphere, py::arg("scene"), py::arg("surface_m") = std::array<double, 3>{0, 0, 0},
+        py::arg("sensor_m") = std::array<double, 3>{0, 0, 700000}, py::arg("sun_zenith_deg") = std::vector<double>{},
+        "A scene's atmosphere per wavelength: E0_W_m2_nm, tau_d (the scene's sun), tau_d_at (each sun_zenith_deg), "
+        "tau_u and L_path_W_m2_sr_nm of the path from surface_m to sensor_m (world metres)");
+
   py::class_<PyScene>(m, "Scene", "A scene (docs/scene-format.md), from a file or a dict of the same JSON")
       .def(py::init([](const py::dict& document) {
+             const nlohmann::json json = jsonOf(document);
              const std::string base = std::filesystem::current_path().string();
-             return PyScene{std::make_shared<const Scene>(sceneFromJson(jsonOf(document), "<dict>", base))};
+             return sceneRead([&] { return sceneFromJson(json, "<dict>", base); });
            }),
            py::arg("document"))
       .def_static(
-          "load", [](const std::string& path) { return PyScene{std::make_shared<const Scene>(loadScene(path))}; },
-          py::arg("path"))
+          "load", [](const std::string& path) { return sceneRead([&] { return loadScene(path); }); }, py::arg("path"))
       .def_property_readonly("name", [](const PyScene& s) { return s.scene->name; })
       .def_property_readonly("facet_count", [](const PyScene& s) { return s.scene->facets.size(); })
       .def_property_readonly("wavelengths_nm", [](const PyScene& s) { return wavelengthsOf(s.scene->grid); })
-      .def("simulate", &simulate, py::arg("progress") = false,
-           "Formulas (1)-(13) on every facet; nothing is written. Returns a Run.");
+      .def("simulate", &simulate, py::arg("out_dir") = py::none(), py::arg("progress") = py::none(),
+           "Formulas (1)-(13) on every facet, and with out_dir the files of `plenoscene simulate` "
+           "(facets.ply, previews, lightfield.vdb, report.json). progress: True for the progress line on "
+           "stderr, or a callable(step, run_fraction). Returns a Run.");
 
   py::class_<PyRun>(m, "Run", "The fields of a simulation, per facet and wavelength")
       .def_property_readonly("fields",
                              [](const PyRun& r) {
                                py::list list;
-                               for (const SpectralField* f : r.fields()) {
+                               for (const SpectralField* f : outputFields(*r.state)) {
                                  py::dict d;
                                  d["name"] = f->name + f->qualifier;
                                  d["unit"] = f->unit;
@@ -226,6 +327,7 @@ PYBIND11_MODULE(plenoscene, m) {
                           {py::ssize_t(f.channels() * sizeof(float)), py::ssize_t(sizeof(float))}, self);
           },
           py::arg("name"), "A field as (facets, wavelengths) (a view, no copy)")
+      .def_property_readonly("report", [](const PyRun& r) { return pythonOf(r.report); })
       .def_property_readonly("facet_area_m2",
                              [](const PyRun& r) {
                                const std::vector<float>& area = r.scene->facets.area_m2;

@@ -51,7 +51,7 @@ void RunProgress::begin(const std::string& name, double work) {
 }
 
 void RunProgress::end(double work) {
-  std::lock_guard<std::mutex> lock(printing_);
+  std::unique_lock<std::mutex> lock(printing_);
   if (running_ < steps_.size()) {
     if (work >= 0) {
       totalWork_ += work - steps_[running_].work;
@@ -64,6 +64,10 @@ void RunProgress::end(double work) {
   stepFraction_ = 0;
   RunProgress* self = this;
   running.compare_exchange_strong(self, nullptr);
+  const std::string step = runningName_;
+  const double done = fractionDone();
+  lock.unlock();
+  if (listener_) listener_(step, done);
 }
 
 void RunProgress::clearLine() {
@@ -84,11 +88,17 @@ double RunProgress::secondsLeft(double elapsed_s) const {
 }
 
 void RunProgress::stepFraction(double fraction) {
-  std::lock_guard<std::mutex> lock(printing_);
+  std::unique_lock<std::mutex> lock(printing_);
   stepFraction_ = std::clamp(fraction, 0.0, 1.0);
-  if (!enabled_ || Clock::now() < nextPrint_) return;
-  nextPrint_ = Clock::now() + kInterval;
-  print();
+  if (enabled_ && Clock::now() >= nextPrint_) {
+    nextPrint_ = Clock::now() + kInterval;
+    print();
+  }
+  if (!listener_) return;
+  const std::string step = runningName_;
+  const double done = fractionDone();
+  lock.unlock();
+  listener_(step, done);
 }
 
 std::string RunProgress::timeLeft(double fraction, double secondsLeft) {

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -42,6 +43,12 @@ class RunProgress {
   // Blanks the line, so that a message printed next (a warning) starts at its beginning.
   void clearLine();
 
+  // Told the running step's name and the run's share done, in [0, 1], when a step begins
+  // and ends and whenever the step reports its share (at most every 0.1 s), on the thread
+  // that reports. It may throw to stop the run: the exception leaves the step.
+  using Listener = std::function<void(const std::string& step, double runFraction)>;
+  void listen(Listener listener) { listener_ = std::move(listener); }
+
   // The run whose step is running on this process, or nullptr.
   static RunProgress* current();
 
@@ -71,6 +78,7 @@ class RunProgress {
   Clock::time_point nextPrint_;
   std::mutex printing_;
   bool printed_ = false;
+  Listener listener_;
 };
 
 }  // namespace plenoscene

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -169,12 +170,20 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   const auto start = Clock::now();
   Scene scene;
   const StageStats reading = measuredStep("read scene", [&] { scene = loadScene(scenePath); });
+  RunState run(scene, options.showProgress);
+  return simulateInto(run, reading, outputDirectory, options, secondsSince(start));
+}
+
+nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std::string& outputDirectory,
+                            const SimulateOptions& options, double secondsBefore) {
+  const auto start = Clock::now();
+  const Scene& scene = run.scene;
   // Locked for the run; nothing appears in it before the end.
   RunOutputFolder output(outputDirectory, {"facets.ply", "previews/", "lightfield.vdb", "report.json"}, "report.json");
-  RunState run(scene, options.showProgress);
   run.stages.push_back(reading);
   const Pipeline pipeline = Pipeline::standard();
   RunProgress progress(simulateSteps(pipeline, run, options), options.showProgress);
+  if (options.listener) progress.listen(options.listener);
   run.runProgress = &progress;
   const auto timed = [&](const std::string& name, auto&& work) {
     progress.begin(name);
@@ -185,32 +194,25 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
   progress.clearLine();
   for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
 
-  const BackgroundResult& bkg = run.background;
-  std::vector<const SpectralField*> fields{&run.E_dir, &run.E_sky};
-  if (run.E_dir_err.facetCount == scene.facets.size()) fields.push_back(&run.E_dir_err);
-  if (run.E_sky_err.facetCount == scene.facets.size()) fields.push_back(&run.E_sky_err);
-  std::vector<const SpectralField*> pictured{&run.E_dir, &run.E_sky};
-  const SpectralField sunShare = sunShareOf(bkg);
-  if (scene.background.estimator != BackgroundSettings::Estimator::None) {
-    fields.insert(fields.end(), {&bkg.E_bkg, &bkg.E_bkg_sun, &bkg.E_bkg_sky, &sunShare});
-    pictured.insert(pictured.end(), {&bkg.E_bkg});
-    if (scene.background.estimator == BackgroundSettings::Estimator::Gathering) fields.push_back(&bkg.E_bkg_stderr);
-  }
-  fields.push_back(&run.E_in);
-  pictured.push_back(&run.E_in);
-  for (const SpectralField& f : run.L_o) fields.push_back(&f);
-
+  const std::vector<const SpectralField*> fields = outputFields(run);
+  const SpectralField sunShare = sunShareOf(run.background);
+  std::vector<const SpectralField*> written = fields;  // with the sun's share after E_bkg_sky
+  const auto sky = std::find(written.begin(), written.end(), &run.background.E_bkg_sky);
+  if (sky != written.end()) written.insert(sky + 1, &sunShare);
   std::vector<std::string> outputs{"facets.ply"};
-  timed("write facets.ply", [&] { writeFacetsPly(output.staged("facets.ply"), scene, fields); });
+  timed("write facets.ply", [&] { writeFacetsPly(output.staged("facets.ply"), scene, written); });
   if (options.writePreviews && scene.previews.enabled) {
     timed("write previews", [&] {
+      std::vector<const SpectralField*> pictured{&run.E_dir, &run.E_sky};
+      if (scene.background.estimator != BackgroundSettings::Estimator::None) pictured.push_back(&run.background.E_bkg);
+      pictured.push_back(&run.E_in);
       std::vector<PreviewSet> sets{{PreviewCamera::top(), pictured}, {PreviewCamera::side(), pictured}};
       for (std::size_t d = 0; d < run.L_o.size(); ++d) {  // the paper's Fig. 8: each seen from its own direction
         const auto& [zenith, azimuth] = scene.viewDirections_rad[d];
         sets.push_back({PreviewCamera::along(zenith, azimuth, "view"), {&run.L_o[d]}});
       }
-      const auto written = writePreviews(scene, *run.tracer, sets, output.staged("previews"));
-      outputs.insert(outputs.end(), written.begin(), written.end());
+      const auto pictures = writePreviews(scene, *run.tracer, sets, output.staged("previews"));
+      outputs.insert(outputs.end(), pictures.begin(), pictures.end());
     });
   }
   run.releaseTracer();  // the store traces no ray: its peak memory need not hold the Embree scene too
@@ -221,18 +223,39 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
     outputs.push_back("lightfield.vdb");
   }
   outputs.push_back("report.json");
-  nlohmann::json report = makeReport(scene, fields, run.stages, outputs, secondsSince(start));
-  addBackgroundToReport(report, scene, bkg);
+  nlohmann::json report = runReport(run, written, outputs, secondsBefore + secondsSince(start));
+  if (!storeReport.is_null()) report["store"] = storeReport;
+  writeTextFileAtomically(output.staged("report.json"), report.dump(2) + "\n");
+  output.publish();
+  return report;
+}
+
+std::vector<const SpectralField*> outputFields(const RunState& run) {
+  const Scene& scene = run.scene;
+  const BackgroundResult& bkg = run.background;
+  std::vector<const SpectralField*> fields{&run.E_dir, &run.E_sky};
+  if (run.E_dir_err.facetCount == scene.facets.size()) fields.push_back(&run.E_dir_err);
+  if (run.E_sky_err.facetCount == scene.facets.size()) fields.push_back(&run.E_sky_err);
+  if (scene.background.estimator != BackgroundSettings::Estimator::None) {
+    fields.insert(fields.end(), {&bkg.E_bkg, &bkg.E_bkg_sun, &bkg.E_bkg_sky});
+    if (scene.background.estimator == BackgroundSettings::Estimator::Gathering) fields.push_back(&bkg.E_bkg_stderr);
+  }
+  fields.push_back(&run.E_in);
+  for (const SpectralField& f : run.L_o) fields.push_back(&f);
+  return fields;
+}
+
+nlohmann::json runReport(const RunState& run, const std::vector<const SpectralField*>& fields,
+                         const std::vector<std::string>& outputs, double wallSeconds) {
+  nlohmann::json report = makeReport(run.scene, fields, run.stages, outputs, wallSeconds);
+  addBackgroundToReport(report, run.scene, run.background);
   report["effects"] = run.effects;
   report["accuracy"] = accuracyReport(run);
   report["warnings"] = run.warnings;
-  if (!storeReport.is_null()) report["store"] = storeReport;
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},
       {"view_directions", run.L_o.size()},
-      {"incident_distribution_bytes_per_facet", run.radiance->incidentBytesPerFacet()}};
-  writeTextFileAtomically(output.staged("report.json"), report.dump(2) + "\n");
-  output.publish();
+      {"incident_distribution_bytes_per_facet", run.radiance ? run.radiance->incidentBytesPerFacet() : 0}};
   return report;
 }
 

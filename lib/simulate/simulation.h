@@ -8,6 +8,7 @@
 #include "irradiance/sky_quadrature.h"
 #include "irradiance/sky_visibility.h"
 #include "scene/scene.h"
+#include "simulate/run_state.h"
 #include "trace/ray_tracer.h"
 
 #include <nlohmann/json.hpp>
@@ -35,11 +36,26 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
 
 struct SimulateOptions {
   bool showProgress = true;
-  bool writePreviews = true;  // and the scene's own setting must allow them
+  bool writePreviews = true;     // and the scene's own setting must allow them
+  RunProgress::Listener listener;  // told each step and the run's share done (may throw to stop)
 };
 
 // Runs the whole command and returns the report it wrote to OUTDIR/report.json.
 nlohmann::json runSimulate(const std::string& scenePath, const std::string& outputDirectory,
                            const SimulateOptions& options);
+
+// The same on a scene already read (`reading`: that step's record, `secondsBefore` the time
+// it took): every stage on `run`, which keeps the fields, and the files written to
+// `outputDirectory` at once at the end (nothing appears there if anything fails).
+nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std::string& outputDirectory,
+                            const SimulateOptions& options, double secondsBefore);
+
+// The fields facets.ply holds, in its order (without the sun's share of E_bkg, which the
+// file adds after E_bkg_sky).
+std::vector<const SpectralField*> outputFields(const RunState& run);
+
+// report.json of a run (docs/design.md) for `fields`, without the store's part.
+nlohmann::json runReport(const RunState& run, const std::vector<const SpectralField*>& fields,
+                         const std::vector<std::string>& outputs, double wallSeconds);
 
 }  // namespace plenoscene

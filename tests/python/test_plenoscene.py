@@ -1,6 +1,8 @@
 """The Python module against independent references: formula (1)'s sum, the command line's
 own store of the same scene, and the store's point queries for the pixels of an image."""
+import json
 import os
+import signal
 import subprocess
 
 import numpy as np
@@ -82,3 +84,68 @@ def test_bad_queries_raise(store_path):
         store.query_points(np.zeros((1, 3)), np.array([120.0]), np.zeros(1))
     with pytest.raises(plenoscene.InputError, match="lightfield"):
         plenoscene.Store.open(store_path + ".missing")
+
+
+def test_out_dir_gets_the_files_of_simulate_and_the_report(tmp_path):
+    # Reference: the report the run returns is the report.json it wrote.
+    seen = []
+    run = plenoscene.Scene.load(SCENE).simulate(out_dir=str(tmp_path / "run"), progress=lambda s, f: seen.append(f))
+    for name in ("facets.ply", "lightfield.vdb", "report.json"):
+        assert (tmp_path / "run" / name).is_file()
+    with open(tmp_path / "run" / "report.json") as f:
+        assert json.load(f)["results"] == run.report["results"]
+    assert run.report["stages"][0]["name"] == "read scene"
+    assert seen == sorted(seen) and seen[-1] == pytest.approx(1.0)  # the run's share only grows
+
+
+def test_a_stopped_run_writes_nothing(tmp_path):
+    def stop(step, fraction):
+        if step == "sky":
+            raise RuntimeError("stopped in " + step)
+
+    with pytest.raises(RuntimeError, match="stopped in sky"):
+        plenoscene.Scene.load(SCENE).simulate(out_dir=str(tmp_path / "run"), progress=stop)
+    assert not (tmp_path / "run" / "facets.ply").exists()
+
+    def interrupt(step, fraction):  # Ctrl-C
+        os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        plenoscene.Scene.load(SCENE).simulate(progress=interrupt)
+
+
+def test_brf_follows_the_published_formulas():
+    # Lambertian: BRF = reflectance everywhere. RPV: Rahman, Pinty & Verstraete (1993),
+    # J. Geophys. Res. 98(D11):20791, eq. 1-3 as docs/reflectance.md §3.2 writes them (rho_c = rho0),
+    # evaluated here with numpy.
+    zi, zv, phi = np.array([0.0, 30, 30, 45, 60]), np.array([0.0, 30, 30, 20, 70]), np.array([0.0, 0, 180, 90, 45])
+    lambertian = plenoscene.brf({"model": "lambertian", "reflectance": 0.3}, [550, 650], zi, zv, phi)
+    np.testing.assert_allclose(lambertian, 0.3, rtol=1e-12)
+    rho0, k, theta = 0.183, 0.780, -0.1
+    rpv = plenoscene.brf({"model": "rpv", "rho0": rho0, "k": k, "theta": theta}, [550], zi, zv, phi)[:, 0]
+    ti, tv, p = np.radians(zi), np.radians(zv), np.radians(phi)
+    mi, mv = np.cos(ti), np.cos(tv)
+    cos_g = mi * mv + np.sin(ti) * np.sin(tv) * np.cos(p)
+    F = (1 - theta**2) / (1 + 2 * theta * cos_g + theta**2) ** 1.5
+    G = np.sqrt(np.tan(ti) ** 2 + np.tan(tv) ** 2 - 2 * np.tan(ti) * np.tan(tv) * np.cos(p))
+    expected = rho0 * (mi * mv * (mi + mv)) ** (k - 1) * F * (1 + (1 - rho0) / (1 + G))
+    np.testing.assert_allclose(rpv, expected, rtol=1e-12)
+    with pytest.raises(plenoscene.InputError, match="/k"):
+        plenoscene.brf({"model": "rpv", "rho0": 0.1}, [550], [0], [0], [0])
+
+
+def test_atmosphere_obeys_beer_lambert():
+    # References: Beer-Lambert over the same column, tau_d(60 deg) = tau_d(0)^m with the air
+    # mass m = 1.9994 of Kasten & Young (1989) at 60 deg; the vertical path to 700 km crosses
+    # the column the overhead sun's beam crosses; a path of length 0 is exact.
+    scene = plenoscene.Scene.load(SCENE)
+    a = plenoscene.atmosphere(scene, sensor_m=[0, 0, 700000], sun_zenith_deg=[0, 60])
+    assert list(a["wavelengths_nm"]) == [450, 550, 650]
+    assert np.all(a["E0_W_m2_nm"] > 1) and np.all(a["E0_W_m2_nm"] < 2.5)
+    np.testing.assert_allclose(a["tau_d_at"][1], a["tau_d_at"][0] ** 1.9994, rtol=5e-3)
+    np.testing.assert_allclose(a["tau_u"], a["tau_d_at"][0], rtol=1e-3)
+    here = plenoscene.atmosphere(scene, surface_m=[1, 2, 3], sensor_m=[1, 2, 3])
+    np.testing.assert_array_equal(here["tau_u"], 1)
+    np.testing.assert_array_equal(here["L_path_W_m2_sr_nm"], 0)
+    with pytest.raises(plenoscene.InputError, match="sensor_m"):
+        plenoscene.atmosphere(scene, surface_m=[0, 0, 10], sensor_m=[0, 0, 5])
