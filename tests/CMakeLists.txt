@@ -38,6 +38,11 @@ if(PLENOSCENE_PYTHON)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES ENVIRONMENT
                        "PYTHONPATH=$<TARGET_FILE_DIR:plenoscene_python>;PLENOSCENE_SOURCE=${PROJECT_SOURCE_DIR};PLENOSCENE_CLI=$<TARGET_FILE:plenoscene_cli>")
+  # cmake --install puts the module where Python finds it under the prefix.
+  set(prefix ${CMAKE_CURRENT_BINARY_DIR}/python-install)
+  add_test(NAME python_install
+           COMMAND sh -c "rm -rf '${prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${prefix}' >/dev/null && cd / && PYTHONPATH='${prefix}/${PLENOSCENE_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c 'import plenoscene; print(plenoscene.__file__)'")
+  set_tests_properties(python_install PROPERTIES PASS_REGULAR_EXPRESSION "python-install/.*plenoscene\\.cpython")
 endif()
 
 option(PLENOSCENE_FUZZ "Build the fuzz targets (clang's libFuzzer)" OFF)
