@@ -44,8 +44,8 @@ else()
   set(python_default OFF)
 endif()
 option(PLENOSCENE_PYTHON "Build the Python module plenoscene" ${python_default})
-set(PLENOSCENE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
-    "Where cmake --install puts the Python module, under the install prefix")
+set(PLENOSCENE_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
+    "Where cmake --install puts the Python module, under the install prefix (Debian's site folder)")
 if(PLENOSCENE_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the layers' static libraries go into the module
 endif()

@@ -33,8 +33,10 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace py = pybind11;
@@ -78,6 +80,7 @@ struct PyScene {
 };
 
 PyScene sceneRead(const std::function<Scene()>& read) {
+  py::gil_scoped_release released;
   PyScene s;
   s.reading = measuredStep("read scene", [&] { s.scene = std::make_shared<const Scene>(read()); });
   return s;
@@ -99,18 +102,25 @@ struct PyRun {
   }
 };
 
-// Tells `progress` (a callable, or None) each step and the run's share done, and stops the
-// run when Python has a signal to raise (Ctrl-C: KeyboardInterrupt), from whichever thread
-// reports.
+// Tells `progress` (a callable, or None) each step and the run's share done, from the thread
+// that reports; on the calling thread it also stops the run when Python has a signal to
+// raise (Ctrl-C: KeyboardInterrupt), which Python delivers on its main thread only.
 // `progress` must outlive the run; the listener holds no reference of its own, so that it
 // may be destroyed without the GIL.
 RunProgress::Listener listenerFor(const py::object& progress) {
-  return [callback = &progress](const std::string& step, double fraction) {
+  const std::thread::id caller = std::this_thread::get_id();
+  return [callback = &progress, caller](const std::string& step, double fraction) {
+    const bool calling = std::this_thread::get_id() == caller;
+    if (callback->is_none() && !calling) return;
     py::gil_scoped_acquire held;
     if (!callback->is_none()) (*callback)(step, fraction);
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (calling && PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
 }
+
+// One run at a time: a run's stages find its progress line through RunProgress::current(),
+// which is one per process.
+std::mutex runs;
 
 PyRun simulate(const PyScene& scene, const std::optional<std::string>& outDir, const py::object& progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -119,20 +129,27 @@ PyRun simulate(const PyScene& scene, const std::optional<std::string>& outDir, c
   PyRun run{scene.scene, std::make_unique<RunState>(*scene.scene, true), {}};
   SimulateOptions options{printed, true, listenerFor(callback)};
   py::gil_scoped_release released;
+  const std::lock_guard<std::mutex> oneRun(runs);
   if (outDir) {
     run.report = simulateInto(*run.state, scene.reading, *outDir, options, scene.reading.seconds);
     return run;
   }
   const std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
   const Pipeline pipeline = Pipeline::standard();
+  run.state->stages.push_back(scene.reading);
   RunProgress line(pipeline.plannedSteps(wanted, *run.state), printed);
   line.listen(options.listener);
   run.state->runProgress = &line;
-  pipeline.run(*run.state, wanted);
+  try {
+    pipeline.run(*run.state, wanted);
+  } catch (...) {
+    run.state->runProgress = nullptr;
+    throw;
+  }
   run.state->runProgress = nullptr;
   run.state->releaseTracer();  // the fields are made; the Embree scene is no longer needed
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.report = runReport(*run.state, outputFields(*run.state), {}, seconds);
+  run.report = runReport(*run.state, outputFields(*run.state), {}, scene.reading.seconds + seconds);
   return run;
 }
 
@@ -173,12 +190,13 @@ py::array_t<float> queryPoints(const PyStore& s, const py::array_t<double, py::a
   const auto z = zenith_deg.unchecked<1>();
   const auto a = azimuth_deg.unchecked<1>();
   for (py::ssize_t i = 0; i < n; ++i) {
-    if (!(z(i) >= 0 && z(i) <= 90) || !std::isfinite(a(i))) {
-      throw InputError("query_points: row " + std::to_string(i) + ": view zenith must be in [0, 90] degrees, azimuth finite");
-    }
+    const std::string row = "query_points: row " + std::to_string(i);
+    if (!(z(i) >= 0 && z(i) <= 180)) throw InputError(row + ": view_zenith_deg: expected an angle in [0, 180]");
+    if (!(std::abs(a(i)) <= 360)) throw InputError(row + ": view_azimuth_deg: expected an angle in [-360, 360]");
     for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(p(i, k))) throw InputError("query_points: row " + std::to_string(i) + ": xyz is not finite");
+      if (!std::isfinite(p(i, k))) throw InputError(row + ": xyz is not finite");
     }
+    requireSensorAboveSurface(row + ": z", p(i, 2), s.store->lowerCorner_m().z + origin.z, "the store's lowest surface");
     const double zr = radiansFromDegrees(z(i)), ar = radiansFromDegrees(a(i));
     const Vec3d towardSensor(std::sin(zr) * std::cos(ar), std::sin(zr) * std::sin(ar), std::cos(zr));
     points[i] = {Vec3d(p(i, 0), p(i, 1), p(i, 2)) - origin, -towardSensor, int(i)};
@@ -243,6 +261,11 @@ py::array_t<double> brf(const py::dict& material, const std::vector<double>& wav
 py::dict atmosphere(const PyScene& scene, const std::array<double, 3>& surface_m, const std::array<double, 3>& sensor_m,
                     const std::vector<double>& sun_zenith_deg) {
   const Atmosphere& a = *scene.scene->atmosphere;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!std::isfinite(surface_m[k]) || !std::isfinite(sensor_m[k])) {
+      throw InputError("atmosphere: surface_m and sensor_m must be finite (metres)");
+    }
+  }
   const Vec3d surface(surface_m[0], surface_m[1], surface_m[2]), sensor(sensor_m[0], sensor_m[1], sensor_m[2]);
   requireSensorAboveSurface("atmosphere: sensor_m", sensor.z, surface.z, "the surface point (surface_m)");
   const auto array = [](const std::vector<double>& v) { return py::array_t<double>(py::ssize_t(v.size()), v.data()); };

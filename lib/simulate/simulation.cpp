@@ -185,6 +185,10 @@ nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std:
   RunProgress progress(simulateSteps(pipeline, run, options), options.showProgress);
   if (options.listener) progress.listen(options.listener);
   run.runProgress = &progress;
+  struct Detach {  // the line ends with this call, whichever way it leaves
+    RunState& run;
+    ~Detach() { run.runProgress = nullptr; }
+  } detach{run};
   const auto timed = [&](const std::string& name, auto&& work) {
     progress.begin(name);
     run.stages.push_back(measuredStep(name, work));

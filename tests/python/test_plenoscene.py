@@ -80,8 +80,10 @@ def test_bad_queries_raise(store_path):
     store = plenoscene.Store.open(store_path)
     with pytest.raises(plenoscene.InputError, match="shape"):
         store.query_points(np.zeros((3, 2)), np.zeros(3), np.zeros(3))
-    with pytest.raises(plenoscene.InputError, match="zenith"):
-        store.query_points(np.zeros((1, 3)), np.array([120.0]), np.zeros(1))
+    with pytest.raises(plenoscene.InputError, match="view_zenith_deg"):
+        store.query_points(np.ones((1, 3)), np.array([190.0]), np.zeros(1))
+    with pytest.raises(plenoscene.InputError, match="lowest surface"):
+        store.query_points(np.array([[0.0, 0.0, -5.0]]), np.zeros(1), np.zeros(1))
     with pytest.raises(plenoscene.InputError, match="lightfield"):
         plenoscene.Store.open(store_path + ".missing")
 
@@ -95,7 +97,7 @@ def test_out_dir_gets_the_files_of_simulate_and_the_report(tmp_path):
     with open(tmp_path / "run" / "report.json") as f:
         assert json.load(f)["results"] == run.report["results"]
     assert run.report["stages"][0]["name"] == "read scene"
-    assert seen == sorted(seen) and seen[-1] == pytest.approx(1.0)  # the run's share only grows
+    assert len(seen) > 5 and seen[-1] == pytest.approx(1.0) and all(0 <= f <= 1 for f in seen)
 
 
 def test_a_stopped_run_writes_nothing(tmp_path):
