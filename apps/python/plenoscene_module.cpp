@@ -3,10 +3,10 @@
 // numpy views of the run's own arrays, and stores queried for the at-sensor radiance of
 // formula (14) at points and through cameras, with the numbers of `plenoscene query`.
 // The GIL is released while the library computes.
+#include "atmosphere/sensor_above_surface.h"
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "core/units.h"
-#include "atmosphere/sensor_above_surface.h"
 #include "io/file_source.h"
 #include "lightfield/lightfield_store.h"
 #include "query/at_sensor_radiance.h"
@@ -18,17 +18,16 @@
 #include "reflectance/brf_table.h"
 #include "reflectance/material_reader.h"
 #include "scene/scene.h"
-#include "simulate/pipeline.h"
 #include "simulate/run_state.h"
 #include "simulate/simulation.h"
 #include "simulate/stage.h"
 
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -54,10 +53,8 @@ py::object pythonOf(const nlohmann::json& value) {
 }
 
 std::size_t channelIn(const SpectralGrid& grid, double wavelength_nm, const std::string& what) {
-  for (std::size_t c = 0; c < grid.size(); ++c) {
-    if (std::abs(grid[c].centre_nm - wavelength_nm) <= 1e-6) return c;
-  }
-  throw InputError(what + ": no channel at " + std::to_string(wavelength_nm) + " nm");
+  if (const auto c = grid.find(wavelength_nm)) return *c;
+  throw InputError(fmt::format("{}: no channel at {:g} nm", what, wavelength_nm));
 }
 
 std::vector<double> wavelengthsOf(const SpectralGrid& grid) {
@@ -123,33 +120,14 @@ RunProgress::Listener listenerFor(const py::object& progress) {
 std::mutex runs;
 
 PyRun simulate(const PyScene& scene, const std::optional<std::string>& outDir, const py::object& progress) {
-  const auto start = std::chrono::steady_clock::now();
   const bool printed = py::isinstance<py::bool_>(progress) && progress.cast<bool>();
   const py::object callback = PyCallable_Check(progress.ptr()) ? progress : py::none();
   PyRun run{scene.scene, std::make_unique<RunState>(*scene.scene, true), {}};
-  SimulateOptions options{printed, true, listenerFor(callback)};
+  const SimulateOptions options{printed, true, listenerFor(callback)};
   py::gil_scoped_release released;
   const std::lock_guard<std::mutex> oneRun(runs);
-  if (outDir) {
-    run.report = simulateInto(*run.state, scene.reading, *outDir, options, scene.reading.seconds);
-    return run;
-  }
-  const std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
-  const Pipeline pipeline = Pipeline::standard();
-  run.state->stages.push_back(scene.reading);
-  RunProgress line(pipeline.plannedSteps(wanted, *run.state), printed);
-  line.listen(options.listener);
-  run.state->runProgress = &line;
-  try {
-    pipeline.run(*run.state, wanted);
-  } catch (...) {
-    run.state->runProgress = nullptr;
-    throw;
-  }
-  run.state->runProgress = nullptr;
-  run.state->releaseTracer();  // the fields are made; the Embree scene is no longer needed
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  run.report = runReport(*run.state, outputFields(*run.state), {}, scene.reading.seconds + seconds);
+  run.report = outDir ? simulateInto(*run.state, scene.reading, *outDir, options, scene.reading.seconds)
+                      : simulateFields(*run.state, scene.reading, options, scene.reading.seconds);
   return run;
 }
 

@@ -48,4 +48,11 @@ std::string SpectralGrid::label(std::size_t i) const {
   return fmt::format("{}nm", c);  // shortest exact form: close wavelengths keep distinct labels
 }
 
+std::optional<std::size_t> SpectralGrid::find(double wavelength_nm) const {
+  for (std::size_t c = 0; c < channels_.size(); ++c) {
+    if (std::abs(channels_[c].centre_nm - wavelength_nm) <= 1e-6) return c;
+  }
+  return std::nullopt;
+}
+
 }  // namespace plenoscene

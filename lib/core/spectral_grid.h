@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ class SpectralGrid {
 
   // A label for outputs: "550nm", or "550.5nm" when the centre is not whole.
   std::string label(std::size_t i) const;
+
+  // The channel centred at `wavelength_nm` (within 1e-6 nm), if there is one.
+  std::optional<std::size_t> find(double wavelength_nm) const;
 
  private:
   std::vector<SpectralChannel> channels_;

@@ -166,11 +166,9 @@ void readSpectralBasis(const openvdb::MetaMap& meta, StoreDescription& d, std::s
 // The channel of a stored wavelength (nm, within 1e-6), or an InputError, after `prefix`,
 // that lists the stored ones.
 std::size_t channelIn(const SpectralGrid& grid, double wavelength_nm, const std::string& prefix) {
+  if (const auto c = grid.find(wavelength_nm)) return *c;
   std::string stored;
-  for (std::size_t c = 0; c < grid.size(); ++c) {
-    if (std::abs(grid[c].centre_nm - wavelength_nm) < 1e-6) return c;
-    stored += (c ? ", " : "") + fmt::format("{:g}", grid[c].centre_nm);
-  }
+  for (std::size_t c = 0; c < grid.size(); ++c) stored += (c ? ", " : "") + fmt::format("{:g}", grid[c].centre_nm);
   throw InputError(fmt::format("{}wavelength {:g} nm is not in the store (it holds {} nm)", prefix, wavelength_nm,
                                stored));
 }

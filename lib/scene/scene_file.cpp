@@ -221,14 +221,9 @@ std::vector<std::size_t> previewChannels(const JsonReader& p, const SpectralGrid
   std::vector<std::size_t> channels;
   if (p.has("wavelengths_nm")) {
     for (double w : p.numbers("wavelengths_nm")) {
-      std::size_t nearest = 0;
-      for (std::size_t c = 1; c < grid.size(); ++c) {
-        if (std::abs(grid[c].centre_nm - w) < std::abs(grid[nearest].centre_nm - w)) nearest = c;
-      }
-      if (std::abs(grid[nearest].centre_nm - w) > 1e-6) {
-        p.fail("wavelengths_nm", fmt::format("wavelengths of the scene's grid ({} nm is not one)", w));
-      }
-      channels.push_back(nearest);
+      const auto channel = grid.find(w);
+      if (!channel) p.fail("wavelengths_nm", fmt::format("wavelengths of the scene's grid ({} nm is not one)", w));
+      channels.push_back(*channel);
     }
     return channels;
   }

@@ -146,6 +146,22 @@ std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const Run
   return steps;
 }
 
+// The run's progress line, with the caller's listener, for as long as this lives: the run
+// holds no pointer to it afterwards, whichever way the stages end.
+class ProgressAttachment {
+ public:
+  ProgressAttachment(RunState& run, RunProgress& progress, const SimulateOptions& options) : run_(run) {
+    if (options.listener) progress.listen(options.listener);
+    run.runProgress = &progress;
+  }
+  ~ProgressAttachment() { run_.runProgress = nullptr; }
+  ProgressAttachment(const ProgressAttachment&) = delete;
+  ProgressAttachment& operator=(const ProgressAttachment&) = delete;
+
+ private:
+  RunState& run_;
+};
+
 }  // namespace
 
 IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, bool showProgress) {
@@ -183,12 +199,7 @@ nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std:
   run.stages.push_back(reading);
   const Pipeline pipeline = Pipeline::standard();
   RunProgress progress(simulateSteps(pipeline, run, options), options.showProgress);
-  if (options.listener) progress.listen(options.listener);
-  run.runProgress = &progress;
-  struct Detach {  // the line ends with this call, whichever way it leaves
-    RunState& run;
-    ~Detach() { run.runProgress = nullptr; }
-  } detach{run};
+  const ProgressAttachment attached(run, progress, options);
   const auto timed = [&](const std::string& name, auto&& work) {
     progress.begin(name);
     run.stages.push_back(measuredStep(name, work));
@@ -232,6 +243,21 @@ nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std:
   writeTextFileAtomically(output.staged("report.json"), report.dump(2) + "\n");
   output.publish();
   return report;
+}
+
+nlohmann::json simulateFields(RunState& run, const StageStats& reading, const SimulateOptions& options,
+                              double secondsBefore) {
+  const auto start = Clock::now();
+  run.stages.push_back(reading);
+  const Pipeline pipeline = Pipeline::standard();
+  const std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
+  RunProgress progress(pipeline.plannedSteps(wanted, run), options.showProgress);
+  const ProgressAttachment attached(run, progress, options);
+  pipeline.run(run, wanted);
+  progress.clearLine();
+  for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
+  run.releaseTracer();  // the fields are made; the Embree scene is no longer needed
+  return runReport(run, outputFields(run), {}, secondsBefore + secondsSince(start));
 }
 
 std::vector<const SpectralField*> outputFields(const RunState& run) {

@@ -37,7 +37,7 @@ IrradianceResult computeIrradiance(const Scene& scene, const RayTracer& tracer, 
 struct SimulateOptions {
   bool showProgress = true;
   bool writePreviews = true;     // and the scene's own setting must allow them
-  RunProgress::Listener listener;  // told each step and the run's share done (may throw to stop)
+  RunProgress::Listener listener = nullptr;  // told each step and the run's share done (may throw to stop)
 };
 
 // Runs the whole command and returns the report it wrote to OUTDIR/report.json.
@@ -49,6 +49,11 @@ nlohmann::json runSimulate(const std::string& scenePath, const std::string& outp
 // `outputDirectory` at once at the end (nothing appears there if anything fails).
 nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std::string& outputDirectory,
                             const SimulateOptions& options, double secondsBefore);
+
+// The stages up to formula (13) toward the scene's views on `run`, which keeps the fields;
+// no file is written. The report has no store part and no outputs.
+nlohmann::json simulateFields(RunState& run, const StageStats& reading, const SimulateOptions& options,
+                              double secondsBefore);
 
 // The fields facets.ply holds, in its order (without the sun's share of E_bkg, which the
 // file adds after E_bkg_sky).
