@@ -283,17 +283,23 @@ TEST_CASE("at-sensor radiance: odd sensors give documented results, never NaN", 
     CHECK(std::all_of(out.L_sensor.begin(), out.L_sensor.end(), [](float x) { return x == 0.f; }));
     CHECK(std::all_of(out.seen.begin(), out.seen.end(), [](Seen x) { return x == Seen::Nothing; }));
   }
-  SECTION("rays going up that meet nothing see the sky radiance toward them") {
-    // Reference: SkyRadiance::radiance, the atmosphere's downwelling sky.
+  SECTION("rays going up that meet nothing see the sky radiance toward them, the share left above the sensor") {
+    // Reference: SkyRadiance::radiance, the atmosphere's downwelling sky at the ground,
+    // times Atmosphere::skyShareAbove called directly (the query tabulates it to 1e-3);
+    // from 400 km, above the atmosphere, no sky at all.
     const Vec3d up = directionFromAngles(radiansFromDegrees(40), radiansFromDegrees(200));
-    const RayList list({{Vec3d(0, 0, 10), up}, {Vec3d(5, 5, 10), Vec3d(0, 0, 1)}});
+    const RayList list({{Vec3d(0, 0, 10), up}, {Vec3d(5, 5, 3000), Vec3d(0, 0, 1)}, {Vec3d(0, 0, 400e3), up}});
     RayRadiance out;
     computeAtSensorRadiance(f.query(), list, true, out);
     const std::vector<double> sky0 = atmosphere.sky().radiance(up), sky1 = atmosphere.sky().radiance(Vec3d(0, 0, 1));
+    const std::vector<double> share0 = atmosphere.skyShareAbove(Vec3d(0, 0, 10), up);
+    const std::vector<double> share1 = atmosphere.skyShareAbove(Vec3d(5, 5, 3000), Vec3d(0, 0, 1));
     for (std::size_t c = 0; c < C; ++c) {
       CHECK(out.seen[0] == Seen::Sky);
-      CHECK(out.L_sensor[c] == Approx(sky0[c]).epsilon(1e-6));
-      CHECK(out.L_sensor[C + c] == Approx(sky1[c]).epsilon(1e-6));
+      CHECK(share1[c] < 0.9);
+      CHECK(out.L_sensor[c] == Approx(sky0[c] * share0[c]).epsilon(1e-3));
+      CHECK(out.L_sensor[C + c] == Approx(sky1[c] * share1[c]).epsilon(2e-3));
+      CHECK(out.L_sensor[2 * C + c] == 0.f);
       CHECK(out.Lo[c] == 0.f);
     }
   }

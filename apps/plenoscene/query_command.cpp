@@ -28,10 +28,11 @@ void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
       stderr,
       "query: {} in {:.3f} s (marching {:.3f} s, lobes {:.3f} s, path table {:.3f} s with {} atmosphere calls on "
       "{}×{}×{}×{} nodes, "
-      "path terms {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error {:.2g} (tau_u), "
-      "{:.2g} (L_path) relative\n",
+      "path terms {:.3f} s, sky share {:.3f} s); {} rays, {} on a surface, {} on the sky; path-term table error "
+      "{:.2g} (tau_u), {:.2g} (L_path) relative; sky-share error {:.2g} of the ground's sky\n",
       what, total_s, t.marching_s, t.lobes_s, t.pathTable_s, q.atmosphereCalls, q.nodes[0], q.nodes[1], q.nodes[2],
-      q.nodes[3], t.pathTerms_s, t.rays, t.surfaceRays, t.skyRays, q.largestTauError, q.largestPathRadianceError);
+      q.nodes[3], t.pathTerms_s, t.skyShare_s, t.rays, t.surfaceRays, t.skyRays, q.largestTauError,
+      q.largestPathRadianceError, t.skyShare.largestError);
 }
 
 }  // namespace

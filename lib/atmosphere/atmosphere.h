@@ -1,8 +1,9 @@
 // The atmosphere as the irradiance stages see it, sampled on the scene's spectral grid:
 // E0 (W m⁻² nm⁻¹), τd toward the sun, the downwelling sky radiance Ls
-// (W m⁻² sr⁻¹ nm⁻¹) over world directions, and the path terms τu, L_path of formula (14)
-// between a surface point and a sensor. Models: table_atmosphere.h (tables, inline, CSV or
-// libRadtran), clear_sky_atmosphere.h (built in); docs/atmosphere.md.
+// (W m⁻² sr⁻¹ nm⁻¹) over world directions at the ground, the share of it left above a
+// sensor, and the path terms τu, L_path of formula (14) between a surface point and a
+// sensor. Models: table_atmosphere.h (tables, inline, CSV or libRadtran),
+// clear_sky_atmosphere.h (built in); docs/atmosphere.md.
 #pragma once
 
 #include "core/direction.h"
@@ -63,6 +64,10 @@ class Atmosphere {
   // atmosphere's "surface_altitude_m" (the altitude of the scene's z = 0) plus z.
   // τu = 1 and L_path = 0 exactly when the two points coincide. Thread-safe.
   virtual PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const = 0;
+  // Per channel, the share of the sky radiance toward `towardSky_world` (unit, going up)
+  // that a sensor at `sensor_world_m` sees: Ls at the sensor over Ls at the ground (world
+  // z = 0) below it, 1 at the ground and 0 above the atmosphere (sky_share.h). Thread-safe.
+  virtual std::vector<double> skyShareAbove(const Vec3d& sensor_world_m, const Vec3d& towardSky_world) const = 0;
   virtual std::string description() const = 0;  // model and source, for reports
 };
 

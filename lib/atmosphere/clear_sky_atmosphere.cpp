@@ -114,7 +114,7 @@ double ClearSkyAtmosphere::gasTransmittance(const clearsky::SpectralCoefficients
 // (14) τu by Beer–Lambert (band forms for water and mixed gases), L_path by single scattering:
 // L_path = ∫ E0 T_sun(s) [σR(s) P_R(Θ) + ω σa(s) P_HG(Θ)] / 4π · T(s → sensor) ds.
 PathTerms ClearSkyAtmosphere::integratePath(const Vec3d& surface, const Vec3d& sensor, const PathSpacing& spacing,
-                                            const SunwardColumns* sunward) const {
+                                            const SunwardColumns* sunward, SunwardAt sunwardAt) const {
   PathTerms terms;
   terms.transmittance.assign(nodes_.size(), 1.0);
   terms.radiance.assign(nodes_.size(), 0.0);
@@ -135,13 +135,16 @@ PathTerms ClearSkyAtmosphere::integratePath(const Vec3d& surface, const Vec3d& s
   const double P_HG = clearsky::henyeyGreensteinPhase(cosTheta, p_.column.asymmetry);
   for (const SlantPath::Node& node : slant_.quadrature(surface, u, length, spacing)) {
     const Vec3d x = surface + u * node.s_m;
+    const double altitude = slant_.altitude_m(x);
+    const Vec3d sunwardFrom =
+        sunwardAt == SunwardAt::Node ? x : Vec3d(0, 0, altitude - p_.profiles.surfaceAltitude_m);
     Columns toward;
-    if (!sunward || !sunward->at(x, toward)) {
+    if (!sunward || !sunward->at(sunwardFrom, toward)) {
       bool blocked = false;
-      toward = slant_.columns(x, toSun, std::numeric_limits<double>::infinity(), &blocked);
+      toward = slant_.columns(sunwardFrom, toSun, std::numeric_limits<double>::infinity(), &blocked);
       if (blocked) continue;
     }
-    const Columns density = slant_.density(slant_.altitude_m(x));
+    const Columns density = slant_.density(altitude);
     Columns remaining = total;
     remaining.air -= node.fromStart.air, remaining.aerosol -= node.fromStart.aerosol;
     remaining.water -= node.fromStart.water, remaining.ozone -= node.fromStart.ozone;
@@ -175,13 +178,38 @@ PathTerms ClearSkyAtmosphere::pathByNestedIntegrals(const Vec3d& surface, const 
   return integratePath(surface, sensor, kFineSpacing, nullptr);
 }
 
+std::vector<double> ClearSkyAtmosphere::scatteredFromAbove(const Vec3d& point, const Vec3d& towardSky) const {
+  // Single scattering above 25 scale heights of air or aerosol is below e⁻²⁵ of the column's,
+  // and the sun-ward table reaches 30 (sunward_columns.h).
+  const VerticalProfiles& v = slant_.profiles();
+  const double highest =
+      std::min(slant_.top_m(), v.surfaceAltitude_m + 25 * std::max(v.airScaleHeight_m, v.aerosolScaleHeight_m));
+  const double toTop = slant_.distanceToAltitude_m(point, towardSky, highest);
+  if (!(toTop > 0)) return std::vector<double>(nodes_.size(), 0.0);
+  const SunwardColumns& table = sunward();
+  return integratePath(point + towardSky * toTop, point, bandForms_ ? kCoarseSpacing : kSkyShareSpacing,
+                       table.empty() ? nullptr : &table, SunwardAt::NodeAltitude)
+      .radiance;
+}
+
+std::vector<double> ClearSkyAtmosphere::skyShareAbove(const Vec3d& sensor, const Vec3d& towardSky) const {
+  std::vector<double> share = scatteredFromAbove(sensor, towardSky);
+  const std::vector<double> fromGround = scatteredFromAbove(Vec3d(sensor.x, sensor.y, 0), towardSky);
+  for (std::size_t c = 0; c < share.size(); ++c) {
+    // No single scattering (the sun below the horizon): no sky to share.
+    share[c] = fromGround[c] > 0 ? share[c] / fromGround[c] : 1.0;
+  }
+  return share;
+}
+
 std::string ClearSkyAtmosphere::description() const {
   return fmt::format(
       "clear_sky: E0 {} x Earth-Sun factor {:.5f}{}; tau_d SPCTRAL2 (Bird & Riordan 1986) with Bodhaine et al. 1999 "
       "Rayleigh (p = {:.2f} hPa), Kasten-Young 1989 air mass; profile {}, water vapour {:.3g} cm, ozone {:.4g} DU; "
       "aerosol {} tau500 = {:.4g} ({}), alpha = {:.3g}, omega400 = {:.3g}, g = {:.3g}; ground albedo {:.3g}; "
       "sky: SPCTRAL2 diffuse on CIE standard general sky type {}; tau_u and L_path: single scattering along the path "
-      "(scale heights air {:.0f} m, aerosol {:.0f} m, water {:.0f} m; surface altitude {:.0f} m)",
+      "(scale heights air {:.0f} m, aerosol {:.0f} m, water {:.0f} m; surface altitude {:.0f} m); sky above a sensor: "
+      "the share of single scattering from above it",
       p_.solarSpectrum == "astm_g173" ? "ASTM G173-03" : "Gueymard 2004", distanceFactor_,
       p_.dayOfYear > 0 ? fmt::format(" (day {})", p_.dayOfYear) : std::string(" (mean distance)"),
       p_.surfacePressure_hPa, p_.profile, p_.column.water_cm, p_.column.ozone_atm_cm * 1000, p_.aerosolType, p_.tau500,

@@ -14,6 +14,13 @@
 //       T(x) ∝ exp(−c x/(1 + b x)^0.45) are singular at x = −1/b, just beyond the sensor's end
 //       of the path, where the graded rule is needed. pathByNestedIntegrals() integrates toward
 //       the sun from every node of the fine rule (the reference, and the low-sun case).
+//   Ls above a sensor (sky_share.h): Ls at the ground times the share of the single
+//       scattering into the ray that comes from above the sensor, S(sensor)/S(ground), each S
+//       the path radiance of the ray from the top of the atmosphere down to that point, with
+//       the sun's attenuation to each scattering point taken at the point's altitude above
+//       the world origin (a ray near the horizon runs hundreds of kilometres, the sun's
+//       zenith angle changes by 0.9° per 100 km of it, and the two S share the error). The
+//       multiply scattered part of the sky is taken to come from the same altitudes.
 #pragma once
 
 #include "atmosphere/atmosphere.h"
@@ -64,6 +71,7 @@ class ClearSkyAtmosphere final : public Atmosphere {
   // Whether path() takes the coarse rule (every channel's absorption is Beer's law) rather
   // than the 5 m-graded one of band absorption: the cost of a call, and which rule a test covers.
   bool usesCoarsePathRule() const { return !bandForms_; }
+  std::vector<double> skyShareAbove(const Vec3d& sensor_world_m, const Vec3d& towardSky_world) const override;
   std::string description() const override;
 
   // Diffuse horizontal irradiance for the scene's sun, W m⁻² nm⁻¹ per channel.
@@ -80,11 +88,17 @@ class ClearSkyAtmosphere final : public Atmosphere {
     clearsky::SpectralCoefficients k;
   };
   double gasTransmittance(const clearsky::SpectralCoefficients& k, const Columns& c) const;
+  // Where the sun-ward columns of a scattering node are taken: at the node, or at its
+  // altitude above the world origin (the sun's zenith angle there, not the node's).
+  enum class SunwardAt { Node, NodeAltitude };
   // (14) on the path rule `spacing`; the sun-ward columns from `sunward` where it covers the
   // node (nullptr: everywhere by SlantPath::columns).
   PathTerms integratePath(const Vec3d& surface, const Vec3d& sensor, const PathSpacing& spacing,
-                          const SunwardColumns* sunward) const;
+                          const SunwardColumns* sunward, SunwardAt sunwardAt = SunwardAt::Node) const;
   const SunwardColumns& sunward() const;
+  // The single scattering into the ray from `point` toward `towardSky` that reaches `point`
+  // from above it, per channel (0 for a point above the atmosphere).
+  std::vector<double> scatteredFromAbove(const Vec3d& point_world_m, const Vec3d& towardSky_world) const;
 
   ClearSkyParameters p_;
   Sun sun_;

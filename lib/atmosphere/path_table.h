@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace plenoscene {
 
@@ -24,6 +25,7 @@ class PathTable {
   // Throws InputError outside the tabulated zenith or height range.
   PathTerms at(double viewZenith_rad, double height_m) const;
   std::string source() const { return source_; }
+  std::pair<double, double> zenithRange_rad() const { return {zenith_rad_.front(), zenith_rad_.back()}; }
 
  private:
   std::string source_;

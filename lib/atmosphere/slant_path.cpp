@@ -50,17 +50,20 @@ Columns SlantPath::density(double h) const {
   return c;
 }
 
-std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, double length,
-                                           const PathSpacing& spacing) const {
+double SlantPath::distanceToAltitude_m(const Vec3d& start, const Vec3d& d, double altitude_m) const {
   const double R = kEarthRadius_m + p_.surfaceAltitude_m;
   const Vec3d r0(start.x, start.y, start.z + R);  // from the Earth's centre
   const double b = r0 ^ d;
-  const double r0sq = r0 ^ r0;
-  // Where the ray leaves the top of the atmosphere (it always does: it ends outside).
-  const double rTop = kEarthRadius_m + top_m_;
-  double sEnd = length;
-  const double disc = b * b - (r0sq - rTop * rTop);
-  if (disc > 0) sEnd = std::min(sEnd, -b + std::sqrt(disc));
+  const double rTop = kEarthRadius_m + altitude_m;
+  const double disc = b * b - ((r0 ^ r0) - rTop * rTop);
+  return disc > 0 ? -b + std::sqrt(disc) : -std::numeric_limits<double>::infinity();  // passes above the top
+}
+
+std::vector<double> SlantPath::breakpoints(const Vec3d& start, const Vec3d& d, double length,
+                                           const PathSpacing& spacing) const {
+  const double R = kEarthRadius_m + p_.surfaceAltitude_m;
+  const double b = Vec3d(start.x, start.y, start.z + R) ^ d;  // from the Earth's centre, along d
+  const double sEnd = std::min(length, distanceToAltitude_m(start, d, top_m_));
   if (!(sEnd > 0)) return {0.0};  // starts above the top, going up: nothing to count
   std::vector<double> s{0.0, sEnd};
   addGeometric(s, 0.0, sEnd, +1, spacing);

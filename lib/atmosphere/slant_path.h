@@ -47,6 +47,10 @@ inline constexpr PathSpacing kFineSpacing{5.0, 8.0};
 // and the paths' extinction lengths are kilometres, and 6-point Gauss–Legendre integrates
 // e^{s/λ} over a piece of length ℓ ≤ 2λ with a relative error below 1e-12.
 inline constexpr PathSpacing kCoarseSpacing{250.0, 1.0};
+// 3 km steps, one piece for a short path: pieces of at most twice the shortest scale
+// height (1e-12 for exponential profiles, as above), for the rays from a sensor to the top
+// of the atmosphere whose single scattering gives the sky's share above it (sky_share.h).
+inline constexpr PathSpacing kSkyShareSpacing{3000.0, 1.0};
 
 class SlantPath {
  public:
@@ -73,6 +77,11 @@ class SlantPath {
   };
   std::vector<Node> quadrature(const Vec3d& start_world_m, const Vec3d& unitDirection, double length_m,
                                const PathSpacing& spacing = kFineSpacing) const;
+
+  // The distance along start + s·direction to where the ray leaves the sphere of an
+  // altitude (above sea level; top_m(): the top of the atmosphere); negative when it starts
+  // above that altitude and does not cross below it.
+  double distanceToAltitude_m(const Vec3d& start_world_m, const Vec3d& unitDirection, double altitude_m) const;
 
   const VerticalProfiles& profiles() const { return p_; }
   double top_m() const { return top_m_; }

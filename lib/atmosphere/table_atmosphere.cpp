@@ -1,5 +1,7 @@
 #include "atmosphere/table_atmosphere.h"
 
+#include "atmosphere/clear_sky_physics.h"
+#include "atmosphere/sky_share.h"
 #include "core/error.h"
 #include "core/units.h"
 
@@ -11,9 +13,10 @@
 namespace plenoscene {
 
 TableAtmosphere::TableAtmosphere(std::string source, std::vector<double> E0, DirectTransmittanceTable tau_d,
-                                 std::unique_ptr<SkyRadiance> sky, std::unique_ptr<PathTable> path)
+                                 std::unique_ptr<SkyRadiance> sky, std::unique_ptr<PathTable> path,
+                                 double sunZenith_rad)
     : source_(std::move(source)), E0_(std::move(E0)), tau_d_(std::move(tau_d)), sky_(std::move(sky)),
-      path_(std::move(path)) {}
+      path_(std::move(path)), sunZenith_rad_(sunZenith_rad) {}
 
 std::string TableAtmosphere::description() const {
   return "table: " + source_ +
@@ -28,6 +31,29 @@ PathTerms TableAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) const
     return PathTerms{std::vector<double>(E0_.size(), 1.0), std::vector<double>(E0_.size(), 0.0)};
   }
   return path_->at(std::acos(std::clamp(d.z / length, -1.0, 1.0)), d.z);
+}
+
+std::vector<double> TableAtmosphere::skyShareAbove(const Vec3d& sensor, const Vec3d& towardSky) const {
+  std::vector<double> share(E0_.size(), 1.0);
+  if (!path_ || !(sensor.z > 0) || !(sunZenith_rad_ < kPi / 2)) return share;
+  const double zenith = std::acos(std::clamp(towardSky.z, -1.0, 1.0));
+  const auto [lowest, highest] = path_->zenithRange_rad();
+  const double tableZenith = std::clamp(zenith, lowest, highest);
+  PathTerms below;
+  try {
+    below = path_->at(tableZenith, sensor.z);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("the sky seen from a sensor {:.6g} m above the ground needs tau_u up to that height: {}",
+                                 sensor.z, e.what()));
+  }
+  const std::vector<double> tauSun = directTransmittance(sunZenith_rad_);
+  const double airMass = clearsky::kastenYoungAirMass(zenith);
+  const double toBelow = airMass / clearsky::kastenYoungAirMass(tableZenith);
+  const double toTotal = airMass / clearsky::kastenYoungAirMass(sunZenith_rad_);
+  for (std::size_t c = 0; c < share.size(); ++c) {
+    share[c] = uniformSourceSkyShare(std::pow(below.transmittance[c], toBelow), std::pow(tauSun[c], toTotal));
+  }
+  return share;
 }
 
 std::vector<double> TableAtmosphere::directTransmittance(double sunZenith_rad) const {

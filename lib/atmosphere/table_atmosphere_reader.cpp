@@ -315,7 +315,8 @@ std::unique_ptr<TableAtmosphere> readTableAtmosphere(const JsonReader& a, const 
     path = PathTable::fromCsvTable(ctx.csv(file), grid);
   }
   a.finish();
-  return std::make_unique<TableAtmosphere>(source, std::move(E0), std::move(tau_d), std::move(sky), std::move(path));
+  return std::make_unique<TableAtmosphere>(source, std::move(E0), std::move(tau_d), std::move(sky), std::move(path),
+                                           sun.zenith_rad);
 }
 
 std::shared_ptr<const Atmosphere> readTableAtmosphereModel(const JsonReader& a, const SpectralGrid& grid,

@@ -186,6 +186,30 @@ QueryTimes computeAtSensorRadiance(const SensorQuery& query, const RaySet& rays,
                       }
                     });
   times.pathTerms_s = secondsSince(start);
+
+  // 4. The share of the ground's sky radiance seen from each sky ray's sensor.
+  std::vector<std::size_t> skyRays;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.seen[i] == Seen::Sky) skyRays.push_back(i);
+  }
+  start = Clock::now();
+  const auto skyRayOf = [&](std::size_t k) {
+    const SensorRay ray = rays.ray(skyRays[k]);
+    return SkyRayGeometry{ray.origin_m, ray.direction};
+  };
+  const SkyShareTable shares(atmosphere, Vec3d(0, 0, store.description().origin_m.z), skyRays.size(), skyRayOf,
+                             query.channels, query.skyShareTolerance, query.skyShareCallBudget);
+  times.skyShare = shares.quality();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, skyRays.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<double>& share = terms.local();
+                      for (std::size_t k = r.begin(); k < r.end(); ++k) {
+                        shares.at(skyRayOf(k), share.data());
+                        float* L = &out.L_sensor[skyRays[k] * C];
+                        for (std::size_t c = 0; c < C; ++c) L[c] = static_cast<float>(L[c] * share[c]);
+                      }
+                    });
+  times.skyShare_s = secondsSince(start);
   return times;
 }
 

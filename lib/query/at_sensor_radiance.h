@@ -5,8 +5,9 @@
 // store's surface (format 3, stored_surface.h) the surface is the first of the store's
 // triangles and Lo its sheet's formula (13); without it, the first surface voxel (entered
 // at its face) and its lobe. A ray that meets no surface sees the sky when it goes up (the
-// atmosphere's downwelling sky radiance toward that direction, no path terms), and
-// otherwise nothing: L = 0, the mask value. A surface seen from behind (a triangle; a voxel
+// atmosphere's downwelling sky radiance toward that direction times the share of it
+// scattered into the ray above the sensor, sky_share_table.h), and otherwise nothing:
+// L = 0, the mask value. A surface seen from behind (a triangle; a voxel
 // edge-on too, a projected area ≤ 1 % of its facet area toward the sensor) stops the ray:
 // surfaces are opaque and facets emit from their front side only, so Lo = 0 there and the
 // sensor sees the path radiance alone. Rays run in parallel over tiles of 16 × 16 (TBB).
@@ -16,6 +17,7 @@
 #include "lightfield/lightfield_store.h"
 #include "query/path_term_table.h"
 #include "query/ray_set.h"
+#include "query/sky_share_table.h"
 #include "query/stored_surface.h"
 
 #include <cstdint>
@@ -31,6 +33,8 @@ struct SensorQuery {
   std::vector<std::size_t> channels;       // store channels, in output order
   double pathTolerance = 1e-4;             // largest relative error of the tabulated τu and L_path
   std::size_t pathCallBudget = 16000;      // atmosphere calls the path-term table may spend
+  double skyShareTolerance = 5e-3;         // largest error of the tabulated sky share, relative to the ground's sky
+  std::size_t skyShareCallBudget = 4000;   // atmosphere calls (0.2–0.5 ms each) the sky-share table may spend
   bool showProgress = false;
 
   // A query of every channel of the store.
@@ -60,8 +64,10 @@ struct QueryTimes {
   double lobes_s = 0;      // Lo toward the sensor, and the sky
   double pathTable_s = 0;  // tabulating τu and L_path (direct atmosphere calls)
   double pathTerms_s = 0;  // applying (14) per ray from the table
+  double skyShare_s = 0;   // tabulating and applying the sky's share above the sensors
   std::size_t rays = 0, surfaceRays = 0, skyRays = 0;
   PathTableQuality pathTable;
+  SkyShareQuality skyShare;
 };
 
 // The atmosphere sees local points plus (0, 0, origin_m.z): its surface altitude is that of

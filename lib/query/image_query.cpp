@@ -51,7 +51,16 @@ nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const
           {"atmosphere", query.atmosphere ? query.atmosphere->description() : d.atmosphere},
           {"surface", query.surface ? "the store's triangles; Lo from formula (13) of their radiance sheets"
                                     : "the first surface voxel; Lo from its lobe"},
-          {"no_surface", "sky radiance toward the ray where it goes up, else mask value 0"},
+          {"no_surface",
+           "sky radiance toward the ray where it goes up (the ground's, times its share scattered into the ray above "
+           "the sensor), else mask value 0"},
+          {"sky_share",
+           {{"method", "table over sensor altitude, cos zenith and azimuth, checked against direct calls"},
+            {"nodes", {t.skyShare.altitudeNodes, t.skyShare.zenithNodes, t.skyShare.azimuthNodes}},
+            {"atmosphere_calls", t.skyShare.atmosphereCalls},
+            {"check_rays", t.skyShare.checkedRays},
+            {"largest_error_relative_to_ground_sky", t.skyShare.largestError},
+            {"tolerance", t.skyShare.tolerance}}},
           {"path_terms",
            {{"method", "Chebyshev table over direction, ln length and height, checked against direct calls"},
             {"atmosphere_calls", q.atmosphereCalls},
