@@ -285,8 +285,8 @@ TEST_CASE("at-sensor radiance: odd sensors give documented results, never NaN", 
   }
   SECTION("rays going up that meet nothing see the sky radiance toward them, the share left above the sensor") {
     // Reference: SkyRadiance::radiance, the atmosphere's downwelling sky at the ground,
-    // times Atmosphere::skyShareAbove called directly (the query tabulates it to 1e-3);
-    // from 400 km, above the atmosphere, no sky at all.
+    // times Atmosphere::skyShareAbove (which the query calls itself for 3 rays); from
+    // 400 km, above the atmosphere, no sky at all.
     const Vec3d up = directionFromAngles(radiansFromDegrees(40), radiansFromDegrees(200));
     const RayList list({{Vec3d(0, 0, 10), up}, {Vec3d(5, 5, 3000), Vec3d(0, 0, 1)}, {Vec3d(0, 0, 400e3), up}});
     RayRadiance out;
@@ -297,12 +297,44 @@ TEST_CASE("at-sensor radiance: odd sensors give documented results, never NaN", 
     for (std::size_t c = 0; c < C; ++c) {
       CHECK(out.seen[0] == Seen::Sky);
       CHECK(share1[c] < 0.9);
-      CHECK(out.L_sensor[c] == Approx(sky0[c] * share0[c]).epsilon(1e-3));
-      CHECK(out.L_sensor[C + c] == Approx(sky1[c] * share1[c]).epsilon(2e-3));
+      CHECK(out.L_sensor[c] == Approx(sky0[c] * share0[c]).epsilon(1e-5));
+      CHECK(out.L_sensor[C + c] == Approx(sky1[c] * share1[c]).epsilon(1e-5));
       CHECK(out.L_sensor[2 * C + c] == 0.f);
       CHECK(out.Lo[c] == 0.f);
     }
   }
+}
+
+TEST_CASE("at-sensor radiance: a camera's sky is tabulated within the estimate it reports", "[sensor][sky]") {
+  // Reference: SkyRadiance::radiance times Atmosphere::skyShareAbove, called directly for
+  // every 7th pixel of a 100 × 100 pinhole looking level from 3 km (its 5 000 rays above
+  // the horizon outnumber the 4 000 calls the table may spend: the query tabulates the share).
+  const QueryFixture& f = sharedQueryFixture();
+  const Atmosphere& atmosphere = *f.atmosphere.atmosphere;
+  PinholeSettings s;
+  s.position_m = Vec3d(0, 0, 3000);
+  s.lookAt_m = Vec3d(100, 0, 3000);
+  s.width = 100, s.height = 100;
+  s.verticalFov_rad = radiansFromDegrees(120);
+  const PinholeCamera camera(s);
+  RayRadiance out;
+  const QueryTimes times = computeAtSensorRadiance(f.query(), camera, false, out);
+  REQUIRE(times.skyRays > f.query().skyShareCallBudget);
+  CHECK_FALSE(times.skyShare.direct);
+  const std::size_t C = f.query().channels.size();
+  double largest = 0;
+  for (std::size_t i = 0; i < camera.size(); i += 7) {
+    if (out.seen[i] != Seen::Sky) continue;
+    const Vec3d d = camera.ray(i).direction;
+    const std::vector<double> sky = atmosphere.sky().radiance(d), share = atmosphere.skyShareAbove(s.position_m, d);
+    for (std::size_t c = 0; c < C; ++c) {
+      const std::size_t k = f.query().channels[c];
+      largest = std::max(largest, std::abs(out.L_sensor[i * C + c] - sky[k] * share[k]) / sky[k]);
+    }
+  }
+  CAPTURE(times.skyShare.zenithNodes, times.skyShare.azimuthNodes, times.skyShare.largestError, largest);
+  CHECK(times.skyShare.largestError <= f.query().skyShareTolerance);
+  CHECK(largest <= times.skyShare.largestError + 1e-6);  // float storage
 }
 
 TEST_CASE("at-sensor radiance: an image measures its pixels' spacing on the surface and warns below the voxels",

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "io/image_writers.h"
+#include "query/band_radiance.h"
 #include "query/camera_reader.h"
 #include "query/image_query.h"
 #include "query/point_query.h"
@@ -18,6 +19,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace plenoscene::cli {
 namespace {
@@ -39,7 +41,7 @@ void printTimes(const std::string& what, const QueryTimes& t, double total_s) {
 
 std::function<void()> addQueryCommand(CLI::App& app) {
   struct Arguments {
-    std::string store, points, output, camera;
+    std::string store, points, output, camera, bands;
     std::map<std::string, std::string> images;  // image writer name -> path
     std::vector<double> wavelengths;
     double pathTolerance = 1e-4;
@@ -60,6 +62,9 @@ std::function<void()> addQueryCommand(CLI::App& app) {
   }
   command->add_option("--wavelengths", args->wavelengths, "Stored wavelengths to query, nm (default: all)")
       ->delimiter(',');
+  command->add_option("--bands", args->bands,
+                      "Sensor bands (CSV band,wavelength_nm,response): L_sensor integrated over each band's response, "
+                      "as the image's channels and as extra CSV columns (docs/query.md)");
   command
       ->add_option("--path-tolerance", args->pathTolerance,
                    "Largest relative error of the tabulated tau_u and L_path at the table's check paths")
@@ -97,12 +102,15 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     const auto seconds = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
+    const std::optional<SensorBands> bands =
+        args->bands.empty() ? std::nullopt : std::optional<SensorBands>(readSensorBands(args->bands));
     if (!args->points.empty()) {
-      const QueryTimes times = runPointQuery(query, args->points, args->output);
+      const QueryTimes times = runPointQuery(query, args->points, args->output, bands ? &*bands : nullptr);
       if (!args->quiet) printTimes(fmt::format("{} points → {}", times.rays, args->output), times, seconds());
       return;
     }
     const CameraFile view = readCameraFile(args->camera, store);
+    if (bands) queryBandWeights(*bands, query);  // the bands' errors before the work
     if (!args->quiet) {
       const int n = view.footprintSamples;
       const double rays = static_cast<double>(view.camera->size()) * n * n;
@@ -115,6 +123,7 @@ std::function<void()> addQueryCommand(CLI::App& app) {
     }
     QueryTimes times;
     SpectralImage image = renderSensorImage(query, *view.camera, view.geo, &times, view.footprintSamples);
+    if (bands) image = bandImage(image, *bands);
     image.metadata["store"] = args->store;
     for (const auto& warning : image.metadata.value("warnings", nlohmann::json::array())) {
       fmt::print(stderr, "warning: query: {}\n", warning.get<std::string>());

@@ -10,6 +10,7 @@
 #include "io/file_source.h"
 #include "lightfield/lightfield_store.h"
 #include "query/at_sensor_radiance.h"
+#include "query/band_radiance.h"
 #include "query/camera_reader.h"
 #include "query/image_query.h"
 #include "query/point_query.h"
@@ -27,6 +28,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -89,13 +91,19 @@ struct PyRun {
   std::unique_ptr<RunState> state;
   nlohmann::json report;
 
-  const SpectralField& field(const std::string& name) const {
+  // A spectral field by name (E_in, L_o_30_120), or its integral over the sensor bands.
+  const SpectralField& field(const std::string& name, bool overBands = false) const {
     std::string names;
+    const auto& banded = state->bandFields;
     for (const SpectralField* f : outputFields(*state)) {
+      const bool isBand = std::any_of(banded.begin(), banded.end(), [&](const SpectralField& b) { return &b == f; });
+      if (isBand != overBands) continue;
       if (f->name + f->qualifier == name) return *f;
       names += (names.empty() ? "" : ", ") + f->name + f->qualifier;
     }
-    throw InputError("run.field: no field '" + name + "' (the run holds " + names + ")");
+    const std::string call = overBands ? "run.band" : "run.field";
+    if (overBands && banded.empty()) throw InputError(call + ": the scene has no sensor_bands");
+    throw InputError(call + ": no field '" + name + "' (the run holds " + names + ")");
   }
 };
 
@@ -156,7 +164,8 @@ std::unique_ptr<PyStore> openStore(const std::string& path, const std::vector<do
 // metres, degrees (azimuth from East, counter-clockwise toward North), as `query --points`.
 py::array_t<float> queryPoints(const PyStore& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& xyz,
                                const py::array_t<double, py::array::c_style | py::array::forcecast>& zenith_deg,
-                               const py::array_t<double, py::array::c_style | py::array::forcecast>& azimuth_deg) {
+                               const py::array_t<double, py::array::c_style | py::array::forcecast>& azimuth_deg,
+                               const std::optional<std::string>& bandsFile) {
   if (xyz.ndim() != 2 || xyz.shape(1) != 3) throw InputError("query_points: xyz must have shape (N, 3)");
   const py::ssize_t n = xyz.shape(0);
   if (zenith_deg.ndim() != 1 || azimuth_deg.ndim() != 1 || zenith_deg.shape(0) != n || azimuth_deg.shape(0) != n) {
@@ -180,25 +189,31 @@ py::array_t<float> queryPoints(const PyStore& s, const py::array_t<double, py::a
     points[i] = {Vec3d(p(i, 0), p(i, 1), p(i, 2)) - origin, -towardSensor, int(i)};
   }
   const SensorQuery query = s.query();
+  const std::optional<SensorBands> bands = bandsFile ? std::optional(readSensorBands(*bandsFile)) : std::nullopt;
+  const std::vector<std::vector<double>> weights = bands ? queryBandWeights(*bands, query) : std::vector<std::vector<double>>{};
   RayRadiance result;
   {
     py::gil_scoped_release released;
     const PointRays rays(points);
     computeAtSensorRadiance(query, rays, false, result);
+    if (bands) result.L_sensor = bandIntegrated(result.L_sensor, points.size(), weights);
   }
-  const std::size_t channels = query.channels.size();
+  const std::size_t channels = bands ? weights.size() : query.channels.size();
   py::array_t<float> out({n, static_cast<py::ssize_t>(channels)});
   std::copy(result.L_sensor.begin(), result.L_sensor.end(), out.mutable_data());
   return out;
 }
 
-py::array_t<float> render(const PyStore& s, const py::dict& camera) {
+py::array_t<float> render(const PyStore& s, const py::dict& camera, const std::optional<std::string>& bandsFile) {
   const CameraFile view = cameraFromJson(jsonOf(camera), "<camera dict>", *s.store);
   const SensorQuery query = s.query();
+  const std::optional<SensorBands> bands = bandsFile ? std::optional(readSensorBands(*bandsFile)) : std::nullopt;
+  if (bands) queryBandWeights(*bands, query);  // the bands' errors before the work
   SpectralImage image;
   {
     py::gil_scoped_release released;
     image = renderSensorImage(query, *view.camera, view.geo, nullptr, view.footprintSamples);
+    if (bands) image = bandImage(image, *bands);
   }
   py::array_t<float> out({py::ssize_t(image.height), py::ssize_t(image.width), py::ssize_t(image.channels())});
   std::copy(image.radiance.begin(), image.radiance.end(), out.mutable_data());
@@ -307,6 +322,11 @@ PYBIND11_MODULE(plenoscene, m) {
                                  d["name"] = f->name + f->qualifier;
                                  d["unit"] = f->unit;
                                  d["wavelengths_nm"] = wavelengthsOf(f->grid);
+                                 if (!f->grid[0].name.empty()) {  // over sensor bands: wavelengths are centroids
+                                   py::list bands;
+                                   for (std::size_t b = 0; b < f->channels(); ++b) bands.append(f->grid.label(b));
+                                   d["bands"] = bands;
+                                 }
                                  list.append(d);
                                }
                                return list;
@@ -328,6 +348,27 @@ PYBIND11_MODULE(plenoscene, m) {
                           {py::ssize_t(f.channels() * sizeof(float)), py::ssize_t(sizeof(float))}, self);
           },
           py::arg("name"), "A field as (facets, wavelengths) (a view, no copy)")
+      .def(
+          "band",
+          [](const py::object& self, const std::string& name, const std::string& band) {
+            const SpectralField& f = self.cast<const PyRun&>().field(name, true);
+            for (std::size_t b = 0; b < f.channels(); ++b) {
+              if (f.grid.label(b) != band) continue;
+              return viewOf(f.values.data() + b, {py::ssize_t(f.facetCount)},
+                            {py::ssize_t(f.channels() * sizeof(float))}, self);
+            }
+            throw InputError("run.band('" + name + "'): no band '" + band + "'");
+          },
+          py::arg("name"), py::arg("band"),
+          "A field integrated over one sensor band (scene key sensor_bands), over the facets (a view, no copy)")
+      .def(
+          "band_array",
+          [](const py::object& self, const std::string& name) {
+            const SpectralField& f = self.cast<const PyRun&>().field(name, true);
+            return viewOf(f.values.data(), {py::ssize_t(f.facetCount), py::ssize_t(f.channels())},
+                          {py::ssize_t(f.channels() * sizeof(float)), py::ssize_t(sizeof(float))}, self);
+          },
+          py::arg("name"), "A field integrated over the sensor bands as (facets, bands), bands by centroid (a view)")
       .def_property_readonly("report", [](const PyRun& r) { return pythonOf(r.report); })
       .def_property_readonly("facet_area_m2",
                              [](const PyRun& r) {
@@ -355,9 +396,12 @@ PYBIND11_MODULE(plenoscene, m) {
       .def_property_readonly("wavelengths_nm",
                              [](const PyStore& s) { return wavelengthsOf(s.store->description().grid); })
       .def("query_points", &queryPoints, py::arg("xyz"), py::arg("view_zenith_deg"), py::arg("view_azimuth_deg"),
-           "L_sensor (W m-2 sr-1 nm-1), shape (N, wavelengths)")
-      .def("render", &render, py::arg("camera"),
-           "L_sensor (W m-2 sr-1 nm-1) of a camera (docs/query.md), shape (rows, columns, wavelengths)")
+           py::arg("bands") = py::none(),
+           "L_sensor (W m-2 sr-1 nm-1), shape (N, wavelengths); with bands (a sensor-bands CSV), integrated over "
+           "each band, shape (N, bands) in the order of their centroids")
+      .def("render", &render, py::arg("camera"), py::arg("bands") = py::none(),
+           "L_sensor (W m-2 sr-1 nm-1) of a camera (docs/query.md), shape (rows, columns, wavelengths); with bands, "
+           "(rows, columns, bands)")
       .def_property_readonly("description", [](const PyStore& s) {
         nlohmann::json d = {{"path", s.path}, {"wavelengths_nm", wavelengthsOf(s.store->description().grid)}};
         return pythonOf(d);

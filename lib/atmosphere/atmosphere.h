@@ -64,9 +64,10 @@ class Atmosphere {
   // atmosphere's "surface_altitude_m" (the altitude of the scene's z = 0) plus z.
   // τu = 1 and L_path = 0 exactly when the two points coincide. Thread-safe.
   virtual PathTerms path(const Vec3d& surface_world_m, const Vec3d& sensor_world_m) const = 0;
-  // Per channel, the share of the sky radiance toward `towardSky_world` (unit, going up)
-  // that a sensor at `sensor_world_m` sees: Ls at the sensor over Ls at the ground (world
-  // z = 0) below it, 1 at the ground and 0 above the atmosphere (sky_share.h). Thread-safe.
+  // Per channel, the share of the sky radiance toward `towardSky_world` (unit; 0 unless it
+  // goes up) that a sensor at height sensor_world_m.z sees: Ls there over Ls at the ground
+  // (world z = 0), 1 at the ground and 0 above the atmosphere (sky_share.h). Taken above the
+  // origin: the atmospheres are horizontally uniform. Thread-safe.
   virtual std::vector<double> skyShareAbove(const Vec3d& sensor_world_m, const Vec3d& towardSky_world) const = 0;
   virtual std::string description() const = 0;  // model and source, for reports
 };

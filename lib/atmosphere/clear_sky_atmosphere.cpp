@@ -192,12 +192,17 @@ std::vector<double> ClearSkyAtmosphere::scatteredFromAbove(const Vec3d& point, c
       .radiance;
 }
 
+// Above the origin, where the sky's directions are measured: the atmosphere is horizontally
+// uniform, and a ray going up there never meets the ground sphere.
 std::vector<double> ClearSkyAtmosphere::skyShareAbove(const Vec3d& sensor, const Vec3d& towardSky) const {
-  std::vector<double> share = scatteredFromAbove(sensor, towardSky);
-  const std::vector<double> fromGround = scatteredFromAbove(Vec3d(sensor.x, sensor.y, 0), towardSky);
+  std::vector<double> share(nodes_.size(), 0.0);
+  if (!(towardSky.z > 0)) return share;
+  const std::vector<double> above = scatteredFromAbove(Vec3d(0, 0, sensor.z), towardSky);
+  const std::vector<double> fromGround = scatteredFromAbove(Vec3d(0, 0, 0), towardSky);
   for (std::size_t c = 0; c < share.size(); ++c) {
+    const double ratio = above[c] / fromGround[c];
     // No single scattering (the sun below the horizon): no sky to share.
-    share[c] = fromGround[c] > 0 ? share[c] / fromGround[c] : 1.0;
+    share[c] = fromGround[c] > 0 && std::isfinite(ratio) ? ratio : 1.0;
   }
   return share;
 }

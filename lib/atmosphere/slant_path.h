@@ -47,9 +47,10 @@ inline constexpr PathSpacing kFineSpacing{5.0, 8.0};
 // and the paths' extinction lengths are kilometres, and 6-point Gauss–Legendre integrates
 // e^{s/λ} over a piece of length ℓ ≤ 2λ with a relative error below 1e-12.
 inline constexpr PathSpacing kCoarseSpacing{250.0, 1.0};
-// 3 km steps, one piece for a short path: pieces of at most twice the shortest scale
-// height (1e-12 for exponential profiles, as above), for the rays from a sensor to the top
-// of the atmosphere whose single scattering gives the sky's share above it (sky_share.h).
+// A 3 km first step (twice the aerosol scale height), one piece for a short path, for the
+// rays from a sensor to the top of the atmosphere whose single scattering gives the sky's
+// share above it (sky_share.h): a ratio of two integrals on the same rule, which agrees with
+// the 250 m rule's to 1e-5.
 inline constexpr PathSpacing kSkyShareSpacing{3000.0, 1.0};
 
 class SlantPath {

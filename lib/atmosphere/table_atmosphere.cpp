@@ -34,6 +34,7 @@ PathTerms TableAtmosphere::path(const Vec3d& surface, const Vec3d& sensor) const
 }
 
 std::vector<double> TableAtmosphere::skyShareAbove(const Vec3d& sensor, const Vec3d& towardSky) const {
+  if (!(towardSky.z > 0)) return std::vector<double>(E0_.size(), 0.0);
   std::vector<double> share(E0_.size(), 1.0);
   if (!path_ || !(sensor.z > 0) || !(sunZenith_rad_ < kPi / 2)) return share;
   const double zenith = std::acos(std::clamp(towardSky.z, -1.0, 1.0));

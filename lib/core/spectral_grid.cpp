@@ -27,7 +27,7 @@ SpectralGrid::SpectralGrid(std::vector<SpectralChannel> channels) : channels_(st
 
 SpectralGrid SpectralGrid::fromList(const std::vector<double>& wavelengths_nm) {
   std::vector<SpectralChannel> channels;
-  for (double w : wavelengths_nm) channels.push_back({w, 0});
+  for (double w : wavelengths_nm) channels.push_back({w, 0, {}});
   return SpectralGrid(std::move(channels));
 }
 
@@ -43,6 +43,7 @@ SpectralGrid SpectralGrid::fromRange(double start_nm, double stop_nm, double ste
 }
 
 std::string SpectralGrid::label(std::size_t i) const {
+  if (!channels_[i].name.empty()) return channels_[i].name;
   const double c = channels_[i].centre_nm;
   if (std::abs(c - std::round(c)) < 1e-9) return fmt::format("{}nm", static_cast<long>(std::round(c)));
   return fmt::format("{}nm", c);  // shortest exact form: close wavelengths keep distinct labels

@@ -12,6 +12,7 @@ namespace plenoscene {
 struct SpectralChannel {
   double centre_nm = 0;
   double fwhm_nm = 0;  // 0: monochromatic; otherwise a Gaussian response of this FWHM
+  std::string name{};  // a sensor band's name (scene/sensor_bands.h), its label; empty: labelled by the centre
 };
 
 class SpectralGrid {
@@ -26,7 +27,8 @@ class SpectralGrid {
   const SpectralChannel& operator[](std::size_t i) const { return channels_[i]; }
   const std::vector<SpectralChannel>& channels() const { return channels_; }
 
-  // A label for outputs: "550nm", or "550.5nm" when the centre is not whole.
+  // A label for outputs: the channel's name, else "550nm", or "550.5nm" when the centre is
+  // not whole.
   std::string label(std::size_t i) const;
 
   // The channel centred at `wavelength_nm` (within 1e-6 nm), if there is one.

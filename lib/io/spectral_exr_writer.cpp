@@ -25,12 +25,17 @@ namespace {
 
 constexpr const char* kSurfaceSeenChannel = "plenoscene.surface_seen";
 
+// A wavelength's channel by the spectral layout's name; a sensor band's by its own name.
+std::string channelName(const SpectralChannel& channel) {
+  return channel.name.empty() ? spectralExrChannelName(channel.centre_nm) : channel.name;
+}
+
 // The channel list with its wavelengths: what readers that ignore the channel-name
 // convention need, and each band's FWHM, which the name does not carry.
 nlohmann::json channelTable(const SpectralGrid& grid) {
   nlohmann::json table = nlohmann::json::array();
   for (std::size_t c = 0; c < grid.size(); ++c) {
-    table.push_back({{"name", spectralExrChannelName(grid[c].centre_nm)},
+    table.push_back({{"name", channelName(grid[c])},
                      {"centre_nm", grid[c].centre_nm},
                      {"fwhm_nm", grid[c].fwhm_nm}});
   }
@@ -63,9 +68,9 @@ Imf::Header spectralHeader(const SpectralImage& image, const std::string& crsWkt
 void checkDistinctChannelNames(const SpectralGrid& grid, const std::string& path) {
   std::set<std::string> names;
   for (std::size_t c = 0; c < grid.size(); ++c) {
-    if (!names.insert(spectralExrChannelName(grid[c].centre_nm)).second) {
+    if (!names.insert(channelName(grid[c])).second) {
       throw std::invalid_argument(fmt::format("cannot write {}: wavelengths closer than 1e-6 nm share the channel {}",
-                                              path, spectralExrChannelName(grid[c].centre_nm)));
+                                              path, channelName(grid[c])));
     }
   }
 }
@@ -75,7 +80,7 @@ void writeExrFile(const std::string& filePath, Imf::Header header, const Spectra
   const std::size_t xStride = sizeof(float) * image.channels();
   const std::size_t yStride = xStride * static_cast<std::size_t>(image.width);
   for (std::size_t c = 0; c < image.channels(); ++c) {
-    const std::string name = spectralExrChannelName(image.grid[c].centre_nm);
+    const std::string name = channelName(image.grid[c]);
     header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     // OpenEXR's slices take a mutable pointer; an OutputFile only reads through it.
     char* base = reinterpret_cast<char*>(const_cast<float*>(image.radiance.data() + c));

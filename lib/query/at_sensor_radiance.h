@@ -34,7 +34,7 @@ struct SensorQuery {
   double pathTolerance = 1e-4;             // largest relative error of the tabulated τu and L_path
   std::size_t pathCallBudget = 16000;      // atmosphere calls the path-term table may spend
   double skyShareTolerance = 5e-3;         // largest error of the tabulated sky share, relative to the ground's sky
-  std::size_t skyShareCallBudget = 4000;   // atmosphere calls (0.2–0.5 ms each) the sky-share table may spend
+  std::size_t skyShareCallBudget = 4000;   // atmosphere calls (0.3–0.5 ms each) the sky-share table may spend
   bool showProgress = false;
 
   // A query of every channel of the store.

@@ -55,7 +55,9 @@ nlohmann::json queryMetadata(const SensorQuery& query, const RaySet& rays, const
            "sky radiance toward the ray where it goes up (the ground's, times its share scattered into the ray above "
            "the sensor), else mask value 0"},
           {"sky_share",
-           {{"method", "table over sensor altitude, cos zenith and azimuth, checked against direct calls"},
+           {{"method", t.skyShare.direct ? "a direct call per sky ray"
+                                         : "table per sensor altitude over zenith and azimuth (Catmull-Rom), "
+                                           "Richardson estimate and checks against direct calls"},
             {"nodes", {t.skyShare.altitudeNodes, t.skyShare.zenithNodes, t.skyShare.azimuthNodes}},
             {"atmosphere_calls", t.skyShare.atmosphereCalls},
             {"check_rays", t.skyShare.checkedRays},
@@ -123,6 +125,12 @@ SpectralImage renderSensorImage(const SensorQuery& query, const RaySet& camera, 
   image.metadata["footprint_samples"] = n * n;
   const double spacing = surfacePixelSpacing_m(traced, result) * n, voxel = query.store->voxelSize_m();
   image.metadata["surface_pixel_spacing_m"] = spacing;
+  if (t.skyShare.largestError > t.skyShare.tolerance) {
+    image.metadata["warnings"].push_back(fmt::format(
+        "the sky seen from the sensor is tabulated to {:.2g} of the ground's sky, above its tolerance {:.2g}, within "
+        "{} atmosphere calls",
+        t.skyShare.largestError, t.skyShare.tolerance, t.skyShare.atmosphereCalls));
+  }
   if (!query.surface && spacing > 0 && spacing * kFinerThanVoxelsWarning < voxel) {
     image.metadata["warnings"].push_back(fmt::format(
         "the pixels are {:.3g} m apart on the surface, {:.0f} times finer than the store's {:.3g} m voxels: the image "

@@ -5,6 +5,7 @@
 #include "core/units.h"
 #include "io/atomic_file.h"
 #include "io/csv_table.h"
+#include "query/band_radiance.h"
 #include "query/image_query.h"
 
 #include <fmt/format.h>
@@ -62,9 +63,13 @@ std::vector<SensorPoint> readSensorPoints(const std::string& path, const LightFi
 }
 
 void writePointResults(const std::string& path, const SensorQuery& query, const std::vector<SensorPoint>& points,
-                       const RayRadiance& result, const nlohmann::json& metadata) {
+                       const RayRadiance& result, const nlohmann::json& metadata, const SensorBands* given) {
   const SpectralGrid& grid = query.store->description().grid;
   const std::size_t C = query.channels.size();
+  const SensorBands bands = given ? sortedByCentroid(*given) : SensorBands{};
+  const std::vector<float> perBand =
+      given ? bandIntegrated(result.L_sensor, points.size(), queryBandWeights(bands, query)) : std::vector<float>{};
+  const std::size_t B = bands.bands.size();
   std::string text = "# plenoscene query: at-sensor radiance L_sensor = Lo * tau_u + L_path (formula 14)\n";
   text += "# radiance in W m-2 sr-1 nm-1; tau_u dimensionless; distance_m from the sensor to the surface point\n";
   text +=
@@ -77,6 +82,7 @@ void writePointResults(const std::string& path, const SensorQuery& query, const 
     const std::string l = grid.label(c);
     text += fmt::format(",L_sensor_{0}_W_m2_sr_nm,Lo_{0}_W_m2_sr_nm,tau_u_{0},L_path_{0}_W_m2_sr_nm", l);
   }
+  for (const SensorBand& band : bands.bands) text += fmt::format(",L_sensor_{}_W_m2_sr_nm", band.name);
   text += "\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Seen s = result.seen[i];
@@ -88,17 +94,20 @@ void writePointResults(const std::string& path, const SensorQuery& query, const 
       const std::size_t k = i * C + c;
       text += fmt::format(",{},{},{},{}", result.L_sensor[k], result.Lo[k], result.tau_u[k], result.L_path[k]);
     }
+    for (std::size_t b = 0; b < B; ++b) text += fmt::format(",{}", perBand[i * B + b]);
     text += "\n";
   }
   writeTextFileAtomically(path, text);
 }
 
-QueryTimes runPointQuery(const SensorQuery& query, const std::string& input, const std::string& output) {
+QueryTimes runPointQuery(const SensorQuery& query, const std::string& input, const std::string& output,
+                         const SensorBands* bands) {
+  if (bands) queryBandWeights(*bands, query);  // the bands' errors before the work
   const std::vector<SensorPoint> points = readSensorPoints(input, *query.store);
   const PointRays rays(points);
   RayRadiance result;
   const QueryTimes times = computeAtSensorRadiance(query, rays, true, result);
-  writePointResults(output, query, points, result, queryMetadata(query, rays, times));
+  writePointResults(output, query, points, result, queryMetadata(query, rays, times), bands);
   return times;
 }
 

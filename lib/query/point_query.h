@@ -13,6 +13,7 @@
 #pragma once
 
 #include "query/at_sensor_radiance.h"
+#include "scene/sensor_bands.h"
 
 #include <optional>
 #include <string>
@@ -48,11 +49,15 @@ class PointRays final : public RaySet {
 //   line, surface_seen, sky_seen, distance_m, voxel_i, voxel_j, voxel_k,
 //   then per channel L_sensor_<label>_W_m2_sr_nm, Lo_<label>_W_m2_sr_nm, tau_u_<label>,
 //   L_path_<label>_W_m2_sr_nm,
+//   then, with sensor bands, per band (by centroid) L_sensor_<band>_W_m2_sr_nm
+//   (band_radiance.h),
 // preceded by '#' lines with the query's provenance.
 void writePointResults(const std::string& path, const SensorQuery& query, const std::vector<SensorPoint>& points,
-                       const RayRadiance& result, const nlohmann::json& metadata);
+                       const RayRadiance& result, const nlohmann::json& metadata, const SensorBands* bands = nullptr);
 
-// Reads, computes and writes; returns the times.
-QueryTimes runPointQuery(const SensorQuery& query, const std::string& input, const std::string& output);
+// Reads, computes and writes; returns the times. Throws InputError before computing when a
+// band reaches outside the query's wavelengths.
+QueryTimes runPointQuery(const SensorQuery& query, const std::string& input, const std::string& output,
+                         const SensorBands* bands = nullptr);
 
 }  // namespace plenoscene

@@ -1,12 +1,10 @@
 #include "query/sky_share_table.h"
 
 #include "core/units.h"
-#include "core/wall_clock.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -106,8 +104,9 @@ SkyShareTable::SkyShareTable(const Atmosphere& atmosphere, const Vec3d& localToW
     : localToWorld_m_(localToWorld_m), channels_(std::move(channels)) {
   quality_.tolerance = tolerance;
   if (count == 0) return;
-  const auto start = std::chrono::steady_clock::now();
   std::optional<Grid> first = count > callBudget ? firstGrid(count, rayOf) : std::nullopt;
+  // The first grid and its refinement: 5 × 8 and 9 × 16 nodes per altitude.
+  if (first && kCheckRays + first->altitudes_m.size() * (40 + 144) > callBudget) first.reset();
   if (!first) {
     directCalls_ = &atmosphere;
     quality_.direct = true;
@@ -129,10 +128,11 @@ SkyShareTable::SkyShareTable(const Atmosphere& atmosphere, const Vec3d& localToW
   double previousError = 0;  // of the grid before `coarse`
   for (;;) {
     // Richardson: the fine grid's error is the coarse one's times the last observed ratio
-    // (a quarter, second order, before there is one).
+    // (a quarter, second order, before there is one), with Roache's (1994) safety factor
+    // 1.25 of a three-grid estimate.
     const double coarseError = refinementError(coarse, fine);
     const double ratio = previousError > 0 ? std::min(1.0, coarseError / previousError) : 0.25;
-    quality_.largestError = std::max(coarseError * ratio, checkError(fine, checks, reference));
+    quality_.largestError = std::max(1.25 * coarseError * ratio, checkError(fine, checks, reference));
     const Grid next = refined(fine);
     const std::size_t nextCalls = next.altitudes_m.size() * next.zenith * next.azimuth;
     if (quality_.largestError <= tolerance || quality_.atmosphereCalls + nextCalls > callBudget ||
@@ -148,7 +148,6 @@ SkyShareTable::SkyShareTable(const Atmosphere& atmosphere, const Vec3d& localToW
   quality_.altitudeNodes = static_cast<int>(grid_.altitudes_m.size());
   quality_.zenithNodes = static_cast<int>(grid_.zenith);
   quality_.azimuthNodes = static_cast<int>(grid_.azimuth);
-  quality_.seconds = secondsSince(start);
 }
 
 std::optional<SkyShareTable::Grid> SkyShareTable::firstGrid(std::size_t count,
@@ -160,8 +159,6 @@ std::optional<SkyShareTable::Grid> SkyShareTable::firstGrid(std::size_t count,
     altitudes[i] = ray.sensor_m.z;
     cosLow = std::min(cosLow, ray.direction.z), cosHigh = std::max(cosHigh, ray.direction.z);
   }
-  const SkyRayGeometry first = rayOf(0);
-  nodeX_m_ = first.sensor_m.x, nodeY_m_ = first.sensor_m.y;  // any one: horizontally uniform
   std::sort(altitudes.begin(), altitudes.end());
   altitudes.erase(std::unique(altitudes.begin(), altitudes.end(),
                               [](double a, double b) { return b - a < kSameAltitude_m; }),
@@ -191,7 +188,7 @@ void SkyShareTable::fill(const Atmosphere& atmosphere, Grid& grid) {
   tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
     const std::size_t a = node / (Z * P), z = (node / P) % Z, p = node % P;
     const std::vector<double> share =
-        direct(atmosphere, {Vec3d(nodeX_m_, nodeY_m_, grid.altitudes_m[a]), grid.direction(z, p)});
+        direct(atmosphere, {Vec3d(0, 0, grid.altitudes_m[a]), grid.direction(z, p)});
     std::copy(share.begin(), share.end(), grid.values.begin() + static_cast<std::ptrdiff_t>(node * C));
   });
   quality_.atmosphereCalls += nodes;
@@ -223,7 +220,10 @@ double SkyShareTable::checkError(const Grid& grid, const std::vector<SkyRayGeome
 }
 
 std::vector<double> SkyShareTable::direct(const Atmosphere& atmosphere, const SkyRayGeometry& ray) const {
-  const std::vector<double> all = atmosphere.skyShareAbove(ray.sensor_m + localToWorld_m_, ray.direction);
+  // Above the origin: the atmospheres are horizontally uniform, and there the ray's direction
+  // is measured from the vertical of the sky model.
+  const std::vector<double> all =
+      atmosphere.skyShareAbove(Vec3d(0, 0, ray.sensor_m.z + localToWorld_m_.z), ray.direction);
   std::vector<double> share(channels_.size());
   for (std::size_t c = 0; c < channels_.size(); ++c) share[c] = all[channels_[c]];
   return share;

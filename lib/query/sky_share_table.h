@@ -1,22 +1,24 @@
 // The share of the ground's sky radiance (Atmosphere::skyShareAbove, sky_share.h) that the
-// sensors of one query see along their rays that go up and meet no surface, tabulated: a
-// direct call integrates single scattering along two rays from the top of the atmosphere
-// (tens of µs with the built-in sky, more with band absorption or many channels), and an
-// image can have a million sky rays.
+// sensors of one query see along their rays that go up and meet no surface. A direct call
+// integrates single scattering along two rays from the top of the atmosphere (0.3–0.5 ms
+// with the built-in sky), and an image can have a million sky rays.
 //
-// The atmospheres are horizontally uniform, so the share depends on the sensor's altitude
-// and the ray's direction alone. A query whose sky rays come from at most 8 altitudes (a
-// pinhole; a pushbroom) and outnumber its call budget has it tabulated, per altitude, on a
-// grid of zenith angle θ over the sky rays' range [θ₀, θ₁] × azimuth over the full circle,
-// even in t where θ = θ₀ + (θ₁ − θ₀)·t(2 − t): twice as fine as even θ at the horizon, where
-// the share varies fastest, and smooth through the zenith, where a grid in cos θ is not.
-// It is read by Catmull–Rom splines. Both axes' intervals are halved while the error
-// exceeds the tolerance and the call budget allows; the error is the larger of a
-// Richardson estimate (the previous grid's error at the new nodes, times the ratio the last
-// halving achieved) and the kept grid's error at 24 of the query's sky rays, checked
-// against direct calls. It is |Δshare|, the error of the sky radiance seen relative to the
-// ground's; quality() states what was reached. Other queries (a point list) call the
-// atmosphere for each sky ray.
+// The atmospheres are horizontally uniform: the share is taken above the origin, at the
+// sensor's altitude, for the ray's world direction. A query whose sky rays come from at
+// most 8 altitudes (a pinhole; a pushbroom) and outnumber its call budget has it
+// tabulated, per altitude, on a grid of zenith angle θ over the sky rays' range [θ₀, θ₁] ×
+// azimuth over the full circle, even in t where θ = θ₀ + (θ₁ − θ₀)·t(2 − t): the intervals
+// shrink toward the horizon, where the share varies fastest (the last is (θ₁ − θ₀)/(n − 1)²
+// for n nodes), and the grid is smooth through the zenith, where one in cos θ is not. It is
+// read by Catmull–Rom splines. Both axes' intervals are halved while the error exceeds the
+// tolerance and the call budget allows; the error is the larger of a Richardson estimate
+// (the previous grid's error at the new nodes, times the ratio the last halving achieved,
+// ¼ after one, times Roache's safety factor 1.25) and the kept grid's error at 24 of the
+// query's sky rays, checked against
+// direct calls. It is |Δshare|, the error of the sky radiance seen relative to the ground's;
+// quality() states what was reached (the query warns above the tolerance). Other queries
+// (point lists, sensors at more than 8 altitudes, a budget too small for the first grids)
+// call the atmosphere for each sky ray.
 // Shared read-only once built; at() is thread-safe.
 #pragma once
 
@@ -40,7 +42,6 @@ struct SkyShareQuality {
   std::size_t checkedRays = 0;
   double largestError = 0;  // |Δshare| over the check rays and channels
   double tolerance = 0;
-  double seconds = 0;
 };
 
 class SkyShareTable {
@@ -78,7 +79,6 @@ class SkyShareTable {
   const Atmosphere* directCalls_ = nullptr;  // set when every ray's share is called for
   Vec3d localToWorld_m_;
   std::vector<std::size_t> channels_;
-  double nodeX_m_ = 0, nodeY_m_ = 0;  // where the nodes' sensors stand
   Grid grid_;
   SkyShareQuality quality_;
 };

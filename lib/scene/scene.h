@@ -9,10 +9,12 @@
 #include "reflectance/material.h"
 #include "scene/effects_settings.h"
 #include "scene/facet_table.h"
+#include "scene/sensor_bands.h"
 
 #include <nlohmann/json_fwd.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,11 +98,24 @@ struct PreviewSettings {
   std::vector<std::size_t> channels;  // indices into the spectral grid
 };
 
+// A sensor's bands (`sensor_bands`): the band-integrated fields are made from the simulated
+// wavelengths with `weights` (band_wavelengths.h).
+struct SensorBandSettings {
+  SensorBands bands;                         // sorted by centroid, as `channels`
+  SpectralGrid channels;                     // one named channel per band, at its centroid
+  std::vector<std::vector<double>> weights;  // [band][simulated channel]
+  std::vector<double> largestError;          // of each band's integral on the simulated grid
+  SpectralGrid reference;                    // where that error's reference integrals were taken
+  double tolerance = 1e-3;                   // for choosing the wavelengths
+  bool wavelengthsChosen = false;            // the grid was chosen for the bands (no `wavelengths` key)
+};
+
 struct Scene {
   std::string file;  // as given, for messages and reports
   std::string name;
   std::string description;
   SpectralGrid grid;
+  std::optional<SensorBandSettings> sensorBands;
   std::vector<Material> materials;
   Sun sun;
   std::shared_ptr<const Atmosphere> atmosphere;

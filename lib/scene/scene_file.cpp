@@ -11,6 +11,7 @@
 #include "reflectance/embedded_materials.h"
 #include "reflectance/material_reader.h"
 #include "scene/background_estimators.h"
+#include "scene/band_wavelengths.h"
 #include "scene/geo_origin.h"
 #include "scene/geometry_types.h"
 #include "scene/scene.h"
@@ -367,6 +368,69 @@ nlohmann::json sunInGridFrame(const nlohmann::json& sun, const std::string& crs,
   return placed;
 }
 
+// The reference spectra of band_wavelengths.h on a grid: the sun's beam at the ground
+// (E0 τd at the sun's zenith, at most 85°: cos θs is the same factor at every wavelength),
+// alone and reflected by each material (its directional albedo toward the sun).
+ReferenceSpectra referenceSpectra(const JsonReader& root, const Sun& sun, const std::string& baseDirectory) {
+  return [&root, sun, baseDirectory](const SpectralGrid& grid) {
+    const double zenith = std::min(sun.zenith_rad, radiansFromDegrees(85));
+    const auto atmosphere = readAtmosphere(root.object("atmosphere"), grid, sun);
+    const std::vector<double> tau = atmosphere->directTransmittance(zenith);
+    const std::vector<double>& E0 = atmosphere->extraterrestrialIrradiance();
+    std::vector<std::vector<double>> spectra(1, std::vector<double>(grid.size()));
+    for (std::size_t c = 0; c < grid.size(); ++c) spectra[0][c] = E0[c] * tau[c];
+    const Vec3d toSun(std::sin(zenith), 0, std::cos(zenith));
+    for (const Material& m : readMaterials(root.object("materials"), grid, DiskFiles::inFolder(baseDirectory))) {
+      std::vector<double> reflected(grid.size());
+      for (std::size_t c = 0; c < grid.size(); ++c)
+        reflected[c] = spectra[0][c] * m.reflectance->directionalAlbedo(toSun, c);
+      spectra.push_back(std::move(reflected));
+    }
+    return spectra;
+  };
+}
+
+// `sensor_bands`: the file (sorted by centroid) and the tolerance; the weights follow once
+// the grid is known (integrateBandsOn).
+SensorBandSettings readSensorBandSettings(const JsonReader& root, const std::string& baseDirectory) {
+  const JsonReader b = root.object("sensor_bands");
+  SensorBandSettings settings;
+  const std::filesystem::path given(b.string("file"));
+  const std::string file = given.is_absolute() ? given.string() : (std::filesystem::path(baseDirectory) / given).string();
+  settings.bands = sortedByCentroid(readSensorBands(file));
+  settings.tolerance = readTolerance(b, "tolerance", settings.tolerance);
+  b.finish();
+  try {
+    settings.channels = bandChannels(settings.bands);
+  } catch (const InputError& e) {
+    throw InputError(b.where("file") + ": " + e.what());
+  }
+  settings.wavelengthsChosen = !root.has("wavelengths");
+  return settings;
+}
+
+SpectralGrid chosenWavelengths(const JsonReader& root, const SensorBandSettings& settings, const Sun& sun,
+                               const std::string& baseDirectory) {
+  try {
+    return wavelengthsForBands(settings.bands, referenceSpectra(root, sun, baseDirectory), settings.tolerance);
+  } catch (const InputError& e) {
+    throw InputError(root.where("sensor_bands") + ": " + e.what());
+  }
+}
+
+void integrateBandsOn(const JsonReader& root, const SpectralGrid& grid, const Sun& sun,
+                      const std::string& baseDirectory, SensorBandSettings& settings) {
+  try {
+    settings.weights = bandWeights(settings.bands, grid);
+    BandIntegrationError error =
+        bandIntegrationError(settings.bands, grid, referenceSpectra(root, sun, baseDirectory));
+    settings.largestError = std::move(error.perBand);
+    settings.reference = std::move(error.reference);
+  } catch (const InputError& e) {
+    throw InputError(root.where("sensor_bands") + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 Scene sceneFromJson(const nlohmann::json& document, const std::string& file, const std::string& baseDirectory) {
@@ -377,10 +441,8 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   const std::string stem = path.stem().string();
   scene.name = root.string("name", stem == "scene" ? path.parent_path().filename().string() : stem);
   scene.description = root.string("description", "");
-  scene.grid = readWavelengths(root.object("wavelengths"));
-  scene.materials = readMaterials(root.object("materials"), scene.grid, DiskFiles::inFolder(baseDirectory));
-  scene.materialsModel = std::make_shared<const nlohmann::json>(
-      embedMaterials(document.at("materials"), (std::filesystem::path(baseDirectory) / "input").string()));
+  const bool sensorBands = root.has("sensor_bands");
+  if (!sensorBands) scene.grid = readWavelengths(root.object("wavelengths"));
   std::optional<Vec3d> givenOrigin;
   if (root.has("georeference")) {
     const JsonReader geo = root.object("georeference");
@@ -394,6 +456,17 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
   root.object("sun");  // an object, or an error naming the key; read through the copy below
   const nlohmann::json sunObject = sunInGridFrame(document.at("sun"), scene.crs, root.where("georeference"));
   scene.sun = readSun(JsonReader(sunObject, file, "/sun"));
+
+  if (sensorBands) {  // the wavelengths may be chosen for the bands, with the sun's beam
+    scene.sensorBands = readSensorBandSettings(root, baseDirectory);
+    scene.grid = scene.sensorBands->wavelengthsChosen
+                     ? chosenWavelengths(root, *scene.sensorBands, scene.sun, baseDirectory)
+                     : readWavelengths(root.object("wavelengths"));
+    integrateBandsOn(root, scene.grid, scene.sun, baseDirectory, *scene.sensorBands);
+  }
+  scene.materials = readMaterials(root.object("materials"), scene.grid, DiskFiles::inFolder(baseDirectory));
+  scene.materialsModel = std::make_shared<const nlohmann::json>(
+      embedMaterials(document.at("materials"), (std::filesystem::path(baseDirectory) / "input").string()));
 
   scene.atmosphere = readAtmosphere(root.object("atmosphere"), scene.grid, scene.sun);
   scene.atmosphereModel =

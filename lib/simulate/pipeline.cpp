@@ -34,6 +34,7 @@ const char* nameOf(Product product) {
     case Product::LobeError: return "lobe error";
     case Product::Sheets: return "sheets";
     case Product::SpectralBasis: return "spectral basis";
+    case Product::BandFields: return "band fields";
   }
   return "?";
 }

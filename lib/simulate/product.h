@@ -17,6 +17,7 @@ enum class Product {
   LobeError,           // their reconstruction error
   Sheets,              // the store's surface: triangles and radiance sheets
   SpectralBasis,       // the basis the store keeps many-channel lobes in
+  BandFields,          // the outputs integrated over the sensor bands
 };
 
 const char* nameOf(Product product);

@@ -170,4 +170,26 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   return r;
 }
 
+nlohmann::json sensorBandsReport(const SensorBandSettings& b) {
+  nlohmann::json bands = nlohmann::json::array();
+  for (std::size_t i = 0; i < b.bands.bands.size(); ++i) {
+    const SensorBand& band = b.bands.bands[i];
+    bands.push_back({{"name", band.name},
+                     {"centroid_nm", band.centroid_nm()},
+                     {"response_from_nm", band.lowest_nm()},
+                     {"response_to_nm", band.highest_nm()},
+                     {"largest_relative_error", b.largestError[i]}});
+  }
+  return {{"file", b.bands.file},
+          {"quantity", "response-weighted mean of each spectral field: sum_c w_bc X(lambda_c), X linear between "
+                       "the simulated wavelengths"},
+          {"wavelengths", b.wavelengthsChosen ? "chosen for the bands" : "as given"},
+          {"tolerance", b.tolerance},
+          {"error_against",
+           fmt::format("the band integrals of E0 tau_d and of E0 tau_d times each material's directional albedo at the "
+                       "sun's zenith, at {} wavelengths (each band's response rows and whole nanometres)",
+                       b.reference.size())},
+          {"bands", bands}};
+}
+
 }  // namespace plenoscene

@@ -21,6 +21,10 @@ nlohmann::json libraryVersions();
 // report.json settings.sky: the sky rule and its parameters as used.
 nlohmann::json skySettingsReport(const Scene& scene);
 
+// report.json "sensor_bands": the file, each band's centroid, support and integration
+// error, how the wavelengths were chosen.
+nlohmann::json sensorBandsReport(const SensorBandSettings& bands);
+
 // The background estimator, bounces and the sun/sky shares of E_bkg.
 void addBackgroundToReport(nlohmann::json& report, const Scene& scene, const BackgroundResult& background);
 

@@ -58,6 +58,7 @@ struct RunState {
   nlohmann::json effects;                            // the planner's decisions and bounds (report.json "effects")
   std::unique_ptr<const OutgoingRadiance> radiance;  // (13) toward any direction
   std::vector<SpectralField> L_o;                    // (13) toward the scene's view directions
+  std::vector<SpectralField> bandFields;             // the outputs over the sensor bands (band_fields.h)
   std::unique_ptr<const LobeBasis> basis;
   VoxelLobes lobes;      // the store's lobes
   LobeError lobeError;   // their reconstruction error

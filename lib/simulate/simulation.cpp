@@ -126,12 +126,21 @@ nlohmann::json writeStore(const RunState& run, const std::string& path, Timed& t
             {"voxels_checked", run.lobeError.voxelsChecked}}}};
 }
 
+// What a run makes before its files: the facets' fields, and their band integrals when the
+// scene has sensor bands.
+std::vector<Product> fieldProducts(const Scene& scene) {
+  std::vector<Product> products{Product::IncidentIrradiance, Product::ViewRadiance};
+  if (scene.sensorBands) products.push_back(Product::BandFields);
+  return products;
+}
+
 // The steps of `simulate` after reading the scene, for the run's progress line: the
 // pipeline's stages and the files written, in ray equivalents (Stage::expectedWork).
+
 std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const RunState& run,
                                              const SimulateOptions& options) {
   const Scene& scene = run.scene;
-  std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
+  std::vector<Product> wanted = fieldProducts(scene);
   if (scene.store.enabled) {
     wanted.insert(wanted.end(), {Product::Lobes, Product::LobeError, Product::Sheets, Product::SpectralBasis});
   }
@@ -205,7 +214,7 @@ nlohmann::json simulateInto(RunState& run, const StageStats& reading, const std:
     run.stages.push_back(measuredStep(name, work));
     progress.end();
   };
-  pipeline.run(run, {Product::IncidentIrradiance, Product::ViewRadiance});
+  pipeline.run(run, fieldProducts(scene));
   progress.clearLine();
   for (const std::string& warning : run.warnings) fmt::print(stderr, "warning: {}\n", warning);
 
@@ -250,7 +259,7 @@ nlohmann::json simulateFields(RunState& run, const StageStats& reading, const Si
   const auto start = Clock::now();
   run.stages.push_back(reading);
   const Pipeline pipeline = Pipeline::standard();
-  const std::vector<Product> wanted{Product::IncidentIrradiance, Product::ViewRadiance};
+  const std::vector<Product> wanted = fieldProducts(run.scene);
   RunProgress progress(pipeline.plannedSteps(wanted, run), options.showProgress);
   const ProgressAttachment attached(run, progress, options);
   pipeline.run(run, wanted);
@@ -272,6 +281,7 @@ std::vector<const SpectralField*> outputFields(const RunState& run) {
   }
   fields.push_back(&run.E_in);
   for (const SpectralField& f : run.L_o) fields.push_back(&f);
+  for (const SpectralField& f : run.bandFields) fields.push_back(&f);
   return fields;
 }
 
@@ -282,6 +292,7 @@ nlohmann::json runReport(const RunState& run, const std::vector<const SpectralFi
   report["effects"] = run.effects;
   report["accuracy"] = accuracyReport(run);
   report["warnings"] = run.warnings;
+  if (run.scene.sensorBands) report["sensor_bands"] = sensorBandsReport(*run.scene.sensorBands);
   report["outgoing_radiance"] = {
       {"formula", "(13): sun, sky through the visible quadrature nodes, background through the transport rows"},
       {"view_directions", run.L_o.size()},

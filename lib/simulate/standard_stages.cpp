@@ -4,6 +4,7 @@
 #include "irradiance/lit_fraction.h"
 #include "irradiance/open_irradiance.h"
 #include "irradiance/sky_irradiance.h"
+#include "simulate/band_fields.h"
 #include "simulate/invariants.h"
 #include "store/sheet_builder.h"
 #include "store/voxel_lobe_builder.h"
@@ -283,6 +284,23 @@ class ViewRadianceStage final : public Stage {
   }
 };
 
+class BandFieldsStage final : public Stage {
+ public:
+  std::string name() const override { return "band fields"; }
+  std::vector<Product> inputs() const override { return {Product::IncidentIrradiance, Product::ViewRadiance}; }
+  std::vector<Product> outputs() const override { return {Product::BandFields}; }
+  double expectedWork(const RunState& run) const override {
+    const std::size_t bands = run.scene.sensorBands ? run.scene.sensorBands->channels.size() : 0;
+    return 0.05 * double(run.scene.facets.size() * (5 + run.L_o.size()) * bands * run.scene.grid.size());
+  }
+  std::vector<StageStats> run(RunState& run) const override {
+    if (run.scene.sensorBands) {
+      run.bandFields = bandIntegratedFields(*run.scene.sensorBands, bandIntegrableFields(run), run.facets);
+    }
+    return {stageRecord(name())};
+  }
+};
+
 class LobesStage final : public Stage {
  public:
   std::string name() const override { return "store lobes"; }
@@ -378,6 +396,7 @@ std::vector<std::unique_ptr<const Stage>> standardStages() {
   stages.push_back(std::make_unique<IncidentStage>());
   stages.push_back(std::make_unique<OutgoingRadianceStage>());
   stages.push_back(std::make_unique<ViewRadianceStage>());
+  stages.push_back(std::make_unique<BandFieldsStage>());
   stages.push_back(std::make_unique<LobesStage>());
   stages.push_back(std::make_unique<LobeErrorStage>());
   stages.push_back(std::make_unique<SheetsStage>());

@@ -69,6 +69,37 @@ def test_render_agrees_with_point_queries_of_its_pixels(store_path):
     np.testing.assert_allclose(image.reshape(32, 1), points, rtol=1e-5)
 
 
+def test_sensor_bands_integrate_the_final_radiance(tmp_path, store_path):
+    # Reference: a triangular response 450-550-650 nm on the wavelengths 450, 550 and 650 nm,
+    # the radiance linear between them, has the weights 1/6, 2/3, 1/6 (the integrals of the
+    # hat functions times the triangle, in closed form).
+    srf = tmp_path / "srf.csv"
+    srf.write_text("band,wavelength_nm,response\nT,450,0\nT,550,1\nT,650,0\n")
+    w = np.array([1 / 6, 2 / 3, 1 / 6])
+    store = plenoscene.Store.open(store_path)
+    xyz = np.array([[1.0, 4.0, 0.5], [-4.0, -4.0, 2.0]])
+    L = store.query_points(xyz, np.zeros(2), np.zeros(2))
+    L_band = store.query_points(xyz, np.zeros(2), np.zeros(2), bands=str(srf))
+    assert L_band.shape == (2, 1)
+    np.testing.assert_allclose(L_band[:, 0], L @ w, rtol=1e-6)
+    camera = {"model": "orthographic", "view_zenith_deg": 0, "footprint_m": [-2, -1, 2, 1],
+              "ground_sample_distance_m": 0.5, "sensor_altitude_m": 100, "footprint_samples": 1}
+    np.testing.assert_allclose(store.render(camera, bands=str(srf))[..., 0], store.render(camera) @ w, rtol=1e-6)
+    with open(SCENE) as f:
+        scene = json.load(f)
+    scene["sensor_bands"] = {"file": str(srf)}
+    run = plenoscene.Scene(scene).simulate()
+    np.testing.assert_allclose(run.band("E_in", "T"), run.array("E_in") @ w, rtol=1e-5)
+    assert run.band_array("L_o_0_0").shape == (22400, 1)
+    assert [f.get("bands") for f in run.fields if f["name"] == "E_in"] == [None, ["T"]]
+    outside = tmp_path / "outside.csv"
+    outside.write_text("band,wavelength_nm,response\nU,400,0\nU,500,1\nU,600,0\n")
+    with pytest.raises(plenoscene.InputError, match="outside.csv:2: band \"U\" responds from 400 to 600 nm"):
+        store.query_points(xyz, np.zeros(2), np.zeros(2), bands=str(outside))
+    with pytest.raises(plenoscene.InputError, match="no band 'V'"):
+        run.band("E_in", "V")
+
+
 def test_bad_input_names_the_key_or_the_value():
     with pytest.raises(plenoscene.InputError, match="/wavelengths"):
         plenoscene.Scene({"wavelengths": "x"})

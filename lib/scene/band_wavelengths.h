@@ -1,0 +1,47 @@
+// The simulated wavelengths for a sensor's bands (sensor_bands.h), and the error with which
+// a grid integrates them.
+//
+// The error is measured on reference spectra that carry the structure the simulated
+// radiance has: S_m(λ) = E0(λ) τd(λ, θs) cos θs · a_m(λ, θs), the sun's beam at the ground
+// reflected by each material m of the scene (a_m its directional albedo toward the sun),
+// and the beam itself (a = 1). Solar lines, absorption bands and the materials' own
+// spectra are in them. The reference integral of each band is taken at the response's own
+// rows and every whole nanometre of its support; the error of a grid is the largest
+// relative difference of a band integral on that grid (linear between its wavelengths)
+// from the reference, over the bands' spectra.
+//
+// Chosen wavelengths: per band, evenly spaced whole-nanometre wavelengths over its support
+// (3, 5, 9, …); the grid is their union, and the bands whose error on it exceeds the
+// tolerance get twice the intervals, until none does (at the latest at every whole
+// nanometre of each band, the reference itself).
+#pragma once
+
+#include "atmosphere/sun.h"
+#include "core/spectral_grid.h"
+#include "scene/sensor_bands.h"
+
+#include <functional>
+#include <vector>
+
+namespace plenoscene {
+
+// The reference spectra S_m sampled at the channels of a grid: [spectrum][channel].
+using ReferenceSpectra = std::function<std::vector<std::vector<double>>(const SpectralGrid&)>;
+
+struct BandIntegrationError {
+  std::vector<double> perBand;  // largest relative error over the reference spectra
+  SpectralGrid reference;       // where the reference integrals were taken
+};
+
+// The error of integrating `bands` on `grid`. Throws InputError as bandWeights does.
+BandIntegrationError bandIntegrationError(const SensorBands& bands, const SpectralGrid& grid,
+                                          const ReferenceSpectra& spectra);
+
+// The chosen wavelengths (monochromatic) for a tolerance in (0, 0.5].
+SpectralGrid wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance);
+
+// The bands (sorted by centroid, sortedByCentroid) as channels for outputs: centre at the
+// response's centroid, named. Throws InputError when two bands share a centroid.
+SpectralGrid bandChannels(const SensorBands& bands);
+
+}  // namespace plenoscene
