@@ -50,6 +50,13 @@ TEST_CASE("sensor bands: the response file's errors name the file and line", "[b
                     Contains("srf.csv:2: band \"B1\" has no response above 0"));
   CHECK_THROWS_WITH(parseSensorBands(header + "B1,-5,1\n", "srf.csv"), Contains("srf.csv:2: wavelength_nm -5"));
   CHECK_THROWS_WITH(readSensorBands("/nonexistent/srf.csv"), Contains("/nonexistent/srf.csv"));
+  CHECK_THROWS_WITH(parseSensorBands(header + "B1,500,1\n", "srf.csv"),
+                    Contains("srf.csv:2: band \"B1\" has no response above 0 over an interval"));
+  CHECK_THROWS_WITH(parseSensorBands(header, "srf.csv"), Contains("srf.csv: no band"));
+  CHECK_THROWS_WITH(parseSensorBands(header + "\"B 1\",500,1\n", "srf.csv"),
+                    Contains("srf.csv:2: column 1 (band): \"B 1\": expected a name of letters"));
+  CHECK_THROWS_WITH(parseSensorBands(header + "550nm,500,1\n", "srf.csv"), Contains("not a wavelength label"));
+  CHECK_NOTHROW(parseSensorBands(header + "B8A,855,1\nB8A,875,1\nnm-band_2,900,1\nnm-band_2,910,0\n", "srf.csv"));
 }
 
 TEST_CASE("sensor bands: the weights integrate linear spectra exactly", "[bands]") {
@@ -72,6 +79,14 @@ TEST_CASE("sensor bands: the weights integrate linear spectra exactly", "[bands]
     CHECK(sum == Approx(1).epsilon(1e-12));
     CHECK(moment / sum == Approx(&band == &w[0] ? 540.0 : (600 + 620 + 630) / 3.0).epsilon(1e-12));
   }
+  // Closed form: a triangle 450–550–650 nm on the wavelengths 450, 550, 650 nm has the
+  // weights ∫ hat × triangle / ∫ triangle = 1/6, 2/3, 1/6.
+  const auto closed =
+      bandWeights(parseSensorBands("band,wavelength_nm,response\nT,450,0\nT,550,1\nT,650,0\n", "t.csv"),
+                  SpectralGrid::fromList({450, 550, 650}));
+  CHECK(closed[0][0] == Approx(1.0 / 6).epsilon(1e-12));
+  CHECK(closed[0][1] == Approx(2.0 / 3).epsilon(1e-12));
+  CHECK(closed[0][2] == Approx(1.0 / 6).epsilon(1e-12));
   CHECK_THROWS_WITH(bandWeights(bands, SpectralGrid::fromList({530, 700})),
                     Contains("srf.csv:2: band \"T\" responds from 520 to 560 nm, outside the simulated wavelengths "
                              "530..700 nm"));
@@ -110,6 +125,24 @@ TEST_CASE("sensor bands: the chosen wavelengths integrate an absorption line to 
     CHECK(grid.size() < 61);  // fewer than the reference's every nanometre
     CHECK(std::abs(onGrid - exact) / exact <= tolerance + 2e-4);
   }
+}
+
+TEST_CASE("sensor bands: the choice of wavelengths ends for rows between whole nanometres", "[bands]") {
+  // Reference: the definition; with rows every 0.5 nm and a tolerance no grid but the
+  // reference reaches, the choice ends at the band's every reference wavelength (its rows),
+  // where the error is 0.
+  std::string rows = "band,wavelength_nm,response\n";
+  for (double w = 500.25; w <= 520.25; w += 0.5) rows += fmt::format("H,{},{}\n", w, 1 - std::abs(w - 510.25) / 10);
+  const SensorBands bands = parseSensorBands(rows, "half.csv");
+  const ReferenceSpectra spectra = [](const SpectralGrid& grid) {
+    std::vector<double> s;
+    for (const SpectralChannel& c : grid.channels()) s.push_back(std::cos(c.centre_nm));  // structure at 1 nm
+    return std::vector<std::vector<double>>{s};
+  };
+  const SpectralGrid grid = wavelengthsForBands(bands, spectra, 1e-9);
+  CHECK(grid.size() == bandIntegrationError(bands, grid, spectra).reference.size());
+  CHECK(bandIntegrationError(bands, grid, spectra).perBand[0] <= 1e-12);
+  CHECK(grid[0].centre_nm == 500.25);
 }
 
 TEST_CASE("sensor bands: a run's band fields are the band integrals of its spectral fields", "[bands]") {
@@ -171,6 +204,8 @@ TEST_CASE("sensor bands: a run's band fields are the band integrals of its spect
       CHECK(L_o->at(f, b) == Approx(0.3 / kPi * E_in).epsilon(1e-5));
     }
   }
+  // The band names in the files' names.
+  CHECK(run.bandFields.front().grid.label(0) == "GREEN");
   // Bad input: a band outside the given wavelengths names the key, the file and the band.
   d["wavelengths"] = {{"list_nm", {500, 600, 700}}};
   CHECK_THROWS_WITH(sceneFromJson(d, (dir.path() / "scene.json").string(), dir.path().string()),

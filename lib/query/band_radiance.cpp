@@ -5,12 +5,27 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <numeric>
+
 namespace plenoscene {
 
 std::vector<std::vector<double>> queryBandWeights(const SensorBands& bands, const SensorQuery& query) {
-  std::vector<SpectralChannel> queried;
-  for (std::size_t c : query.channels) queried.push_back(query.store->description().grid[c]);
-  return bandWeights(sortedByCentroid(bands), SpectralGrid(queried));
+  // The query's channels in increasing wavelength, as the interpolant takes them.
+  const SpectralGrid& stored = query.store->description().grid;
+  std::vector<std::size_t> order(query.channels.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return stored[query.channels[a]].centre_nm < stored[query.channels[b]].centre_nm;
+  });
+  std::vector<SpectralChannel> increasing;
+  for (std::size_t k : order) increasing.push_back(stored[query.channels[k]]);
+  const std::vector<std::vector<double>> sorted = bandWeights(sortedByCentroid(bands), SpectralGrid(increasing));
+  std::vector<std::vector<double>> weights(sorted.size(), std::vector<double>(order.size()));
+  for (std::size_t b = 0; b < sorted.size(); ++b) {
+    for (std::size_t j = 0; j < order.size(); ++j) weights[b][order[j]] = sorted[b][j];
+  }
+  return weights;
 }
 
 std::vector<float> bandIntegrated(const std::vector<float>& perChannel, std::size_t rays,

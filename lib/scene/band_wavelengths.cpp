@@ -43,10 +43,6 @@ double largestRelativeDifference(const std::vector<double>& a, const std::vector
   return largest;
 }
 
-}  // namespace
-
-namespace {
-
 // The reference integrals: [band][spectrum], and where they were taken.
 struct ReferenceIntegrals {
   SpectralGrid grid;
@@ -85,32 +81,32 @@ BandIntegrationError bandIntegrationError(const SensorBands& bands, const Spectr
 }
 
 SpectralGrid wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance) {
-  // Per band: the node count (3, 5, 9, …) and its nodes; the grid is their union, checked per
-  // band, since another band's nodes inside one's response change its interpolant.
+  // Per band: `counts[b]` of its reference wavelengths (its rows and whole nanometres, which
+  // include both ends of its response) evenly spread by index; the grid is their union,
+  // checked per band, since another band's wavelengths inside a response change its
+  // interpolant. A band at every reference wavelength is complete.
   const std::size_t B = bands.bands.size();
-  std::vector<int> counts(B, 3);
-  std::vector<bool> complete(B, false);  // at the reference's every nanometre
-  const auto nodesOf = [&](std::size_t b) {
-    const SensorBand& band = bands.bands[b];
-    const std::set<double> reference = referenceWavelengths(band);
-    const double lo = band.lowest_nm(), hi = band.highest_nm();
-    std::set<double> nodes{lo, hi};
-    for (int k = 1; k + 1 < counts[b]; ++k) nodes.insert(std::round(lo + (hi - lo) * k / (counts[b] - 1)));
-    complete[b] = nodes.size() >= reference.size();
-    return complete[b] ? reference : nodes;
-  };
+  std::vector<std::vector<double>> references;
+  for (const SensorBand& band : bands.bands) {
+    const std::set<double> w = referenceWavelengths(band);
+    references.emplace_back(w.begin(), w.end());
+  }
+  std::vector<std::size_t> counts(B, 3);
   const ReferenceIntegrals reference = referenceIntegrals(bands, spectra);
   for (;;) {
     std::set<double> chosen;
     for (std::size_t b = 0; b < B; ++b) {
-      const std::set<double> nodes = nodesOf(b);
-      chosen.insert(nodes.begin(), nodes.end());
+      const std::vector<double>& r = references[b];
+      counts[b] = std::min(counts[b], r.size());
+      for (std::size_t k = 0; k < counts[b]; ++k) {
+        chosen.insert(r[counts[b] == 1 ? 0 : (k * (r.size() - 1) + (counts[b] - 1) / 2) / (counts[b] - 1)]);
+      }
     }
     const SpectralGrid grid = gridOf(chosen);
     const std::vector<double> errors = errorsOn(bands, grid, spectra, reference);
     bool refined = false;
     for (std::size_t b = 0; b < B; ++b) {
-      if (errors[b] > tolerance && !complete[b]) counts[b] = 2 * counts[b] - 1, refined = true;
+      if (errors[b] > tolerance && counts[b] < references[b].size()) counts[b] = 2 * counts[b] - 1, refined = true;
     }
     if (!refined) return grid;
   }

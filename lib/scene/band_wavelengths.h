@@ -2,21 +2,22 @@
 // a grid integrates them.
 //
 // The error is measured on reference spectra that carry the structure the simulated
-// radiance has: S_m(λ) = E0(λ) τd(λ, θs) cos θs · a_m(λ, θs), the sun's beam at the ground
-// reflected by each material m of the scene (a_m its directional albedo toward the sun),
-// and the beam itself (a = 1). Solar lines, absorption bands and the materials' own
-// spectra are in them. The reference integral of each band is taken at the response's own
-// rows and every whole nanometre of its support; the error of a grid is the largest
-// relative difference of a band integral on that grid (linear between its wavelengths)
-// from the reference, over the bands' spectra.
+// radiance has: S_m(λ) = E0(λ) τd(λ, θs) · a_m(λ, θs), the sun's beam at the ground
+// (without cos θs, the same factor at every wavelength) reflected by each material m of
+// the scene (a_m its directional albedo toward the sun), and the beam itself (a = 1).
+// Solar lines, absorption bands and the materials' own spectra are in them. A band's
+// reference wavelengths are its response's rows and every whole nanometre of its support;
+// the reference integral is taken on them. The error of a grid is the largest relative
+// difference of a band integral on that grid (linear between its wavelengths) from the
+// reference, over the spectra.
 //
-// Chosen wavelengths: per band, evenly spaced whole-nanometre wavelengths over its support
-// (3, 5, 9, …); the grid is their union, and the bands whose error on it exceeds the
-// tolerance get twice the intervals, until none does (at the latest at every whole
-// nanometre of each band, the reference itself).
+// Chosen wavelengths: per band, 3, 5, 9, … of its reference wavelengths, evenly spread by
+// index (both ends of its response among them); the grid is their union, and the bands
+// whose error on it exceeds the tolerance get twice the intervals, until none does or they
+// take every reference wavelength. A band that overlaps another may then stay above the
+// tolerance: the run warns.
 #pragma once
 
-#include "atmosphere/sun.h"
 #include "core/spectral_grid.h"
 #include "scene/sensor_bands.h"
 

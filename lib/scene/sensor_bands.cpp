@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +25,16 @@ double numberAt(const CsvText& t, std::size_t row, std::size_t column) {
                                  t.lineOfRow[row], column + 1, t.header[column], field));
   }
   return value;
+}
+
+bool validBandName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  }
+  // Not "<number>nm", which a wavelength's label has.
+  const std::size_t digits = name.find_first_not_of("0123456789");
+  return !(digits > 0 && digits != std::string::npos && name.substr(digits) == "nm");
 }
 
 // The indices of the first and last rows whose segment touches a non-zero response.
@@ -75,7 +86,12 @@ SensorBands sensorBandsOf(const CsvText& t) {
     const std::string& name = t.rows[r][0];
     const double wavelength = numberAt(t, r, 1), response = numberAt(t, r, 2);
     const std::string where = fmt::format("{}:{}", file, t.lineOfRow[r]);
-    if (name.empty()) throw InputError(where + ": column 1 (band): expected a band name");
+    if (!validBandName(name)) {
+      throw InputError(fmt::format("{}: column 1 (band): \"{}\": expected a name of letters, digits, '_' and '-' that "
+                                   "is not a wavelength label such as 550nm (it names PLY properties, CSV columns and "
+                                   "image channels)",
+                                   where, name));
+    }
     if (!(wavelength > 0)) throw InputError(fmt::format("{}: wavelength_nm {} is not positive", where, wavelength));
     if (response < 0) throw InputError(fmt::format("{}: response {} is negative", where, response));
     if (bands.bands.empty() || bands.bands.back().name != name) {
@@ -95,9 +111,15 @@ SensorBands sensorBandsOf(const CsvText& t) {
     band.wavelength_nm.push_back(wavelength);
     band.response.push_back(response);
   }
+  if (bands.bands.empty()) throw InputError(fmt::format("{}: no band (expected rows after the header)", file));
   for (const SensorBand& band : bands.bands) {
-    if (std::all_of(band.response.begin(), band.response.end(), [](double x) { return x == 0; })) {
-      throw InputError(fmt::format("{}:{}: band \"{}\" has no response above 0", file, band.firstLine, band.name));
+    double area = 0;
+    for (std::size_t i = 0; i + 1 < band.response.size(); ++i)
+      area += 0.5 * (band.wavelength_nm[i + 1] - band.wavelength_nm[i]) * (band.response[i] + band.response[i + 1]);
+    if (!(area > 0)) {
+      throw InputError(fmt::format("{}:{}: band \"{}\" has no response above 0 over an interval (it needs two rows "
+                                   "or more)",
+                                   file, band.firstLine, band.name));
     }
   }
   return bands;
@@ -154,15 +176,15 @@ std::vector<std::vector<double>> bandWeights(const SensorBands& bands, const Spe
       const double Ra = linearAt(band.wavelength_nm, band.response, a);
       const double Rb = linearAt(band.wavelength_nm, band.response, b);
       area += 0.5 * (b - a) * (Ra + Rb);
+      if (nodes.size() == 1) {  // a band within one wavelength: its value there
+        w[0] += 0.5 * (b - a) * (Ra + Rb);
+        continue;
+      }
       // The hat functions of the two channels around [a, b].
       const std::size_t upper = std::min<std::size_t>(
           std::max<std::size_t>(
               1, static_cast<std::size_t>(std::upper_bound(nodes.begin(), nodes.end(), 0.5 * (a + b)) - nodes.begin())),
           nodes.size() - 1);
-      if (nodes.size() == 1) {
-        w[0] += 0.5 * (b - a) * (Ra + Rb);
-        continue;
-      }
       const double n0 = nodes[upper - 1], n1 = nodes[upper];
       const double ta = (a - n0) / (n1 - n0), tb = (b - n0) / (n1 - n0);
       w[upper - 1] += productIntegral(a, b, 1 - ta, 1 - tb, Ra, Rb);

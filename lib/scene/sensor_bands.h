@@ -37,7 +37,9 @@ struct SensorBands {
 
 // Throws InputError naming the file and line: a wrong header, a field that is not a
 // number, a negative or non-finite response or wavelength, wavelengths that do not
-// increase within a band, a band's rows not together, a band whose responses are all 0.
+// increase within a band, a band's rows not together, a band without response over an
+// interval (all 0, or a single row), a name that is not letters, digits, '_' and '-' or
+// that reads as a wavelength label (550nm), a file without bands.
 SensorBands readSensorBands(const std::string& path);
 SensorBands parseSensorBands(const std::string& text, const std::string& file);
 

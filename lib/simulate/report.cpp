@@ -161,7 +161,10 @@ nlohmann::json makeReport(const Scene& scene, const std::vector<const SpectralFi
   r["stages"] = stageList;
   r["rays"] = {{"total", rays}, {"per_second", traceSeconds > 0 ? static_cast<double>(rays) / traceSeconds : 0.0}};
   nlohmann::json results = nlohmann::json::object();
-  for (const SpectralField* f : fields) results[f->name + f->qualifier] = summaryOf(*f, scene.facets);
+  for (const SpectralField* f : fields) {  // a field over the sensor bands (named channels) apart from its spectrum
+    const bool overBands = f->channels() > 0 && !f->grid[0].name.empty();
+    results[f->name + f->qualifier + (overBands ? "_bands" : "")] = summaryOf(*f, scene.facets);
+  }
   r["results"] = results;
   r["outputs"] = outputs;
   r["wall_seconds"] = wallSeconds;

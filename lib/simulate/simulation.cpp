@@ -136,7 +136,6 @@ std::vector<Product> fieldProducts(const Scene& scene) {
 
 // The steps of `simulate` after reading the scene, for the run's progress line: the
 // pipeline's stages and the files written, in ray equivalents (Stage::expectedWork).
-
 std::vector<RunProgress::Step> simulateSteps(const Pipeline& pipeline, const RunState& run,
                                              const SimulateOptions& options) {
   const Scene& scene = run.scene;

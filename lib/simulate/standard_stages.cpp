@@ -291,11 +291,20 @@ class BandFieldsStage final : public Stage {
   std::vector<Product> outputs() const override { return {Product::BandFields}; }
   double expectedWork(const RunState& run) const override {
     const std::size_t bands = run.scene.sensorBands ? run.scene.sensorBands->channels.size() : 0;
-    return 0.05 * double(run.scene.facets.size() * (5 + run.L_o.size()) * bands * run.scene.grid.size());
+    return 0.05 * double(run.scene.facets.size() * (6 + run.scene.viewDirections_rad.size()) * bands *
+                         run.scene.grid.size());
   }
   std::vector<StageStats> run(RunState& run) const override {
-    if (run.scene.sensorBands) {
-      run.bandFields = bandIntegratedFields(*run.scene.sensorBands, bandIntegrableFields(run), run.facets);
+    if (const auto& bands = run.scene.sensorBands) {
+      run.bandFields = bandIntegratedFields(*bands, bandIntegrableFields(run), run.facets);
+      for (std::size_t b = 0; b < bands->bands.bands.size(); ++b) {
+        if (bands->wavelengthsChosen && bands->largestError[b] > bands->tolerance) {
+          run.warnings.push_back(fmt::format(
+              "sensor band {}: its integral reaches a relative error of {:.2g} at every wavelength of its reference, "
+              "above the tolerance {:.2g} (another band's wavelengths inside its response)",
+              bands->bands.bands[b].name, bands->largestError[b], bands->tolerance));
+        }
+      }
     }
     return {stageRecord(name())};
   }

@@ -92,6 +92,9 @@ def test_sensor_bands_integrate_the_final_radiance(tmp_path, store_path):
     np.testing.assert_allclose(run.band("E_in", "T"), run.array("E_in") @ w, rtol=1e-5)
     assert run.band_array("L_o_0_0").shape == (22400, 1)
     assert [f.get("bands") for f in run.fields if f["name"] == "E_in"] == [None, ["T"]]
+    results = run.report["results"]  # the spectrum and the band apart
+    assert list(results["E_in"]["channels"]) == ["450nm", "550nm", "650nm"]
+    assert list(results["E_in_bands"]["channels"]) == ["T"]
     outside = tmp_path / "outside.csv"
     outside.write_text("band,wavelength_nm,response\nU,400,0\nU,500,1\nU,600,0\n")
     with pytest.raises(plenoscene.InputError, match="outside.csv:2: band \"U\" responds from 400 to 600 nm"):
