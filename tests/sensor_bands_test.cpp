@@ -43,7 +43,7 @@ TEST_CASE("sensor bands: the response file's errors name the file and line", "[b
   CHECK_THROWS_WITH(parseSensorBands(header + "B1,500,1\nB1,501,-0.1\n", "srf.csv"),
                     Contains("srf.csv:3: response -0.1 is negative"));
   CHECK_THROWS_WITH(parseSensorBands(header + "B1,500,1\nB1,501,x\n", "srf.csv"),
-                    Contains("srf.csv:3: column 3 (response): expected a finite number, got \"x\""));
+                    Contains("srf.csv:3: column 3 (response): expected a number, got \"x\""));
   CHECK_THROWS_WITH(parseSensorBands(header + "B1,500,1\nB2,600,1\nB1,501,1\n", "srf.csv"),
                     Contains("srf.csv:4: band \"B1\" continues after other bands"));
   CHECK_THROWS_WITH(parseSensorBands(header + "B1,500,0\nB1,501,0\n", "srf.csv"),
@@ -112,7 +112,7 @@ TEST_CASE("sensor bands: the chosen wavelengths integrate an absorption line to 
   }
   const double exact = num / den;
   for (const double tolerance : {1e-2, 1e-3}) {
-    const SpectralGrid grid = wavelengthsForBands(bands, spectra, tolerance);
+    const SpectralGrid grid = wavelengthsForBands(bands, spectra, tolerance).grid;
     const BandIntegrationError error = bandIntegrationError(bands, grid, spectra);
     const double onGrid = [&] {
       const auto w = bandWeights(bands, grid).front();
@@ -139,7 +139,7 @@ TEST_CASE("sensor bands: the choice of wavelengths ends for rows between whole n
     for (const SpectralChannel& c : grid.channels()) s.push_back(std::cos(c.centre_nm));  // structure at 1 nm
     return std::vector<std::vector<double>>{s};
   };
-  const SpectralGrid grid = wavelengthsForBands(bands, spectra, 1e-9);
+  const SpectralGrid grid = wavelengthsForBands(bands, spectra, 1e-9).grid;
   CHECK(grid.size() == bandIntegrationError(bands, grid, spectra).reference.size());
   CHECK(bandIntegrationError(bands, grid, spectra).perBand[0] <= 1e-12);
   CHECK(grid[0].centre_nm == 500.25);

@@ -105,8 +105,9 @@ std::vector<std::string> readRecord(const std::string& text, std::size_t& pos, i
   return fields;
 }
 
-// `what` names the field: "file:line: column 3 (z_m)".
-double numberOf(const std::string& field, const std::string& what) {
+}  // namespace
+
+double parseCsvNumber(const std::string& field, const std::string& what) {
   if (field.empty()) throw InputError(fmt::format("{}: expected a number, got an empty field", what));
   char* end = nullptr;
   errno = 0;
@@ -120,8 +121,6 @@ double numberOf(const std::string& field, const std::string& what) {
   }
   return v;
 }
-
-}  // namespace
 
 CsvText parseCsvText(const std::string& text, const std::string& file) {
   CsvText t;
@@ -207,7 +206,7 @@ CsvTable parseCsvTable(const std::string& text, const std::string& file) {
     row.reserve(t.header.size());
     for (std::size_t k = 0; k < t.header.size(); ++k) {
       row.push_back(
-          numberOf(csv.rows[r][k], fmt::format("{}:{}: column {} ({})", file, t.lineOfRow[r], k + 1, t.header[k])));
+          parseCsvNumber(csv.rows[r][k], fmt::format("{}:{}: column {} ({})", file, t.lineOfRow[r], k + 1, t.header[k])));
     }
     t.rows.push_back(std::move(row));
   }
@@ -226,7 +225,7 @@ std::vector<double> parseCsvNumbers(const std::string& line, const std::string& 
   int lines = 1;
   const std::vector<std::string> fields = readRecord(line, pos, lines, where, value);
   if (pos < line.size()) throw InputError(fmt::format("{}: expected one line of numbers, got several lines", where));
-  for (std::size_t k = 0; k < fields.size(); ++k) numbers.push_back(numberOf(fields[k], where + ": " + value(k)));
+  for (std::size_t k = 0; k < fields.size(); ++k) numbers.push_back(parseCsvNumber(fields[k], where + ": " + value(k)));
   return numbers;
 }
 

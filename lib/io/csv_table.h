@@ -53,6 +53,10 @@ struct CsvTable {
 CsvTable parseCsvTable(const std::string& text, const std::string& file);
 CsvTable readCsvTable(const std::string& path, const std::string& kind = "CSV");
 
+// One field as a finite number in C syntax (strtod); `what` names it in the message
+// ("file:line: column k (name)").
+double parseCsvNumber(const std::string& field, const std::string& what);
+
 // The numbers of one comma-separated line ("450,550,650"); `where` names the line in messages
 // ("store.vdb: metadata 'wavelengths_nm'"). An empty line gives no number.
 std::vector<double> parseCsvNumbers(const std::string& line, const std::string& where);

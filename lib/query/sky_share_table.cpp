@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace plenoscene {
 namespace {
@@ -104,16 +103,15 @@ SkyShareTable::SkyShareTable(const Atmosphere& atmosphere, const Vec3d& localToW
     : localToWorld_m_(localToWorld_m), channels_(std::move(channels)) {
   quality_.tolerance = tolerance;
   if (count == 0) return;
-  std::optional<Grid> first = count > callBudget ? firstGrid(count, rayOf) : std::nullopt;
+  Grid coarse = count > callBudget ? firstGrid(count, rayOf) : Grid{};
   // The first grid and its refinement: 5 × 8 and 9 × 16 nodes per altitude.
-  if (first && kCheckRays + first->altitudes_m.size() * (40 + 144) > callBudget) first.reset();
-  if (!first) {
+  const std::size_t firstCalls = kCheckRays + coarse.altitudes_m.size() * (40 + 144);
+  if (coarse.altitudes_m.empty() || firstCalls > callBudget) {
     directCalls_ = &atmosphere;
     quality_.direct = true;
     quality_.atmosphereCalls = count;
     return;
   }
-  Grid coarse = std::move(*first);
   std::vector<SkyRayGeometry> checks;
   const std::size_t checkCount = std::min(kCheckRays, count);
   for (std::size_t k = 0; k < checkCount; ++k) checks.push_back(rayOf((k * count) / checkCount));
@@ -150,8 +148,8 @@ SkyShareTable::SkyShareTable(const Atmosphere& atmosphere, const Vec3d& localToW
   quality_.azimuthNodes = static_cast<int>(grid_.azimuth);
 }
 
-std::optional<SkyShareTable::Grid> SkyShareTable::firstGrid(std::size_t count,
-                                                            const std::function<SkyRayGeometry(std::size_t)>& rayOf) {
+SkyShareTable::Grid SkyShareTable::firstGrid(std::size_t count,
+                                             const std::function<SkyRayGeometry(std::size_t)>& rayOf) {
   std::vector<double> altitudes(count);
   double cosLow = 1, cosHigh = 0;
   for (std::size_t i = 0; i < count; ++i) {
@@ -163,7 +161,7 @@ std::optional<SkyShareTable::Grid> SkyShareTable::firstGrid(std::size_t count,
   altitudes.erase(std::unique(altitudes.begin(), altitudes.end(),
                               [](double a, double b) { return b - a < kSameAltitude_m; }),
                   altitudes.end());
-  if (altitudes.size() > kMostDistinctAltitudes) return std::nullopt;
+  if (altitudes.size() > kMostDistinctAltitudes) return Grid{};
   Grid grid;
   grid.altitudes_m = altitudes;
   grid.zenithLow_rad = std::acos(std::clamp(cosHigh, -1.0, 1.0));

@@ -25,7 +25,6 @@
 #include "atmosphere/atmosphere.h"
 
 #include <functional>
-#include <optional>
 #include <vector>
 
 namespace plenoscene {
@@ -67,8 +66,8 @@ class SkyShareTable {
     // At the nearest altitude node, Catmull–Rom in t and azimuth.
     void at(double altitude_m, const Vec3d& direction, std::size_t channels, double* share) const;
   };
-  // None when the sky rays come from more than 8 altitudes.
-  std::optional<Grid> firstGrid(std::size_t count, const std::function<SkyRayGeometry(std::size_t)>& rayOf);
+  // Without altitudes when the sky rays come from more than 8.
+  Grid firstGrid(std::size_t count, const std::function<SkyRayGeometry(std::size_t)>& rayOf);
   static Grid refined(const Grid& grid);
   void fill(const Atmosphere& atmosphere, Grid& grid);
   double refinementError(const Grid& coarse, const Grid& fine) const;

@@ -80,7 +80,7 @@ BandIntegrationError bandIntegrationError(const SensorBands& bands, const Spectr
   return {errorsOn(bands, grid, spectra, reference), reference.grid};
 }
 
-SpectralGrid wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance) {
+ChosenWavelengths wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance) {
   // Per band: `counts[b]` of its reference wavelengths (its rows and whole nanometres, which
   // include both ends of its response) evenly spread by index; the grid is their union,
   // checked per band, since another band's wavelengths inside a response change its
@@ -108,7 +108,7 @@ SpectralGrid wavelengthsForBands(const SensorBands& bands, const ReferenceSpectr
     for (std::size_t b = 0; b < B; ++b) {
       if (errors[b] > tolerance && counts[b] < references[b].size()) counts[b] = 2 * counts[b] - 1, refined = true;
     }
-    if (!refined) return grid;
+    if (!refined) return {grid, {errors, reference.grid}};
   }
 }
 

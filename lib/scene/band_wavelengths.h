@@ -38,8 +38,12 @@ struct BandIntegrationError {
 BandIntegrationError bandIntegrationError(const SensorBands& bands, const SpectralGrid& grid,
                                           const ReferenceSpectra& spectra);
 
-// The chosen wavelengths (monochromatic) for a tolerance in (0, 0.5].
-SpectralGrid wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance);
+// The chosen wavelengths (monochromatic) for a tolerance in (0, 0.5], and the error they reach.
+struct ChosenWavelengths {
+  SpectralGrid grid;
+  BandIntegrationError error;
+};
+ChosenWavelengths wavelengthsForBands(const SensorBands& bands, const ReferenceSpectra& spectra, double tolerance);
 
 // The bands (sorted by centroid, sortedByCentroid) as channels for outputs: centre at the
 // response's centroid, named. Throws InputError when two bands share a centroid.

@@ -391,7 +391,7 @@ ReferenceSpectra referenceSpectra(const JsonReader& root, const Sun& sun, const 
 }
 
 // `sensor_bands`: the file (sorted by centroid) and the tolerance; the weights follow once
-// the grid is known (integrateBandsOn).
+// the grid is known (wavelengthsFor).
 SensorBandSettings readSensorBandSettings(const JsonReader& root, const std::string& baseDirectory) {
   const JsonReader b = root.object("sensor_bands");
   SensorBandSettings settings;
@@ -409,23 +409,23 @@ SensorBandSettings readSensorBandSettings(const JsonReader& root, const std::str
   return settings;
 }
 
-SpectralGrid chosenWavelengths(const JsonReader& root, const SensorBandSettings& settings, const Sun& sun,
-                               const std::string& baseDirectory) {
+// The grid for the bands: chosen (no `wavelengths` key) or given, with each band's weights
+// and the error it reaches.
+SpectralGrid wavelengthsFor(const JsonReader& root, SensorBandSettings& settings, const Sun& sun,
+                            const std::string& baseDirectory) {
+  ChosenWavelengths chosen;
+  if (!settings.wavelengthsChosen) chosen.grid = readWavelengths(root.object("wavelengths"));
   try {
-    return wavelengthsForBands(settings.bands, referenceSpectra(root, sun, baseDirectory), settings.tolerance);
-  } catch (const InputError& e) {
-    throw InputError(root.where("sensor_bands") + ": " + e.what());
-  }
-}
-
-void integrateBandsOn(const JsonReader& root, const SpectralGrid& grid, const Sun& sun,
-                      const std::string& baseDirectory, SensorBandSettings& settings) {
-  try {
-    settings.weights = bandWeights(settings.bands, grid);
-    BandIntegrationError error =
-        bandIntegrationError(settings.bands, grid, referenceSpectra(root, sun, baseDirectory));
-    settings.largestError = std::move(error.perBand);
-    settings.reference = std::move(error.reference);
+    const ReferenceSpectra spectra = referenceSpectra(root, sun, baseDirectory);
+    if (settings.wavelengthsChosen) {
+      chosen = wavelengthsForBands(settings.bands, spectra, settings.tolerance);
+    } else {
+      chosen.error = bandIntegrationError(settings.bands, chosen.grid, spectra);
+    }
+    settings.weights = bandWeights(settings.bands, chosen.grid);
+    settings.largestError = std::move(chosen.error.perBand);
+    settings.reference = std::move(chosen.error.reference);
+    return chosen.grid;
   } catch (const InputError& e) {
     throw InputError(root.where("sensor_bands") + ": " + e.what());
   }
@@ -459,10 +459,7 @@ Scene sceneFromJson(const nlohmann::json& document, const std::string& file, con
 
   if (sensorBands) {  // the wavelengths may be chosen for the bands, with the sun's beam
     scene.sensorBands = readSensorBandSettings(root, baseDirectory);
-    scene.grid = scene.sensorBands->wavelengthsChosen
-                     ? chosenWavelengths(root, *scene.sensorBands, scene.sun, baseDirectory)
-                     : readWavelengths(root.object("wavelengths"));
-    integrateBandsOn(root, scene.grid, scene.sun, baseDirectory, *scene.sensorBands);
+    scene.grid = wavelengthsFor(root, *scene.sensorBands, scene.sun, baseDirectory);
   }
   scene.materials = readMaterials(root.object("materials"), scene.grid, DiskFiles::inFolder(baseDirectory));
   scene.materialsModel = std::make_shared<const nlohmann::json>(

@@ -7,24 +7,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 
 namespace plenoscene {
 namespace {
 
 double numberAt(const CsvText& t, std::size_t row, std::size_t column) {
-  const std::string& field = t.rows[row][column];
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(field.c_str(), &end);
-  if (field.empty() || end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(value)) {
-    throw InputError(fmt::format("{}:{}: column {} ({}): expected a finite number, got \"{}\"", t.file,
-                                 t.lineOfRow[row], column + 1, t.header[column], field));
-  }
-  return value;
+  return parseCsvNumber(t.rows[row][column],
+                        fmt::format("{}:{}: column {} ({})", t.file, t.lineOfRow[row], column + 1, t.header[column]));
 }
 
 bool validBandName(const std::string& name) {
